@@ -1,0 +1,37 @@
+#pragma once
+// The inspected world: deck grid, UAV, camera, cracks and false cracks (paper Table I).
+
+#include <string>
+
+namespace shm::config {
+
+struct UavConfig {
+  double altitude_m = 50.0;     ///< flight height above the deck, m (Table I)
+  double scan_range_m = 100.0;  ///< side of the square camera footprint on the deck, m (Table I)
+  double max_speed_mps = 25.0;  ///< cruise speed between cells, m/s (Table I)
+  int count = 1;                ///< UAVs, starting at the base (Sec. V-A: 1)
+};
+
+struct CameraConfig {
+  int frame_px = 512;           ///< square frame side, pixels
+  double noise_sigma = 2.0;     ///< sensor noise, grey levels (0-255)
+  double motion_blur_px = 0.0;  ///< blur length along the flight direction, pixels; 0 = off
+};
+
+struct CrackConfig {
+  int count = 5;                ///< real cracks per episode (Sec. V-A default 5; Tables IV/V use 10)
+  double max_length_m = 20.0;   ///< Table I ("maximum crack height")
+  double min_length_m = 2.0;    ///< shortest crack drawn, m (paper: "random within range")
+  double max_width_m = 1.0;     ///< Table I
+  double min_separation_m = 5.0;///< clearance between any two features, m
+  int false_count = 0;          ///< false cracks per episode (Tables IV/V: 0, 1, 2, 5)
+};
+
+struct DeckConfig {
+  double cell_size_m = 0.0;     ///< grid cell side, m; 0 = the camera footprint (scan range)
+  double resolution_m = 0.05;   ///< deck texture pixel size, m (the GSD of a 512 px frame over 100 m is ~0.2 m)
+  double paper_length_m = 800.0;///< paper deck length, m (Table I); the shipped bridge is built to it
+  double paper_breadth_m = 600.0;///< paper deck breadth, m (Table I)
+};
+
+}  // namespace shm::config

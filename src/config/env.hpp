@@ -1,0 +1,23 @@
+#pragma once
+// The inspection MDP: rewards (Sec. IV-C), pause/skip (Alg. 1) and episode limits.
+
+namespace shm::config {
+
+struct RewardConfig {
+  double move = -1.0;          ///< r_m, every step (Sec. IV-C)
+  double pause = 0.0;          ///< r_p, when pausing (Sec. IV-C)
+  double revisit = -1.0;       ///< r_v, entering an already surveyed cell (Sec. IV-C)
+  double crack = 10.0;         ///< r_c, per newly detected crack (Sec. IV-C)
+  double new_location = 5.0;   ///< r_nl, entering an unsurveyed cell (Sec. IV-C)
+  double end = 20.0;           ///< r_e, survey complete (Sec. IV-C)
+};
+
+struct EnvConfig {
+  RewardConfig reward;
+  int pause_limit = 200;             ///< delta: pauses before a cell is skipped (Alg. 1)
+  double cell_complete_fraction = 0.98; ///< share of a cell's deck pixels seen unoccluded to complete it
+  int max_steps = 5000;              ///< truncation limit per episode, steps
+  bool mask_vehicles = true;         ///< drop detections inside vehicle footprints
+};
+
+}  // namespace shm::config

@@ -1,0 +1,45 @@
+#pragma once
+// Traffic settings: how SUMO is driven and how vehicles become deck occupancy.
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace shm::config {
+
+enum class Density { None, Low, Medium, High };
+enum class TrafficBackend { Libsumo, Traci, Fcd, None };
+
+/// Share of each SUMO vehicle class in generated flows; normalised at use, must not all be 0.
+struct VehicleMix {
+  double passenger = 0.80;  ///< SUMO default passenger car, 5 m x 1.8 m
+  double van = 0.10;        ///< SUMO "delivery", 6.5 m x 2.16 m
+  double truck = 0.07;      ///< SUMO "truck", 7.1 m x 2.4 m
+  double bus = 0.03;        ///< SUMO "bus", 12 m x 2.5 m
+};
+
+struct TrafficConfig {
+  Density density = Density::High;             ///< flow level when no fixed count is set
+  /// veh/h per lane and direction for none/low/medium/high. 1,800 veh/h/lane is near the
+  /// capacity of a freeway lane (HCM 2010: ~2,000-2,400 pc/h/ln), 900 a busy daytime level
+  /// and 300 light night traffic.
+  std::array<double, 4> flow_per_lane_vph = {0.0, 300.0, 900.0, 1800.0};
+  VehicleMix mix;
+  int fixed_count = -1;                        ///< vehicles kept on the deck; -1 = use density (paper: 2 cars)
+  double step_length_s = 0.5;                  ///< SUMO step, s
+  double warmup_s = 300.0;                     ///< simulated time before the survey starts, s
+  double max_speed_mps = 27.78;                ///< speed limit on generated routes' vehicles, m/s (100 km/h)
+  TrafficBackend backend = TrafficBackend::Libsumo;
+  std::string fcd_input;                       ///< FCD XML to replay when backend = fcd
+  std::string fcd_output;                      ///< if set, SUMO writes FCD here
+  std::vector<std::string> bridge_edges;       ///< empty: edges typed/tagged bridge, else all non-internal
+  double shoulder_m = 1.0;                     ///< deck margin added around the lane polygons, m
+  double occupancy_resolution_m = 0.5;         ///< deck raster pixel size for occupancy, m
+  int port = 0;                                ///< TraCI port; 0 = pick a free loopback port
+};
+
+/// Lower-case name of a density, as on the command line.
+const char* toString(Density d);
+const char* toString(TrafficBackend b);
+
+}  // namespace shm::config
