@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace shm::config {
 
@@ -25,12 +26,21 @@ struct Settings {
   PpoConfig ppo;
 };
 
-/// Parses a YAML file over the defaults. Throws core::Error("config", ...) naming the file,
-/// line, key and value on a syntax error, an unknown key (with the closest known key),
-/// a wrong type or an out-of-range value.
-Settings loadSettings(const std::string& path);
+/// One command-line value applied over the file: key path ("traffic.density"), YAML value text
+/// ("high", "[a, b]"), and the flag it came from, which errors name instead of a file line.
+struct Override {
+  std::string key;
+  std::string value;
+  std::string flag;
+};
+
+/// Parses a YAML file over the defaults, then the overrides. Throws core::Error("config", ...)
+/// naming the file and line (or flag), key and value on a syntax error, an unknown key (with
+/// the closest known key), a wrong type or an out-of-range value. An empty path means defaults.
+Settings loadSettings(const std::string& path, const std::vector<Override>& overrides = {});
 
 /// Parses YAML text (for tests and inline configs); `origin` names it in messages.
-Settings parseSettings(const std::string& yaml, const std::string& origin = "<inline>");
+Settings parseSettings(const std::string& yaml, const std::string& origin = "<inline>",
+                       const std::vector<Override>& overrides = {});
 
 }  // namespace shm::config

@@ -1,0 +1,211 @@
+// YAML -> Settings. Each section reader lists its keys with the allowed range once; this is
+// the only place values are checked, so downstream code trusts the structs.
+
+#include "config/reader.hpp"
+#include "config/settings.hpp"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace shm::config {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kMaxInt = std::numeric_limits<int>::max();
+
+const std::vector<std::string> kDensities = {"none", "low", "medium", "high"};
+const std::vector<std::string> kBackends = {"libsumo", "traci", "fcd", "none"};
+const std::vector<std::string> kDetectors = {"canny", "cnn"};
+
+void read(Reader r, TrafficConfig& t) {
+  r.choice("density", t.density, kDensities);
+  Reader flow = r.child("flow_per_lane_vph");
+  for (size_t i = 0; i < kDensities.size(); ++i) flow.number(kDensities[i], t.flow_per_lane_vph[i], 0, 3600);
+  flow.finish();
+  for (size_t i = 1; i < kDensities.size(); ++i)
+    if (t.flow_per_lane_vph[i] < t.flow_per_lane_vph[i - 1])
+      flow.fail(kDensities[i], "must not be below " + kDensities[i - 1] + "'s flow");
+  Reader mix = r.child("vehicle_mix");
+  mix.number("passenger", t.mix.passenger, 0, 1);
+  mix.number("van", t.mix.van, 0, 1);
+  mix.number("truck", t.mix.truck, 0, 1);
+  mix.number("bus", t.mix.bus, 0, 1);
+  if (t.mix.passenger + t.mix.van + t.mix.truck + t.mix.bus <= 0) mix.fail("", "shares must not all be 0");
+  mix.finish();
+  r.integer("fixed_count", t.fixed_count, -1, 10000);
+  r.number("step_length_s", t.step_length_s, 0.0, 10.0, true);
+  r.number("warmup_s", t.warmup_s, 0.0, 86400.0);
+  r.number("max_speed_mps", t.max_speed_mps, 0.0, 100.0, true);
+  r.choice("backend", t.backend, kBackends);
+  r.string("fcd_input", t.fcd_input);
+  if (t.backend == TrafficBackend::Fcd && t.fcd_input.empty()) r.fail("fcd_input", "must name a file when backend is fcd");
+  r.string("fcd_output", t.fcd_output);
+  r.strings("bridge_edges", t.bridge_edges);
+  r.number("shoulder_m", t.shoulder_m, 0.0, 50.0);
+  r.number("occupancy_resolution_m", t.occupancy_resolution_m, 0.0, 10.0, true);
+  r.integer("port", t.port, 0, 65535);
+  r.finish();
+}
+
+void read(Reader r, DeckConfig& d) {
+  r.number("cell_size_m", d.cell_size_m, 0.0, 10000.0);
+  r.number("resolution_m", d.resolution_m, 0.0, 10.0, true);
+  r.number("paper_length_m", d.paper_length_m, 0.0, kInf, true);
+  r.number("paper_breadth_m", d.paper_breadth_m, 0.0, kInf, true);
+  r.finish();
+}
+
+void read(Reader r, UavConfig& u) {
+  r.number("altitude_m", u.altitude_m, 0.0, 1000.0, true);
+  r.number("scan_range_m", u.scan_range_m, 0.0, 10000.0, true);
+  r.number("max_speed_mps", u.max_speed_mps, 0.0, 200.0, true);
+  r.integer("count", u.count, 1, 1);
+  r.finish();
+}
+
+void read(Reader r, CameraConfig& c) {
+  r.integer("frame_px", c.frame_px, 16, 4096);
+  r.number("noise_sigma", c.noise_sigma, 0.0, 100.0);
+  r.number("motion_blur_px", c.motion_blur_px, 0.0, 100.0);
+  r.finish();
+}
+
+void read(Reader r, CrackConfig& c) {
+  r.integer("count", c.count, 0, 1000);
+  r.number("max_length_m", c.max_length_m, 0.0, 1000.0, true);
+  r.number("min_length_m", c.min_length_m, 0.0, 1000.0, true);
+  if (c.min_length_m > c.max_length_m) r.fail("min_length_m", "must not exceed cracks.max_length_m");
+  r.number("max_width_m", c.max_width_m, 0.0, 10.0, true);
+  r.number("min_separation_m", c.min_separation_m, 0.0, 1000.0);
+  r.integer("false_count", c.false_count, 0, 1000);
+  r.finish();
+}
+
+void read(Reader r, EnvConfig& e) {
+  Reader w = r.child("reward");
+  w.number("move", e.reward.move, -kInf, kInf);
+  w.number("pause", e.reward.pause, -kInf, kInf);
+  w.number("revisit", e.reward.revisit, -kInf, kInf);
+  w.number("crack", e.reward.crack, -kInf, kInf);
+  w.number("new_location", e.reward.new_location, -kInf, kInf);
+  w.number("end", e.reward.end, -kInf, kInf);
+  w.finish();
+  r.integer("pause_limit", e.pause_limit, 0, kMaxInt);
+  r.number("cell_complete_fraction", e.cell_complete_fraction, 0.0, 1.0, true);
+  r.integer("max_steps", e.max_steps, 1, kMaxInt);
+  r.boolean("mask_vehicles", e.mask_vehicles);
+  r.finish();
+}
+
+void read(Reader r, DetectConfig& d) {
+  r.choice("detector", d.kind, kDetectors);
+  r.number("match_tolerance_m", d.match_tolerance_m, 0.0, 1000.0, true);
+  Reader c = r.child("canny");
+  c.number("gaussian_sigma_px", d.canny.gaussian_sigma_px, 0.0, 20.0);
+  c.number("low_threshold", d.canny.low_threshold, 0.0, 1000.0);
+  c.number("high_threshold", d.canny.high_threshold, 0.0, 1000.0);
+  if (d.canny.low_threshold > d.canny.high_threshold) c.fail("low_threshold", "must not exceed high_threshold");
+  c.integer("close_px", d.canny.close_px, 0, 64);
+  c.integer("min_area_px", d.canny.min_area_px, 0, kMaxInt);
+  c.number("score_threshold", d.canny.score_threshold, 0.0, 1.0);
+  c.finish();
+  Reader n = r.child("cnn");
+  n.string("model", d.cnn.model);
+  n.integer("tile_px", d.cnn.tile_px, 8, 1024);
+  n.number("threshold", d.cnn.threshold, 0.0, 1.0, true, true);
+  n.finish();
+  r.finish();
+}
+
+void read(Reader r, PpoConfig& p) {
+  r.integers("hidden", p.hidden, 1, 65536);
+  r.integer("buffer", p.buffer, 1, kMaxInt);
+  r.integer("minibatch", p.minibatch, 1, kMaxInt);
+  if (p.minibatch > p.buffer) r.fail("minibatch", "= " + std::to_string(p.minibatch) + " must not exceed ppo.buffer");
+  r.number("learning_rate", p.learning_rate, 0.0, 1.0, true);
+  r.boolean("anneal_lr", p.anneal_lr);
+  r.number("gamma", p.gamma, 0.0, 1.0);
+  r.number("clip", p.clip, 0.0, 1.0, true, true);
+  r.integer("epochs", p.epochs, 1, 10000);
+  r.number("gae_lambda", p.gae_lambda, 0.0, 1.0);
+  r.number("entropy_coef", p.entropy_coef, 0.0, 10.0);
+  r.number("value_coef", p.value_coef, 0.0, 100.0);
+  r.number("value_clip", p.value_clip, 0.0, kInf);
+  r.number("max_grad_norm", p.max_grad_norm, 0.0, kInf, true);
+  r.number("adam_eps", p.adam_eps, 0.0, 1.0, true);
+  r.number("target_kl", p.target_kl, 0.0, kInf);
+  r.number("total_episodes", p.total_episodes, 0.0, kInf, true);
+  r.finish();
+}
+
+Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOrigins& flags) {
+  Settings s;
+  Reader r(root, "", origin, &flags);
+  r.unsigned64("seed", s.seed);
+  r.string("net", s.net);
+  read(r.child("traffic"), s.traffic);
+  read(r.child("deck"), s.deck);
+  read(r.child("uav"), s.uav);
+  read(r.child("camera"), s.camera);
+  read(r.child("cracks"), s.cracks);
+  read(r.child("env"), s.env);
+  read(r.child("detect"), s.detect);
+  read(r.child("ppo"), s.ppo);
+  r.finish();
+  return s;
+}
+
+/// Writes each override into the document at its dotted key path.
+void applyOverrides(YAML::Node& root, const std::vector<Override>& overrides, OverrideOrigins& flags) {
+  for (const auto& o : overrides) {
+    std::vector<std::string> parts;
+    std::stringstream ss(o.key);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::Exception&) {
+      throw core::Error("config", o.flag + ": cannot parse '" + o.value + "'");
+    }
+    // yaml-cpp's operator= assigns through a handle; reset() rebinds it to walk down the path.
+    YAML::Node cur = root;
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!cur[parts[i]].IsMap()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      cur.reset(cur[parts[i]]);
+    }
+    cur[parts.back()] = value;
+    flags[o.key] = o.flag;
+  }
+}
+
+}  // namespace
+
+Settings parseSettings(const std::string& yaml, const std::string& origin, const std::vector<Override>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    throw core::Error("config", origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw core::Error("config", origin + ": must be a YAML mapping at the top level");
+  OverrideOrigins flags;
+  applyOverrides(root, overrides, flags);
+  return parseNode(root, origin, flags);
+}
+
+Settings loadSettings(const std::string& path, const std::vector<Override>& overrides) {
+  if (path.empty()) return parseSettings("", "<defaults>", overrides);
+  std::ifstream in(path);
+  if (!in) throw core::Error("config", "cannot read '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseSettings(text.str(), path, overrides);
+}
+
+const char* toString(Density d) { return kDensities[size_t(d)].c_str(); }
+const char* toString(TrafficBackend b) { return kBackends[size_t(b)].c_str(); }
+const char* toString(DetectorKind k) { return kDetectors[size_t(k)].c_str(); }
+
+}  // namespace shm::config

@@ -1,0 +1,82 @@
+#include <catch2/catch.hpp>
+
+#include "config/settings.hpp"
+#include "core/error.hpp"
+
+#include <string>
+
+using namespace shm::config;
+using Catch::Matchers::Contains;
+
+namespace {
+std::string errorOf(const std::string& yaml, const std::vector<Override>& o = {}) {
+  try {
+    parseSettings(yaml, "test.yaml", o);
+  } catch (const shm::core::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("the shipped default config equals the built-in defaults", "[config]") {
+  Settings file = loadSettings(std::string(SHM_SOURCE_DIR) + "/configs/default.yaml");
+  Settings builtin;
+  CHECK(file.uav.altitude_m == builtin.uav.altitude_m);
+  CHECK(file.uav.scan_range_m == 100.0);
+  CHECK(file.env.pause_limit == 200);
+  CHECK(file.env.reward.end == 20.0);
+  CHECK(file.ppo.hidden == std::vector<int>{256, 256});
+  CHECK(file.ppo.learning_rate == 1e-4);
+  CHECK(file.traffic.flow_per_lane_vph == builtin.traffic.flow_per_lane_vph);
+  CHECK(file.traffic.density == Density::High);
+  CHECK(file.detect.canny.score_threshold == 0.6);
+}
+
+TEST_CASE("values are read over defaults", "[config]") {
+  Settings s = parseSettings("seed: 42\ntraffic:\n  density: low\n  bridge_edges: [a, b]\nppo:\n  hidden: [64]\n");
+  CHECK(s.seed == 42);
+  CHECK(s.traffic.density == Density::Low);
+  CHECK(s.traffic.bridge_edges == std::vector<std::string>{"a", "b"});
+  CHECK(s.ppo.hidden == std::vector<int>{64});
+  CHECK(s.cracks.count == 5);
+}
+
+TEST_CASE("an unknown key names the closest known key and the line", "[config]") {
+  std::string e = errorOf("traffic:\n  densty: high\n");
+  CHECK_THAT(e, Contains("test.yaml:2"));
+  CHECK_THAT(e, Contains("unknown key 'traffic.densty'"));
+  CHECK_THAT(e, Contains("did you mean 'traffic.density'"));
+  CHECK_THAT(errorOf("sed: 3\n"), Contains("did you mean 'seed'"));
+}
+
+TEST_CASE("out-of-range and mistyped values name key, value and range", "[config]") {
+  std::string e = errorOf("uav:\n  max_speed_mps: -3\n");
+  CHECK_THAT(e, Contains("uav.max_speed_mps = -3 is out of range (0, 200]"));
+  CHECK_THAT(e, Contains("test.yaml:2"));
+  CHECK_THAT(errorOf("deck:\n  cell_size_m: fast\n"), Contains("deck.cell_size_m = 'fast' is not a number"));
+  CHECK_THAT(errorOf("traffic:\n  occupancy_resolution_m: 0\n"), Contains("out of range (0, 10]"));
+  CHECK_THAT(errorOf("ppo:\n  clip: 1.5\n"), Contains("ppo.clip = 1.5 is out of range (0, 1)"));
+  CHECK_THAT(errorOf("traffic:\n  density: rush\n"), Contains("must be one of none, low, medium, high"));
+  CHECK_THAT(errorOf("ppo:\n  minibatch: 4000\n"), Contains("must not exceed ppo.buffer"));
+  CHECK_THAT(errorOf("traffic: 3\n"), Contains("traffic must be a mapping"));
+}
+
+TEST_CASE("a YAML syntax error names the line", "[config]") {
+  std::string e = errorOf("seed: 1\ntraffic:\n  density: [high\n");
+  CHECK_THAT(e, Contains("YAML syntax error"));
+  CHECK_THAT(e, Contains("test.yaml:"));
+}
+
+TEST_CASE("overrides apply over the file and errors name the flag", "[config]") {
+  Settings s = parseSettings("traffic:\n  density: low\n", "test.yaml",
+                             {{"traffic.density", "medium", "--density"}, {"cracks.count", "10", "--cracks"}});
+  CHECK(s.traffic.density == Density::Medium);
+  CHECK(s.cracks.count == 10);
+  std::string e = errorOf("", {{"traffic.fixed_count", "-5", "--cars"}});
+  CHECK_THAT(e, Contains("--cars: traffic.fixed_count = -5 is out of range"));
+}
+
+TEST_CASE("a missing config file is named", "[config]") {
+  CHECK_THROWS_WITH(loadSettings("/nonexistent/x.yaml"), Contains("cannot read '/nonexistent/x.yaml'"));
+}
