@@ -20,6 +20,7 @@ traffic:
   warmup_s: 300                # simulated s before the survey starts, so the deck is at steady state
   max_speed_mps: 27.78         # vehicles' maximum speed, m/s (100 km/h)
   backend: libsumo             # libsumo (embedded) | traci (separate sumo process) | fcd (replay) | none
+  gui: false                   # with backend traci: show the run in sumo-gui
   fcd_input: ""                # SUMO FCD XML to replay when backend is fcd
   fcd_output: ""               # if set, SUMO writes its FCD output here
   bridge_edges: []             # bridge edge ids; empty = edges typed or tagged bridge, else all edges

@@ -38,6 +38,8 @@ void read(Reader r, TrafficConfig& t) {
   r.number("warmup_s", t.warmup_s, 0.0, 86400.0);
   r.number("max_speed_mps", t.max_speed_mps, 0.0, 100.0, true);
   r.choice("backend", t.backend, kBackends);
+  r.boolean("gui", t.gui);
+  if (t.gui && t.backend != TrafficBackend::Traci) r.fail("gui", "needs backend traci");
   r.string("fcd_input", t.fcd_input);
   if (t.backend == TrafficBackend::Fcd && t.fcd_input.empty()) r.fail("fcd_input", "must name a file when backend is fcd");
   r.string("fcd_output", t.fcd_output);

@@ -30,6 +30,7 @@ struct TrafficConfig {
   double warmup_s = 300.0;                     ///< simulated time before the survey starts, s
   double max_speed_mps = 27.78;                ///< speed limit on generated routes' vehicles, m/s (100 km/h)
   TrafficBackend backend = TrafficBackend::Libsumo;
+  bool gui = false;                            ///< with backend traci: run sumo-gui instead of sumo
   std::string fcd_input;                       ///< FCD XML to replay when backend = fcd
   std::string fcd_output;                      ///< if set, SUMO writes FCD here
   std::vector<std::string> bridge_edges;       ///< empty: edges typed/tagged bridge, else all non-internal

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Builds if needed and runs the whole test suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export SUMO_HOME=/usr/share/sumo
+[ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)"
+ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
