@@ -16,6 +16,8 @@ struct CameraConfig {
   int frame_px = 512;           ///< square frame side, pixels
   double noise_sigma = 2.0;     ///< sensor noise, grey levels (0-255)
   double motion_blur_px = 0.0;  ///< blur length along the flight direction, pixels; 0 = off
+  double fov_deg = 0.0;         ///< full field of view, deg; 0 = derived from uav.scan_range_m at uav.altitude_m
+                                ///< (Table I: 100 m at 50 m -> 90 deg); > 0 makes the footprint follow the altitude
 };
 
 struct CrackConfig {
@@ -23,13 +25,18 @@ struct CrackConfig {
   double max_length_m = 20.0;   ///< Table I ("maximum crack height")
   double min_length_m = 2.0;    ///< shortest crack drawn, m (paper: "random within range")
   double max_width_m = 1.0;     ///< Table I
+  double min_width_m = 0.1;     ///< narrowest crack drawn, m (a wide hairline; below one GSD it renders fainter)
+  double fork_min_deg = 20.0;   ///< forked cracks: smallest branch angle to the stem, deg (project choice)
+  double fork_max_deg = 70.0;   ///< forked cracks: largest branch angle to the stem, deg (project choice)
   double min_separation_m = 5.0;///< clearance between any two features, m
   int false_count = 0;          ///< false cracks per episode (Tables IV/V: 0, 1, 2, 5)
 };
 
 struct DeckConfig {
   double cell_size_m = 0.0;     ///< grid cell side, m; 0 = the camera footprint (scan range)
-  double resolution_m = 0.05;   ///< deck texture pixel size, m (the GSD of a 512 px frame over 100 m is ~0.2 m)
+  double resolution_m = 0.0;    ///< deck texture pixel size, m; 0 = the camera GSD (100 m / 512 px = 0.195 m), so a
+                                ///< frame is a 1:1 crop; the paper deck at 0.05 m would be 192 Mpx
+  double coverage_resolution_m = 0.5; ///< coverage raster pixel, m (1600 x 1200 on the paper deck; project choice)
   double paper_length_m = 800.0;///< paper deck length, m (Table I); the shipped bridge is built to it
   double paper_breadth_m = 600.0;///< paper deck breadth, m (Table I)
 };

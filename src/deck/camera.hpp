@@ -1,0 +1,37 @@
+#pragma once
+// The UAV's nadir camera: altitude and field of view give the square footprint on the deck
+// and the ground sample distance (GSD). The paper gives the footprint (scan range 100 m) and
+// the altitude (50 m), which fixes the field of view at 2 atan(50 / 50) = 90 deg; a configured
+// field of view instead lets the footprint follow the altitude.
+
+#include "config/deck.hpp"
+#include "core/geometry.hpp"
+
+#include <cmath>
+
+namespace shm::deck {
+
+struct Camera {
+  double altitude_m = 50.0;   ///< height above the deck, m
+  double fov_rad = M_PI / 2;  ///< full field of view across the square frame, rad
+  double footprint_m = 100.0; ///< side of the square footprint on the deck, m
+  double gsd_m = 100.0 / 512; ///< ground sample distance, m per pixel
+  int frame_px = 512;         ///< frame side, pixels
+};
+
+/// Footprint side on flat ground for a nadir camera: 2 h tan(fov / 2), m.
+double footprintSide(double altitude_m, double fov_rad);
+
+/// Field of view that gives a footprint of `footprint_m` from `altitude_m`: 2 atan(f / 2h), rad.
+double fieldOfView(double footprint_m, double altitude_m);
+
+/// The camera from the configs: field of view from camera.fov_deg, or when that is 0 from the
+/// scan range at the altitude; GSD = footprint / frame_px. Throws core::Error("camera", ...) on
+/// a non-positive altitude, frame size or field of view >= 180 deg.
+Camera makeCamera(const config::UavConfig& uav, const config::CameraConfig& cam);
+
+/// The footprint centred under the UAV at `centre` (deck coordinates): axis-aligned, since the
+/// camera is carried north-up along the deck grid.
+core::OrientedBox footprintAt(const Camera& cam, const core::Vec2& centre);
+
+}  // namespace shm::deck

@@ -1,0 +1,44 @@
+#pragma once
+// What the UAV has really seen: a deck pixel (coverage resolution, 0.5 m by default) is
+// inspected once a frame has shown it unoccluded. Mutable state of an episode, beside the fixed
+// DeckModel; cells complete when a given fraction of their deck pixels is inspected.
+
+#include "core/geometry.hpp"
+#include "core/raster.hpp"
+#include "deck/deck_model.hpp"
+
+#include <vector>
+
+namespace shm::deck {
+
+class Coverage {
+public:
+  /// Nothing inspected yet. Keeps a reference to `model`, which must outlive the coverage.
+  explicit Coverage(const DeckModel& model);
+
+  /// Marks the deck pixels whose centre lies inside `view` (the camera footprint) and inside no
+  /// box of `occluders` (vehicle footprints) as inspected; returns how many were new.
+  size_t observe(const core::OrientedBox& view, const std::vector<core::OrientedBox>& occluders);
+
+  /// Inspected share of the deck pixels of a cell, 0-1 (1 for a cell without deck area).
+  double cellFraction(const Cell& cell) const;
+  /// True when at least `fraction` (config env.cell_complete_fraction) of the cell is inspected.
+  bool cellComplete(const Cell& cell, double fraction) const;
+  /// Inspected share of the whole deck area, 0-1.
+  double fraction() const;
+  /// Inspected deck pixels so far.
+  size_t inspectedPixels() const { return total_; }
+  /// 1 where inspected; the model's mask geometry.
+  const core::Mask& inspected() const { return seen_; }
+
+private:
+  const DeckModel& model_;
+  core::Mask seen_;
+  core::Mask scratch_;            // occluder pixels of the current observation, cleared after
+  std::vector<int> cell_seen_;    // per grid index
+  std::vector<int> col_cell_, row_cell_;  // grid column / row of each pixel column / row (-1 outside)
+  size_t total_ = 0;
+  size_t deck_total_ = 0;
+};
+
+}  // namespace shm::deck

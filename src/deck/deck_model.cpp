@@ -1,0 +1,63 @@
+#include "deck/deck_model.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace shm::deck {
+
+Cell Grid::cellOf(const core::Vec2& p) const {
+  return {int(std::floor(p.x() / cell_m)), int(std::floor(p.y() / cell_m))};
+}
+
+int DeckModel::surveyableCount() const { return int(std::count(surveyable.begin(), surveyable.end(), 1)); }
+
+bool DeckModel::onDeck(const core::Vec2& p) const {
+  return std::any_of(geometry.area.begin(), geometry.area.end(), [&](const core::Polygon& a) { return core::contains(a, p); });
+}
+
+core::Mask deckAreaMask(const core::BridgeGeometry& g, double resolution) {
+  core::Mask m(int(std::ceil(g.length / resolution - 1e-9)), int(std::ceil(g.breadth / resolution - 1e-9)), resolution);
+  for (const core::Polygon& a : g.area) core::fillPolygon(m, a, 1);
+  return m;
+}
+
+DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m) {
+  if (!(geometry.length > 0.0 && geometry.breadth > 0.0) || geometry.area.empty())
+    throw core::Error("deck", "bridge geometry has no deck area (length " + std::to_string(geometry.length) +
+                                  " m, breadth " + std::to_string(geometry.breadth) + " m)");
+  const double cell = deck.cell_size_m > 0.0 ? deck.cell_size_m : footprint_m;
+  if (!(cell > 0.0)) throw core::Error("deck", "cell size must be positive, got " + std::to_string(cell));
+  if (!(deck.coverage_resolution_m > 0.0))
+    throw core::Error("deck", "deck.coverage_resolution_m must be positive, got " + std::to_string(deck.coverage_resolution_m));
+
+  DeckModel m;
+  m.geometry = geometry;
+  // A deck a hair longer than whole cells (float noise from the net) gets no sliver column.
+  m.grid = {cell, std::max(1, int(std::ceil(geometry.length / cell - 1e-6))),
+            std::max(1, int(std::ceil(geometry.breadth / cell - 1e-6)))};
+  m.mask = deckAreaMask(geometry, deck.coverage_resolution_m);
+  if (core::countSet(m.mask) == 0) throw core::Error("deck", "deck area covers no pixel at the coverage resolution");
+
+  m.deck_pixels.assign(m.grid.count(), 0);
+  for (int r = 0; r < m.mask.height; ++r)
+    for (int c = 0; c < m.mask.width; ++c)
+      if (m.mask.at(r, c)) {
+        const Cell cl = m.grid.cellOf(m.mask.centre(r, c));
+        if (m.grid.inside(cl)) ++m.deck_pixels[m.grid.index(cl)];
+      }
+  m.surveyable.resize(m.grid.count());
+  for (int i = 0; i < m.grid.count(); ++i) m.surveyable[i] = m.deck_pixels[i] > 0;
+
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < m.grid.count(); ++i)
+    if (m.surveyable[i]) {
+      const double d = m.grid.centre(m.grid.cell(i)).norm();
+      if (d < best) best = d, m.base = m.grid.cell(i);
+    }
+  return m;
+}
+
+}  // namespace shm::deck

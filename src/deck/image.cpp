@@ -1,0 +1,37 @@
+#include "deck/image.hpp"
+
+#include "core/error.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace shm::deck {
+
+void writePng(const std::string& path, const Image& image) {
+  if (image.channels != 1 && image.channels != 3)
+    throw core::Error("deck", "cannot write " + path + ": " + std::to_string(image.channels) + " channels");
+  const cv::Mat view(image.height, image.width, image.channels == 1 ? CV_8UC1 : CV_8UC3,
+                     const_cast<std::uint8_t*>(image.data.data()));
+  cv::Mat out = view;
+  if (image.channels == 3) cv::cvtColor(view, out, cv::COLOR_RGB2BGR);  // OpenCV writes BGR
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, out);
+  } catch (const cv::Exception& e) {
+    throw core::Error("deck", "cannot write " + path + ": " + e.what());
+  }
+  if (!ok) throw core::Error("deck", "cannot write " + path);
+}
+
+Image readImage(const std::string& path, int channels) {
+  const cv::Mat m = cv::imread(path, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
+  if (m.empty()) throw core::Error("deck", "cannot read image " + path);
+  cv::Mat rgb = m;
+  if (channels == 3) cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
+  Image img(rgb.cols, rgb.rows, channels);
+  for (int r = 0; r < rgb.rows; ++r)
+    std::copy(rgb.ptr<std::uint8_t>(r), rgb.ptr<std::uint8_t>(r) + size_t(rgb.cols) * channels, img.row(r));
+  return img;
+}
+
+}  // namespace shm::deck

@@ -1,0 +1,47 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.hpp"
+#include "deck/deck_model.hpp"
+#include "fixture.hpp"
+
+using namespace shm;
+using namespace shm::deck;
+
+TEST_CASE("paper deck: 100 m footprint cells tile 800 x 600 m into 8 x 6", "[deck]") {
+  config::DeckConfig cfg;
+  cfg.coverage_resolution_m = 2.0;  // coarse keeps the test fast; the grid does not depend on it
+  const DeckModel m = buildDeckModel(test::rectangleDeck(800, 600), cfg, 100.0);
+  CHECK(m.grid.cols == 8);
+  CHECK(m.grid.rows == 6);
+  CHECK(m.grid.cell_m == 100.0);
+  CHECK(m.surveyableCount() == 48);
+  CHECK(m.base == Cell{0, 0});
+  CHECK(m.mask.width == 400);
+  CHECK(m.mask.height == 300);
+  CHECK(m.deck_pixels[0] == 50 * 50);
+}
+
+TEST_CASE("only cells with deck area are surveyable; base at the nearest deck corner", "[deck]") {
+  // An L-shaped deck: the lower-left 100 x 100 m cell has no deck.
+  core::BridgeGeometry g = test::rectangleDeck(300, 200);
+  g.area = {{core::Vec2(100, 0), core::Vec2(300, 0), core::Vec2(300, 200), core::Vec2(100, 200)},
+            {core::Vec2(0, 100), core::Vec2(100, 100), core::Vec2(100, 200), core::Vec2(0, 200)}};
+  config::DeckConfig cfg;
+  cfg.cell_size_m = 100.0;
+  const DeckModel m = buildDeckModel(g, cfg, 50.0);
+  CHECK(m.grid.cols == 3);
+  CHECK(m.grid.rows == 2);
+  CHECK_FALSE(m.surveyable[m.grid.index({0, 0})]);
+  CHECK(m.surveyableCount() == 5);
+  CHECK((m.base == Cell{1, 0} || m.base == Cell{0, 1}));
+  CHECK(m.onDeck(core::Vec2(50, 150)));
+  CHECK_FALSE(m.onDeck(core::Vec2(50, 50)));
+  CHECK(m.grid.cellOf(core::Vec2(250, 199)) == Cell{2, 1});
+  CHECK(m.grid.centre({2, 1}) == core::Vec2(250, 150));
+}
+
+TEST_CASE("a deck without area is refused", "[deck]") {
+  core::BridgeGeometry g = test::rectangleDeck(100, 50);
+  g.area.clear();
+  CHECK_THROWS_AS(buildDeckModel(g, config::DeckConfig{}, 100.0), core::Error);
+}
