@@ -1,0 +1,191 @@
+#include "deck/crack_map.hpp"
+
+#include "core/error.hpp"
+#include "core/raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace shm::deck {
+
+using core::Polyline;
+using core::Vec2;
+
+namespace {
+
+struct Rgb {
+  std::uint8_t r, g, b;
+};
+
+constexpr Rgb kTruth{40, 220, 60}, kFalse{240, 210, 30}, kDetection{230, 30, 30}, kPath{40, 90, 255}, kBase{0, 230, 230},
+    kGridLine{120, 120, 140};
+
+void set(Image& img, int r, int c, Rgb col) {
+  std::uint8_t* p = &img.at(r, c, 0);
+  p[0] = col.r, p[1] = col.g, p[2] = col.b;
+}
+
+// Draws a polyline `width_px` map pixels wide (map resolution `res` m/px).
+void drawLine(Image& img, const Polyline& line, double res, double width_px, Rgb col) {
+  for (const core::Polygon& q : core::thickenPolyline(line, width_px * res))
+    core::forEachPixelIn(q, img.width, img.height, res, [&](int r, int c) { set(img, r, c, col); });
+}
+
+Polyline closed(const core::Polygon& p) {
+  Polyline l(p.begin(), p.end());
+  if (!p.empty()) l.push_back(p.front());
+  return l;
+}
+
+std::array<Vec2, 2> boundsOf(const Detection& d) {
+  if (d.outline.empty()) return {d.centre_deck, d.centre_deck};
+  return core::bounds(d.outline);
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\', out += ch;
+    else if (static_cast<unsigned char>(ch) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", ch);
+      out += buf;
+    } else
+      out += ch;
+  }
+  return out + "\"";
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+std::string num(double v, int digits = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  if (!f) throw core::Error("deck", "cannot write " + path.string());
+}
+
+}  // namespace
+
+std::string cropName(size_t i) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "crops/detection_%04zu.png", i);
+  return buf;
+}
+
+Image crackMapImage(const DeckModel& model, const DeckTexture& texture, const GroundTruth& truth,
+                    const std::vector<Detection>& detections, const Polyline& uav_path, int max_px) {
+  const auto& tex = texture.grey;
+  const double res = std::max(tex.resolution, std::max(model.length(), model.breadth()) / std::max(1, max_px));
+  const int w = std::max(1, int(std::ceil(model.length() / res))), h = std::max(1, int(std::ceil(model.breadth() / res)));
+  Image img(w, h, 3);
+  for (int r = 0; r < h; ++r) {
+    const int tr = std::min(tex.height - 1, int((r + 0.5) * res / tex.resolution));
+    for (int c = 0; c < w; ++c) {
+      const std::uint8_t v = tex.at(tr, std::min(tex.width - 1, int((c + 0.5) * res / tex.resolution)));
+      set(img, r, c, {v, v, v});
+    }
+  }
+  const Grid& g = model.grid;
+  for (int c = 1; c < g.cols; ++c) drawLine(img, {Vec2(c * g.cell_m, 0), Vec2(c * g.cell_m, model.breadth())}, res, 1.0, kGridLine);
+  for (int r = 1; r < g.rows; ++r) drawLine(img, {Vec2(0, r * g.cell_m), Vec2(model.length(), r * g.cell_m)}, res, 1.0, kGridLine);
+  // Features are a few metres on a deck of hundreds: drawn at least 3 map pixels wide.
+  for (const FalseCrack& f : truth.false_cracks)
+    for (const Polyline& l : f.lines) drawLine(img, l, res, 3.0, kFalse);
+  for (const Crack& c : truth.cracks)
+    for (const Polyline& l : c.spine) drawLine(img, l, res, 3.0, kTruth);
+  for (const Detection& d : detections) {
+    const auto [lo, hi] = boundsOf(d);
+    const Vec2 pad(2.0 * res, 2.0 * res);  // a point detection still shows as a small box
+    drawLine(img, {lo - pad, Vec2(hi.x(), lo.y()) + Vec2(pad.x(), -pad.y()), hi + pad, Vec2(lo.x(), hi.y()) + Vec2(-pad.x(), pad.y()), lo - pad},
+             res, 2.0, kDetection);
+  }
+  if (uav_path.size() >= 2) drawLine(img, uav_path, res, 2.0, kPath);
+  const Vec2 base = g.centre(model.base);
+  const double b = 6.0 * res;
+  core::forEachPixelIn({base + Vec2(-b, -b), base + Vec2(b, -b), base + Vec2(b, b), base + Vec2(-b, b)}, w, h, res,
+                       [&](int r, int c) { set(img, r, c, kBase); });
+  return img;
+}
+
+Image detectionCrop(const DeckTexture& texture, const Detection& d, double margin_m) {
+  const auto& tex = texture.grey;
+  const auto [lo, hi] = boundsOf(d);
+  const int c0 = std::clamp(int(std::floor((lo.x() - margin_m) / tex.resolution)), 0, tex.width - 1);
+  const int r0 = std::clamp(int(std::floor((lo.y() - margin_m) / tex.resolution)), 0, tex.height - 1);
+  const int c1 = std::clamp(int(std::ceil((hi.x() + margin_m) / tex.resolution)), c0 + 1, tex.width);
+  const int r1 = std::clamp(int(std::ceil((hi.y() + margin_m) / tex.resolution)), r0 + 1, tex.height);
+  Image img(c1 - c0, r1 - r0, 1);
+  for (int r = r0; r < r1; ++r) std::copy(&tex.at(r, c0), &tex.at(r, c0) + (c1 - c0), img.row(r - r0));
+  return img;
+}
+
+std::string detectionsCsv(const std::vector<Detection>& detections, const core::Frame2& frame) {
+  std::ostringstream s;
+  s << "id,label,confidence,deck_x,deck_y,net_x,net_y,min_x,min_y,max_x,max_y,crop\n";
+  for (size_t i = 0; i < detections.size(); ++i) {
+    const Detection& d = detections[i];
+    const Vec2 net = frame.toParent(d.centre_deck);
+    const auto [lo, hi] = boundsOf(d);
+    s << i << ',' << csvField(d.label) << ',' << num(d.confidence, 4) << ',' << num(d.centre_deck.x()) << ','
+      << num(d.centre_deck.y()) << ',' << num(net.x()) << ',' << num(net.y()) << ',' << num(lo.x()) << ',' << num(lo.y())
+      << ',' << num(hi.x()) << ',' << num(hi.y()) << ',' << cropName(i) << '\n';
+  }
+  return s.str();
+}
+
+std::string detectionsGeoJson(const std::vector<Detection>& detections, const core::Frame2& frame) {
+  std::ostringstream s;
+  s << "{\"type\":\"FeatureCollection\",\"name\":\"detections\",\"features\":[";
+  for (size_t i = 0; i < detections.size(); ++i) {
+    const Detection& d = detections[i];
+    const Vec2 net = frame.toParent(d.centre_deck);
+    if (i) s << ',';
+    s << "\n{\"type\":\"Feature\",\"geometry\":";
+    if (d.outline.size() >= 3) {
+      s << "{\"type\":\"Polygon\",\"coordinates\":[[";
+      const Polyline ring = closed(d.outline);  // GeoJSON rings repeat their first point
+      for (size_t k = 0; k < ring.size(); ++k) {
+        const Vec2 q = frame.toParent(ring[k]);
+        s << (k ? "," : "") << '[' << num(q.x()) << ',' << num(q.y()) << ']';
+      }
+      s << "]]}";
+    } else {
+      s << "{\"type\":\"Point\",\"coordinates\":[" << num(net.x()) << ',' << num(net.y()) << "]}";
+    }
+    s << ",\"properties\":{\"id\":" << i << ",\"label\":" << jsonString(d.label) << ",\"confidence\":" << num(d.confidence, 4)
+      << ",\"deck_x\":" << num(d.centre_deck.x()) << ",\"deck_y\":" << num(d.centre_deck.y()) << ",\"net_x\":" << num(net.x())
+      << ",\"net_y\":" << num(net.y()) << ",\"crop\":" << jsonString(cropName(i)) << "}}";
+  }
+  s << "\n]}\n";
+  return s.str();
+}
+
+void writeCrackMap(const std::string& dir, const DeckModel& model, const DeckTexture& texture, const GroundTruth& truth,
+                   const std::vector<Detection>& detections, const Polyline& uav_path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "crops", ec);
+  if (ec) throw core::Error("deck", "cannot create " + (fs::path(dir) / "crops").string() + ": " + ec.message());
+  writePng((fs::path(dir) / "crack_map.png").string(), crackMapImage(model, texture, truth, detections, uav_path));
+  writeText(fs::path(dir) / "detections.csv", detectionsCsv(detections, model.geometry.frame));
+  writeText(fs::path(dir) / "detections.geojson", detectionsGeoJson(detections, model.geometry.frame));
+  for (size_t i = 0; i < detections.size(); ++i)
+    writePng((fs::path(dir) / cropName(i)).string(), detectionCrop(texture, detections[i]));
+}
+
+}  // namespace shm::deck

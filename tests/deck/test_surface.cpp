@@ -1,0 +1,99 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.hpp"
+#include "deck/surface.hpp"
+#include "fixture.hpp"
+
+using namespace shm;
+using namespace shm::deck;
+
+namespace {
+
+struct World {
+  DeckModel model;
+  GroundTruth truth;
+};
+
+World world(std::uint64_t seed) {
+  config::DeckConfig dc;
+  dc.cell_size_m = 30;
+  World w{buildDeckModel(test::rectangleDeck(120, 60), dc, 30), {}};
+  config::CrackConfig cc;
+  cc.count = 3;
+  cc.false_count = 2;
+  core::Rng rng(seed);
+  w.truth = placeFeatures(w.model, cc, rng);
+  return w;
+}
+
+double mean(const core::Raster<std::uint8_t>& g, int r0, int r1, int c0, int c1) {
+  double s = 0;
+  for (int r = r0; r < r1; ++r)
+    for (int c = c0; c < c1; ++c) s += g.at(r, c);
+  return s / ((r1 - r0) * (c1 - c0));
+}
+
+}  // namespace
+
+TEST_CASE("the same seed gives the same deck bytes; another seed does not", "[deck]") {
+  const World a = world(5), b = world(5), c = world(6);
+  const DeckTexture ta = renderDeckTexture(a.model, a.truth, 0.2, 77);
+  const DeckTexture tb = renderDeckTexture(b.model, b.truth, 0.2, 77);
+  const DeckTexture tc = renderDeckTexture(c.model, c.truth, 0.2, 78);
+  REQUIRE(ta.grey.width == 600);
+  REQUIRE(ta.grey.height == 300);
+  CHECK(ta.grey.data == tb.grey.data);
+  CHECK(ta.grey.data != tc.grey.data);
+}
+
+TEST_CASE("concrete has texture at several scales around a mid grey", "[deck]") {
+  const World w = world(1);
+  const GroundTruth none;
+  const DeckTexture t = renderDeckTexture(w.model, none, 0.2, 3);
+  const double m = mean(t.grey, 0, t.grey.height, 0, t.grey.width);
+  CHECK(m > 110);
+  CHECK(m < 190);
+  double var = 0;
+  for (auto v : t.grey.data) var += (v - m) * (v - m);
+  CHECK(std::sqrt(var / t.grey.data.size()) > 5.0);
+  // Neighbouring pixels differ (grain and speckle), but 5 m patches differ too (blotches, light).
+  int diff = 0;
+  for (int c = 0; c + 1 < t.grey.width; ++c) diff += t.grey.at(10, c) != t.grey.at(10, c + 1);
+  CHECK(diff > t.grey.width / 2);
+  double lo = 255, hi = 0;
+  for (int r = 0; r + 25 <= 150; r += 25)
+    for (int c = 0; c + 25 <= 250; c += 25) {
+      const double p = mean(t.grey, r, r + 25, c, c + 25);
+      lo = std::min(lo, p), hi = std::max(hi, p);
+    }
+  CHECK(hi - lo > 4.0);
+}
+
+TEST_CASE("lane markings follow the lane geometry", "[deck]") {
+  const core::BridgeGeometry g = test::rectangleDeck(120, 60, 2);  // lanes at y = 28.25 and 31.75
+  const auto marks = laneMarkings(g);
+  REQUIRE(marks.size() == 1);
+  int solid = 0, dashes = 0;
+  for (const Stroke& s : marks[0].strokes) {
+    const double y = s.centre.front().y();
+    if (core::length(s.centre) > 100) {
+      ++solid;
+      CHECK((std::abs(y - 26.5) < 1e-6 || std::abs(y - 33.5) < 1e-6));  // outer edges
+    } else {
+      ++dashes;
+      CHECK(std::abs(y - 30.0) < 1e-6);  // between the lanes
+      CHECK(core::length(s.centre) <= 3.0 + 1e-9);
+    }
+  }
+  CHECK(solid == 2);
+  CHECK(dashes == 10);  // 120 m at a 12 m period
+  // Painted bright on the texture.
+  const World w = world(2);
+  const DeckTexture t = renderDeckTexture(w.model, GroundTruth{}, 0.1, 3);
+  CHECK(mean(t.grey, 264, 266, 100, 1100) > 200);  // y = 26.45 m .. 26.55 m, the edge line
+}
+
+TEST_CASE("an over-fine texture is refused", "[deck]") {
+  const World w = world(1);
+  CHECK_THROWS_AS(renderDeckTexture(w.model, w.truth, 0.001, 1), core::Error);
+}
