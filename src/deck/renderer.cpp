@@ -7,7 +7,11 @@
 namespace shm::deck {
 
 FrameRenderer::FrameRenderer(const DeckTexture& texture, const Camera& camera, const config::CameraConfig& cfg)
-    : texture_(texture), camera_(camera), noise_sigma_(cfg.noise_sigma), blur_px_(cfg.motion_blur_px) {}
+    : texture_(texture),
+      camera_(camera),
+      blur_px_(cfg.motion_blur_px),
+      noise_(cfg.noise_sigma, camera.frame_px),
+      noisy_(cfg.noise_sigma > 0.0) {}
 
 void FrameRenderer::render(const core::Vec2& centre, const std::vector<VehicleView>& vehicles, const core::Vec2& motion,
                            core::Rng& rng, Frame& out) const {
@@ -53,43 +57,83 @@ void FrameRenderer::render(const core::Vec2& centre, const std::vector<VehicleVi
 
   drawVehicles(out.image, out.occlusion, vehicles, out.origin, g);
   if (blur_px_ >= 1.0 && motion.norm() > 0.0) motionBlur(out.image, blur_px_, std::abs(motion.x()) >= std::abs(motion.y()));
-  if (noise_sigma_ > 0.0) addSensorNoise(out.image, noise_sigma_, rng.next());
+  if (noisy_) noise_.apply(out.image, rng.next());
 }
+
+namespace {
+
+// Sliding mean of k samples centred on each position of `line` (len values, stride 1), edges
+// replicated, written to `out`.
+void boxLine(const std::uint8_t* line, int len, int k, std::uint8_t* out, std::vector<std::uint8_t>& padded) {
+  const int lo = k / 2;
+  padded.resize(size_t(len) + k);
+  std::fill(padded.begin(), padded.begin() + lo, line[0]);
+  std::copy(line, line + len, padded.begin() + lo);
+  std::fill(padded.begin() + lo + len, padded.end(), line[len - 1]);
+  int sum = 0;
+  for (int j = 0; j < k; ++j) sum += padded[j];
+  for (int i = 0; i < len; ++i) {
+    out[i] = std::uint8_t((sum + k / 2) / k);
+    sum += padded[i + k] - padded[i];
+  }
+}
+
+}  // namespace
 
 void motionBlur(Image& image, double length, bool horizontal) {
-  const int k = std::max(1, int(std::lround(length)));
+  const int k = int(std::lround(length));
   if (k <= 1) return;
   const int w = image.width, h = image.height, ch = image.channels;
-  const int lines = horizontal ? h : w, len = horizontal ? w : h;
-  const size_t stride = horizontal ? size_t(ch) : size_t(w) * ch;
-  std::vector<std::uint8_t> line(len);
-  for (int l = 0; l < lines; ++l)
-    for (int c = 0; c < ch; ++c) {
-      std::uint8_t* base = horizontal ? image.row(l) + c : image.data.data() + size_t(l) * ch + c;
-      for (int i = 0; i < len; ++i) line[i] = base[i * stride];
-      // Running sum over a window of k pixels centred on i, clamped at the borders.
-      const int lo = -(k / 2), hi = k - 1 - k / 2;
-      int sum = 0;
-      for (int j = lo; j <= hi; ++j) sum += line[std::clamp(j, 0, len - 1)];
-      for (int i = 0; i < len; ++i) {
-        base[i * stride] = std::uint8_t((sum + k / 2) / k);
-        sum += line[std::clamp(i + hi + 1, 0, len - 1)] - line[std::clamp(i + lo, 0, len - 1)];
+  std::vector<std::uint8_t> padded, line, out;
+  if (horizontal) {
+    line.resize(w), out.resize(w);
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < ch; ++c) {
+        std::uint8_t* row = image.row(r);
+        for (int i = 0; i < w; ++i) line[i] = row[i * ch + c];
+        boxLine(line.data(), w, k, out.data(), padded);
+        for (int i = 0; i < w; ++i) row[i * ch + c] = out[i];
       }
-    }
+    return;
+  }
+  // Along columns: running sums of whole rows, so memory is walked row by row.
+  const std::vector<std::uint8_t> src = image.data;
+  const size_t n = size_t(w) * ch;
+  const int lo = -(k / 2), hi = k - 1 - k / 2;
+  auto rowOf = [&](int r) { return src.data() + size_t(std::clamp(r, 0, h - 1)) * n; };
+  std::vector<int> sum(n, 0);
+  for (int j = lo; j <= hi; ++j) {
+    const std::uint8_t* s = rowOf(j);
+    for (size_t i = 0; i < n; ++i) sum[i] += s[i];
+  }
+  for (int r = 0; r < h; ++r) {
+    std::uint8_t* dst = image.row(r);
+    for (size_t i = 0; i < n; ++i) dst[i] = std::uint8_t((sum[i] + k / 2) / k);
+    const std::uint8_t* add = rowOf(r + hi + 1);
+    const std::uint8_t* sub = rowOf(r + lo);
+    for (size_t i = 0; i < n; ++i) sum[i] += int(add[i]) - int(sub[i]);
+  }
 }
 
-void addSensorNoise(Image& image, double sigma, std::uint64_t seed) {
-  // Sum of four uniform bytes: mean 510, sd sqrt(4 (256^2 - 1) / 12) = 147.8.
-  const int scale = int(std::lround(sigma / 147.8 * 65536.0));
-  std::uint64_t s = seed | 1;
-  std::uint8_t* p = image.data.data();
-  const size_t n = image.data.size();
-  for (size_t i = 0; i < n; i += 2) {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;  // xorshift64: two pixels per draw
-    const int a = int(s & 0xFF) + int((s >> 8) & 0xFF) + int((s >> 16) & 0xFF) + int((s >> 24) & 0xFF) - 510;
-    const int b = int((s >> 32) & 0xFF) + int((s >> 40) & 0xFF) + int((s >> 48) & 0xFF) + int((s >> 56) & 0xFF) - 510;
-    p[i] = std::uint8_t(std::clamp(int(p[i]) + ((a * scale + 32768) >> 16), 0, 255));
-    if (i + 1 < n) p[i + 1] = std::uint8_t(std::clamp(int(p[i + 1]) + ((b * scale + 32768) >> 16), 0, 255));
+SensorNoise::SensorNoise(double sigma, int max_row) : max_row_(max_row) {
+  // 64 Ki samples: a row's run starts anywhere in it, so 512-px rows rarely meet twice.
+  constexpr int kPool = 1 << 16;
+  pool_.resize(size_t(kPool) + max_row);
+  core::Rng rng(0x5E150A);  // the pool is fixed; frames differ by their run starts
+  for (std::int8_t& v : pool_) v = std::int8_t(std::clamp(std::lround(sigma * rng.normal()), -127L, 127L));
+}
+
+void SensorNoise::apply(Image& image, std::uint64_t seed) const {
+  const int n = image.width * image.channels;
+  const std::uint64_t starts = pool_.size() - size_t(max_row_);
+  // xorshift needs a non-zero state; a multiplicative scramble keeps every seed distinct.
+  std::uint64_t s = seed * 0x9E3779B97F4A7C15ULL + 0x632BE59BD9B4E019ULL;
+  if (s == 0) s = 1;
+  for (int r = 0; r < image.height; ++r) {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;  // xorshift64
+    const std::int8_t* add = pool_.data() + (s % starts);
+    std::uint8_t* p = image.row(r);
+    for (int c = 0; c < std::min(n, max_row_); ++c) p[c] = std::uint8_t(std::clamp(int(p[c]) + int(add[c]), 0, 255));
   }
 }
 

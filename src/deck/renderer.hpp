@@ -29,6 +29,21 @@ struct Frame {
 /// Grey level of anything outside the texture (beyond the deck's extent).
 inline constexpr std::uint8_t kOutsideGrey = 50;
 
+/// Zero-mean Gaussian sensor noise of `sigma` grey levels. Drawing a normal per pixel costs
+/// more than the rest of a frame, so a pool of samples is drawn once and each frame row adds a
+/// run of it from a random start: rows are independent across frames and within one.
+class SensorNoise {
+public:
+  /// A pool for rows up to `max_row` values long.
+  SensorNoise(double sigma, int max_row);
+  /// Adds noise to every row of `image` (row length <= max_row), the starts drawn from `seed`.
+  void apply(Image& image, std::uint64_t seed) const;
+
+private:
+  std::vector<std::int8_t> pool_;
+  int max_row_;
+};
+
 class FrameRenderer {
 public:
   /// Keeps references to the texture (which must outlive the renderer) and the camera.
@@ -45,15 +60,12 @@ public:
 private:
   const DeckTexture& texture_;
   Camera camera_;
-  double noise_sigma_;
   double blur_px_;
+  SensorNoise noise_;
+  bool noisy_;
 };
 
 /// Box blur of `length` pixels along rows (horizontal) or columns, in place.
 void motionBlur(Image& image, double length, bool horizontal);
-
-/// Adds zero-mean noise of standard deviation `sigma` grey levels (an Irwin-Hall sum of four
-/// uniform bytes, close to Gaussian and cheap), seeded by `seed`.
-void addSensorNoise(Image& image, double sigma, std::uint64_t seed);
 
 }  // namespace shm::deck

@@ -3,6 +3,8 @@
 #include "deck/renderer.hpp"
 #include "fixture.hpp"
 
+#include <cstring>
+
 using namespace shm;
 using namespace shm::deck;
 
@@ -105,10 +107,14 @@ TEST_CASE("frames are a crop of the deck texture, with noise and blur on top", "
   exact.render(core::Vec2(5, 5), {}, core::Vec2(0, 0), rng, f);
   CHECK(f.image.at(0, 0) == kOutsideGrey);
 
-  Image a(64, 64, 1, 100), b = a;
-  addSensorNoise(a, 3.0, 42);
-  addSensorNoise(b, 3.0, 42);
+  Image a(64, 64, 1, 100), b = a, c = a;
+  const SensorNoise noise(3.0, 64);
+  noise.apply(a, 42);
+  noise.apply(b, 42);
+  noise.apply(c, 43);
   CHECK(a.data == b.data);
+  CHECK(a.data != c.data);
+  for (int r = 1; r < 64; ++r) CHECK(std::memcmp(a.row(r), a.row(r - 1), 64) != 0);
   double m = 0, v = 0;
   for (auto x : a.data) m += x;
   m /= a.data.size();
@@ -124,4 +130,12 @@ TEST_CASE("frames are a crop of the deck texture, with noise and blur on top", "
   CHECK(edge.at(1, 10) == 120);  // 3 of 5 bright
   CHECK(edge.at(1, 13) == 200);
   CHECK(edge.at(0, 10) == edge.at(2, 10));
+  // Along columns the same kernel: the transposed edge blurs alike.
+  Image col(3, 20, 1, 0);
+  for (int r = 10; r < 20; ++r)
+    for (int c = 0; c < 3; ++c) col.at(r, c) = 200;
+  motionBlur(col, 5, false);
+  CHECK(col.at(7, 1) == 0);
+  CHECK(col.at(10, 1) == 120);
+  CHECK(col.at(13, 1) == 200);
 }
