@@ -1,4 +1,8 @@
 # Thin mains: command line into the experiment module.
+add_executable(shm_cosim shm_cosim.cpp)
+target_link_libraries(shm_cosim PRIVATE shm::experiment CLI11::CLI11)
+target_compile_definitions(shm_cosim PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+shm_set_warnings(shm_cosim)
 
 # shm_bench collects every bench/bench_*.cpp; each registers its benchmarks by name.
 file(GLOB SHM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)

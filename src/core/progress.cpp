@@ -26,6 +26,8 @@ Progress::~Progress() { finish(); }
 void Progress::update(double done, const std::string& extra) {
   if (quiet_ || total_ <= 0) return;
   const auto now = std::chrono::steady_clock::now();
+  // Short work stays silent: a line appears only once the work has run for a second.
+  if (now - start_ < std::chrono::seconds(1)) return;
   const double frac = std::min(1.0, done / total_);
   const int decile = int(frac * 10);
   if (tty_ ? (now - lastDraw_ < std::chrono::milliseconds(200) && frac < 1.0) : decile <= lastDecile_) return;

@@ -1,6 +1,7 @@
 #pragma once
 // Progress line with ETA on stderr for long work. On a terminal it redraws one line;
-// elsewhere (CI logs, pipes) it prints a line every 10 % so logs stay short.
+// elsewhere (CI logs, pipes) it prints a line every 10 % so logs stay short. Work that ends
+// within a second prints nothing.
 
 #include <chrono>
 #include <string>

@@ -1,0 +1,111 @@
+// shm_cosim as a user runs it: exit codes, one-line errors, nothing half-written in --out.
+
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string err;  ///< stderr
+};
+
+/// Runs shm_cosim with `args` (shell words), capturing stderr.
+Result run(const std::string& args) {
+  const std::string cmd = std::string(SHM_COSIM) + " --quiet " + args + " 2>&1 >/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path scratch(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("shm_cosim_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+size_t lines(const std::string& s) {
+  size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+const std::string kSrc = SHM_SOURCE_DIR;
+
+}  // namespace
+
+TEST_CASE("bad input fails with one line naming it, exit 2, nothing in --out", "[apps]") {
+  fs::path dir = scratch("bad");
+  fs::path out = dir / "out";
+  std::ofstream(dir / "not_a_net.xml") << "<routes><vehicle id='a'/></routes>\n";
+  std::ofstream(dir / "syntax.yaml") << "traffic:\n  density: [high\n";
+  std::ofstream(dir / "unknown.yaml") << "trafic:\n  density: high\n";
+  std::ofstream(dir / "speed.yaml") << "uav:\n  max_speed_mps: -4\n";
+  std::ofstream(dir / "cell.yaml") << "deck:\n  cell_size_m: 0\n  resolution_m: 0\n";
+  std::ofstream(dir / "file") << "x";
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"--net " + (dir / "missing.net.xml").string(), "missing.net.xml"},
+      {"--net " + (dir / "not_a_net.xml").string(), "is not a SUMO network"},
+      {"--bridge-edges no_such_edge", "bridge edge 'no_such_edge'"},
+      {"--density rush", "--density: traffic.density = 'rush' must be one of none, low, medium, high"},
+      {"--density low,rush", "'rush'"},
+      {"--cars -3", "--cars"},
+      {"--config " + (dir / "syntax.yaml").string(), "syntax.yaml:3: YAML syntax error"},
+      {"--config " + (dir / "unknown.yaml").string(), "unknown key 'trafic' (did you mean 'traffic'?)"},
+      {"--config " + (dir / "speed.yaml").string(), "uav.max_speed_mps = -4 is out of range"},
+      {"--config " + (dir / "cell.yaml").string(), "deck.resolution_m = 0 is out of range"},
+      {"--config " + (dir / "missing.yaml").string(), "cannot read"},
+      {"--duration -1", "--duration"},
+      {"--no-such-flag", "--no-such-flag"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.args);
+    Result r = run(c.args + " --duration 1 --out " + out.string());
+    CHECK(r.code == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::Matchers::Contains(c.expect));
+    CHECK_FALSE(fs::exists(out));
+  }
+  Result r = run("--duration 1 --out " + (dir / "file" / "sub").string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("--out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a density sweep writes one run per cell into summary.json", "[apps][slow]") {
+  fs::path out = scratch("sweep") / "out";
+  fs::path cfg = out.parent_path() / "short.yaml";
+  std::ofstream(cfg) << "traffic:\n  warmup_s: 60\n";
+  Result r = run("--config " + cfg.string() + " --density none,low,high --duration 20 --seed 3 --out " + out.string());
+  REQUIRE(r.code == 0);
+  std::ifstream f(out / "summary.json");
+  auto j = nlohmann::json::parse(f);
+  REQUIRE(j.at("runs").size() == 3);
+  CHECK(j["runs"][0]["density"] == "none");
+  CHECK(j["runs"][0]["mean_vehicles_on_deck"] == 0.0);
+  CHECK(j["runs"][1]["mean_vehicles_on_deck"].get<double>() > 0.0);
+  CHECK(j["runs"][2]["mean_vehicles_on_deck"].get<double>() > j["runs"][1]["mean_vehicles_on_deck"].get<double>());
+  CHECK(j["runs"][2]["mean_occupancy"].get<double>() > j["runs"][1]["mean_occupancy"].get<double>());
+  fs::remove_all(out.parent_path());
+}
+
+TEST_CASE("--help and --version exit 0", "[apps]") {
+  CHECK(std::system((std::string(SHM_COSIM) + " --help >/dev/null").c_str()) == 0);
+  CHECK(std::system((std::string(SHM_COSIM) + " --version >/dev/null").c_str()) == 0);
+}
