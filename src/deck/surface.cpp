@@ -115,6 +115,10 @@ Stroke paintLine(const Polyline& l, double width) {
 
 }  // namespace
 
+double textureResolution(const config::DeckConfig& deck, const Camera& camera) {
+  return deck.resolution_m > 0.0 ? deck.resolution_m : camera.gsd_m;
+}
+
 std::vector<Marking> laneMarkings(const core::BridgeGeometry& g) {
   std::map<std::string, std::vector<const core::LaneShape*>> edges;
   for (const core::LaneShape& l : g.lanes) edges[l.edge].push_back(&l);

@@ -4,7 +4,9 @@
 // episode at about the camera's GSD (4096 x 3072 grey on the paper deck, 12.6 MB) so a frame is
 // a crop; off-deck pixels show the dark ground or water below. Deterministic for a seed.
 
+#include "config/deck.hpp"
 #include "core/raster.hpp"
+#include "deck/camera.hpp"
 #include "deck/deck_model.hpp"
 #include "deck/ground_truth.hpp"
 #include "deck/paint.hpp"
@@ -22,6 +24,10 @@ struct DeckTexture {
 /// Largest texture built, pixels (64 Mpx grey); a finer resolution is refused rather than
 /// exhausting memory.
 inline constexpr double kMaxTexturePixels = 64e6;
+
+/// Texture resolution for a run: deck.resolution_m when set, else the camera's GSD (so a
+/// frame is a 1:1 crop; 0.195 m on the paper camera), m/px.
+double textureResolution(const config::DeckConfig& deck, const Camera& camera);
 
 /// Lane markings from the lane shapes (net coordinates through the deck frame): per edge, a
 /// solid line at the outer boundaries and 3 m dashes with 9 m gaps between its lanes.

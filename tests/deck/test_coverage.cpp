@@ -48,7 +48,7 @@ TEST_CASE("coverage grows only by unoccluded deck pixels", "[deck]") {
   CHECK(cov.inspectedPixels() == core::countSet(cov.inspected()));
 }
 
-TEST_CASE("off-deck pixels never count; the deck fraction is of deck area", "[deck]") {
+TEST_CASE("off-deck pixels never count, the deck fraction is of deck area", "[deck]") {
   core::BridgeGeometry g = test::rectangleDeck(60, 40);
   g.area = {{core::Vec2(0, 0), core::Vec2(60, 0), core::Vec2(60, 20), core::Vec2(0, 20)}};  // lower half only
   config::DeckConfig cfg;

@@ -72,7 +72,7 @@ TEST_CASE("detections are listed in deck and net coordinates", "[deck]") {
   CHECK(geo.find(buf, p1 + 1) != std::string::npos);
 }
 
-TEST_CASE("the crack map shows truth, detections and path; files are written", "[deck]") {
+TEST_CASE("the crack map shows truth, detections and path, files are written", "[deck]") {
   const World w = world();
   const std::vector<Detection> d{{core::Vec2(45, 22.5), {core::Vec2(40, 20), core::Vec2(50, 20), core::Vec2(50, 25), core::Vec2(40, 25)}, 0.9, "crack"}};
   const core::Polyline path{core::Vec2(12.5, 12.5), core::Vec2(87.5, 12.5), core::Vec2(87.5, 37.5)};

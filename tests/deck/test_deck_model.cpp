@@ -21,7 +21,7 @@ TEST_CASE("paper deck: 100 m footprint cells tile 800 x 600 m into 8 x 6", "[dec
   CHECK(m.deck_pixels[0] == 50 * 50);
 }
 
-TEST_CASE("only cells with deck area are surveyable; base at the nearest deck corner", "[deck]") {
+TEST_CASE("only cells with deck area are surveyable, base at the nearest deck corner", "[deck]") {
   // An L-shaped deck: the lower-left 100 x 100 m cell has no deck.
   core::BridgeGeometry g = test::rectangleDeck(300, 200);
   g.area = {{core::Vec2(100, 0), core::Vec2(300, 0), core::Vec2(300, 200), core::Vec2(100, 200)},

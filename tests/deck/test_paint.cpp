@@ -23,7 +23,7 @@ TEST_CASE("a hairline is drawn one pixel wide and proportionally fainter", "[dec
   for (const PixelCover& p : px) CHECK(p.alpha == Approx(0.2));
 }
 
-TEST_CASE("painting blends towards the tone; marking sets a mask", "[deck]") {
+TEST_CASE("painting blends towards the tone, marking sets a mask", "[deck]") {
   core::Raster<std::uint8_t> grey(10, 10, 1.0, 200);
   Marking m;
   m.fills = {Fill{{core::Vec2(2, 2), core::Vec2(5, 2), core::Vec2(5, 4), core::Vec2(2, 4)}, 0, 0.5}};

@@ -35,7 +35,7 @@ double mean(const core::Raster<std::uint8_t>& g, int r0, int r1, int c0, int c1)
 
 }  // namespace
 
-TEST_CASE("the same seed gives the same deck bytes; another seed does not", "[deck]") {
+TEST_CASE("the same seed gives the same deck bytes, another seed does not", "[deck]") {
   const World a = world(5), b = world(5), c = world(6);
   const DeckTexture ta = renderDeckTexture(a.model, a.truth, 0.2, 77);
   const DeckTexture tb = renderDeckTexture(b.model, b.truth, 0.2, 77);
@@ -96,4 +96,12 @@ TEST_CASE("lane markings follow the lane geometry", "[deck]") {
 TEST_CASE("an over-fine texture is refused", "[deck]") {
   const World w = world(1);
   CHECK_THROWS_AS(renderDeckTexture(w.model, w.truth, 0.001, 1), core::Error);
+}
+
+TEST_CASE("the texture is at the camera GSD unless a resolution is configured", "[deck]") {
+  const Camera cam = makeCamera(config::UavConfig{}, config::CameraConfig{});
+  config::DeckConfig dc;
+  CHECK(textureResolution(dc, cam) == Approx(100.0 / 512));
+  dc.resolution_m = 0.1;
+  CHECK(textureResolution(dc, cam) == 0.1);
 }
