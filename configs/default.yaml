@@ -30,7 +30,8 @@ traffic:
 
 deck:
   cell_size_m: 0               # survey grid cell side, m; 0 = the camera footprint (uav.scan_range_m)
-  resolution_m: 0.05           # deck texture pixel, m
+  resolution_m: 0              # deck texture pixel, m; 0 = the camera's ground sample distance (100 m / 512 px)
+  coverage_resolution_m: 0.5   # coverage raster pixel, m
   paper_length_m: 800          # Table I: bridge length, m (the shipped bridge is built to it)
   paper_breadth_m: 600         # Table I: bridge breadth, m
 
@@ -44,12 +45,16 @@ camera:
   frame_px: 512                # frame side, pixels
   noise_sigma: 2.0             # sensor noise, grey levels of 255
   motion_blur_px: 0            # blur along the flight direction, pixels; 0 = off
+  fov_deg: 0                   # full field of view, deg; 0 = from scan range and altitude (Table I: 90 deg)
 
 cracks:
   count: 5                     # Sec. V-A: 5 real cracks by default (Tables IV/V use 10)
   max_length_m: 20             # Table I: maximum crack length ("height"), m
   min_length_m: 2              # shortest crack, m
   max_width_m: 1               # Table I: maximum crack width, m
+  min_width_m: 0.1             # narrowest crack, m
+  fork_min_deg: 20             # forked cracks: branch angle to the stem, deg (project choice)
+  fork_max_deg: 70
   min_separation_m: 5          # clearance between any two features, m
   false_count: 0               # Tables IV/V: false cracks 0, 1, 2 or 5
 

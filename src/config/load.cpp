@@ -52,7 +52,8 @@ void read(Reader r, TrafficConfig& t) {
 
 void read(Reader r, DeckConfig& d) {
   r.number("cell_size_m", d.cell_size_m, 0.0, 10000.0);
-  r.number("resolution_m", d.resolution_m, 0.0, 10.0, true);
+  r.number("resolution_m", d.resolution_m, 0.0, 10.0);
+  r.number("coverage_resolution_m", d.coverage_resolution_m, 0.0, 10.0, true);
   r.number("paper_length_m", d.paper_length_m, 0.0, kInf, true);
   r.number("paper_breadth_m", d.paper_breadth_m, 0.0, kInf, true);
   r.finish();
@@ -70,6 +71,7 @@ void read(Reader r, CameraConfig& c) {
   r.integer("frame_px", c.frame_px, 16, 4096);
   r.number("noise_sigma", c.noise_sigma, 0.0, 100.0);
   r.number("motion_blur_px", c.motion_blur_px, 0.0, 100.0);
+  r.number("fov_deg", c.fov_deg, 0.0, 180.0, false, true);
   r.finish();
 }
 
@@ -79,6 +81,11 @@ void read(Reader r, CrackConfig& c) {
   r.number("min_length_m", c.min_length_m, 0.0, 1000.0, true);
   if (c.min_length_m > c.max_length_m) r.fail("min_length_m", "must not exceed cracks.max_length_m");
   r.number("max_width_m", c.max_width_m, 0.0, 10.0, true);
+  r.number("min_width_m", c.min_width_m, 0.0, 10.0, true);
+  if (c.min_width_m > c.max_width_m) r.fail("min_width_m", "must not exceed cracks.max_width_m");
+  r.number("fork_min_deg", c.fork_min_deg, 0.0, 180.0);
+  r.number("fork_max_deg", c.fork_max_deg, 0.0, 180.0);
+  if (c.fork_min_deg > c.fork_max_deg) r.fail("fork_min_deg", "must not exceed cracks.fork_max_deg");
   r.number("min_separation_m", c.min_separation_m, 0.0, 1000.0);
   r.integer("false_count", c.false_count, 0, 1000);
   r.finish();

@@ -54,7 +54,7 @@ TEST_CASE("bad input fails with one line naming it, exit 2, nothing in --out", "
   std::ofstream(dir / "syntax.yaml") << "traffic:\n  density: [high\n";
   std::ofstream(dir / "unknown.yaml") << "trafic:\n  density: high\n";
   std::ofstream(dir / "speed.yaml") << "uav:\n  max_speed_mps: -4\n";
-  std::ofstream(dir / "cell.yaml") << "deck:\n  cell_size_m: 0\n  resolution_m: 0\n";
+  std::ofstream(dir / "cell.yaml") << "deck:\n  coverage_resolution_m: 0\n";
   std::ofstream(dir / "file") << "x";
   struct Case {
     std::string args, expect;
@@ -69,7 +69,7 @@ TEST_CASE("bad input fails with one line naming it, exit 2, nothing in --out", "
       {"--config " + (dir / "syntax.yaml").string(), "syntax.yaml:3: YAML syntax error"},
       {"--config " + (dir / "unknown.yaml").string(), "unknown key 'trafic' (did you mean 'traffic'?)"},
       {"--config " + (dir / "speed.yaml").string(), "uav.max_speed_mps = -4 is out of range"},
-      {"--config " + (dir / "cell.yaml").string(), "deck.resolution_m = 0 is out of range"},
+      {"--config " + (dir / "cell.yaml").string(), "deck.coverage_resolution_m = 0 is out of range"},
       {"--config " + (dir / "missing.yaml").string(), "cannot read"},
       {"--duration -1", "--duration"},
       {"--no-such-flag", "--no-such-flag"},
