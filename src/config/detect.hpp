@@ -14,6 +14,17 @@ struct CannyConfig {
   int close_px = 3;                 ///< morphological closing kernel, pixels
   int min_area_px = 30;             ///< smallest connected component kept, pixels
   double score_threshold = 0.6;     ///< edge evaluation score to keep a candidate (Sec. III-B-1: >= 0.6)
+  // Edge evaluation (project choices; the paper names the threshold only). The score is a
+  // weighted geometric mean of four factors in [0, 1], so a candidate failing any one badly
+  // (a round stain, a bright paint line, a one-sided step edge) scores low whatever the rest.
+  int blackhat_px = 15;             ///< black-hat window, pixels: dark structures narrower than this count as contrast
+  double reference_contrast = 20.0; ///< mean black-hat grey level (0-255) at which the contrast factor saturates
+  double reference_length_px = 40.0;///< major-axis extent, pixels, at which the length factor saturates
+  int continuity_bins = 8;          ///< pieces along the major axis checked for darkness (continuity factor)
+  double weight_elongation = 0.3;   ///< exponent of the elongation factor 1 - sqrt(l_min / l_max)
+  double weight_length = 0.2;       ///< exponent of the length factor
+  double weight_contrast = 0.3;     ///< exponent of the contrast factor
+  double weight_continuity = 0.2;   ///< exponent of the continuity factor (share of dark pieces)
 };
 
 struct CnnConfig {

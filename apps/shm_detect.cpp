@@ -1,0 +1,75 @@
+// shm_detect: a crack detector used as an image classifier. With --dataset it scores a labelled
+// set (DIR/Positive, DIR/Negative) and prints one JSON line; with image paths it prints one
+// verdict line per image.
+
+#include "config/settings.hpp"
+#include "core/error.hpp"
+#include "detect/canny.hpp"
+#include "detect/dataset.hpp"
+#include "detect/evaluate.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+using namespace shm;
+
+namespace {
+
+int fail(const std::string& msg) {
+  std::fprintf(stderr, "shm_detect: %s\n", msg.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shm_detect: Canny crack detector as an image classifier (paper Table III)"};
+  app.set_version_flag("--version", "shm_detect " SHM_VERSION);
+  std::string detector = "canny", dataset, configPath;
+  std::vector<std::string> images;
+  bool quiet = false;
+  app.add_option("--detector", detector, "detector: canny")->check(CLI::IsMember({"canny"}));
+  app.add_option("--dataset", dataset, "folder with Positive/ and Negative/ images (any size, png or jpg)");
+  app.add_option("--config", configPath, "YAML config for the detector settings (default: paper defaults)");
+  app.add_flag("--quiet", quiet, "no progress line");
+  app.add_option("images", images, "images to classify, one verdict line each");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
+  }
+  if (dataset.empty() == images.empty()) return fail("give either --dataset DIR or one or more IMAGE paths");
+
+  try {
+    const config::Settings settings = config::loadSettings(configPath);
+    const detect::CannyDetector canny(settings.detect.canny);
+    const detect::Detector& det = canny;
+    if (!dataset.empty()) {
+      const detect::Evaluation e = detect::evaluate(det, detect::listDataset(dataset), quiet);
+      nlohmann::json j = nlohmann::json::parse(detect::toJson(e));
+      j["detector"] = det.name();
+      j["dataset"] = dataset;
+      std::cout << j.dump() << std::endl;
+      return 0;
+    }
+    // Every path is read before anything is printed, so a bad file fails the run cleanly.
+    std::vector<deck::Image> loaded;
+    for (const std::string& p : images) loaded.push_back(detect::loadSample(p));
+    for (size_t i = 0; i < images.size(); ++i) {
+      const detect::Verdict v = det.classify(loaded[i]);
+      nlohmann::json j{{"image", images[i]}, {"crack", v.crack}, {"confidence", v.confidence}, {"detector", det.name()}};
+      std::cout << j.dump() << '\n';
+    }
+    return 0;
+  } catch (const core::Error& e) {
+    return fail(e.what());
+  }
+}

@@ -1,0 +1,34 @@
+#pragma once
+// Reading a crack image set in the public layout: DIR/Positive and DIR/Negative, images of any
+// size, png or jpg. The real "Concrete Crack Images for Classification" set drops in unchanged.
+
+#include "deck/image.hpp"
+
+#include <string>
+#include <vector>
+
+namespace shm::detect {
+
+struct Sample {
+  std::string path;
+  bool crack = false;  ///< from Positive/
+};
+
+/// Every image of DIR/Positive and DIR/Negative (extensions png, jpg, jpeg, any case), sorted by
+/// path within each class, positives first. Throws core::Error("dataset", ...) naming the folder
+/// when DIR, Positive/ or Negative/ is missing (listing what DIR holds instead) or holds no image.
+std::vector<Sample> listDataset(const std::string& dir);
+
+/// The image at `path` as RGB, resized to side x side (area averaging when shrinking) when
+/// side > 0, else at its own size. Throws core::Error("dataset", ...) naming the file when it
+/// cannot be read or decoded.
+deck::Image loadSample(const std::string& path, int side = 0);
+
+/// Every `stride`-th sample starting at `offset` of each class (e.g. stride 5, offset 0 = a 20 %
+/// held-out split, interleaved so both parts cover the whole set).
+std::vector<Sample> splitEvery(const std::vector<Sample>& all, int stride, int offset);
+
+/// The complement of splitEvery(all, stride, offset).
+std::vector<Sample> splitRest(const std::vector<Sample>& all, int stride, int offset);
+
+}  // namespace shm::detect

@@ -1,0 +1,35 @@
+#pragma once
+// A detector used as an image classifier over a labelled set (the paper's Table III): Canny says
+// "crack" when any candidate passes the edge evaluation threshold, the CNN when the crack
+// probability reaches its threshold.
+
+#include "detect/dataset.hpp"
+#include "detect/detector.hpp"
+
+#include <string>
+#include <vector>
+
+namespace shm::detect {
+
+struct Evaluation {
+  int images = 0;
+  int tp = 0, fp = 0, tn = 0, fn = 0;
+  double accuracy = 0.0;      ///< (tp + tn) / images
+  double precision = 0.0;     ///< tp / (tp + fp); 0 when nothing was called a crack
+  double recall = 0.0;        ///< tp / (tp + fn)
+  double f1 = 0.0;            ///< harmonic mean of precision and recall
+  double ms_per_image = 0.0;  ///< classification time per image (decoding excluded), ms
+};
+
+/// The scores from the confusion counts (ms_per_image left as given).
+Evaluation scores(int tp, int fp, int tn, int fn, double ms_per_image);
+
+/// Classifies every sample (loaded at its own size) and scores the verdicts. Image files that
+/// cannot be read throw core::Error naming the file. Progress on stderr unless quiet.
+Evaluation evaluate(const Detector& detector, const std::vector<Sample>& samples, bool quiet = true);
+
+/// One JSON object on one line: accuracy, precision, recall, f1, ms_per_image, images and the
+/// confusion counts.
+std::string toJson(const Evaluation& e);
+
+}  // namespace shm::detect

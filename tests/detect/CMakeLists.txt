@@ -1,0 +1,3 @@
+shm_add_test(test_detect
+  SOURCES test_canny.cpp
+  DEPS shm::detect)

@@ -1,0 +1,77 @@
+#include "detect/canny.hpp"
+#include "detect/matching.hpp"
+#include "scene.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace shm;
+using detect::test::renderScene;
+using detect::test::straightCrack;
+
+TEST_CASE("Canny finds a rendered straight crack where it is", "[detect]") {
+  deck::GroundTruth truth;
+  truth.cracks.push_back(straightCrack(core::Vec2(40, 55), 0.4, 15.0, 0.6, 7));
+  const auto scene = renderScene(truth, 11);
+  const detect::CannyDetector canny(config::CannyConfig{});
+  const auto found = canny.detect(scene.frame.image, &scene.frame.occlusion, detect::FrameGeometry::of(scene.frame));
+  REQUIRE(!found.empty());
+  const auto m = detect::matchDetections(found, scene.truth, {}, 2.0);
+  CHECK(m.cracks_detected == 1);
+  CHECK(m.false_detections == 0);
+  // The best region lies on the crack and runs along it.
+  const auto& best = found.front();
+  CHECK(best.confidence >= 0.6);
+  CHECK(deck::distanceTo(scene.truth.cracks[0], best.region.center) < 1.5);
+  CHECK(std::abs(std::remainder(best.region.heading - 0.4, M_PI)) < 0.15);
+  CHECK(best.region.length > 8.0);
+  CHECK(best.crop.width > 0);
+}
+
+TEST_CASE("Canny rejects a flat concrete surface", "[detect]") {
+  const auto scene = renderScene(deck::GroundTruth{}, 3);
+  const detect::CannyDetector canny(config::CannyConfig{});
+  CHECK(canny.detect(scene.frame.image, nullptr, detect::FrameGeometry::of(scene.frame)).empty());
+  CHECK_FALSE(canny.classify(scene.frame.image).crack);
+}
+
+TEST_CASE("Canny ignores a crack hidden under the occlusion mask", "[detect]") {
+  deck::GroundTruth truth;
+  truth.cracks.push_back(straightCrack(core::Vec2(50, 50), 0.0, 10.0, 0.6, 5));
+  auto scene = renderScene(truth, 4);
+  const detect::CannyDetector canny(config::CannyConfig{});
+  const auto where = detect::FrameGeometry::of(scene.frame);
+  REQUIRE(!canny.detect(scene.frame.image, &scene.frame.occlusion, where).empty());
+  // Mark the crack's neighbourhood (deck 43-57 m x 47-53 m) as hidden by a vehicle.
+  for (int r = 0; r < scene.frame.occlusion.height; ++r)
+    for (int c = 0; c < scene.frame.occlusion.width; ++c) {
+      const core::Vec2 p = scene.frame.toDeck(r, c);
+      if (p.x() > 43 && p.x() < 57 && p.y() > 47 && p.y() < 53) scene.frame.occlusion.at(r, c) = 1;
+    }
+  CHECK(canny.detect(scene.frame.image, &scene.frame.occlusion, where).empty());
+}
+
+TEST_CASE("Canny's edge evaluation: a bright line has no contrast, a round blob no elongation", "[detect]") {
+  deck::Image img(200, 200, 1, 150);
+  for (int r = 98; r < 102; ++r)
+    for (int c = 20; c < 180; ++c) img.at(r, c) = 230;  // bright paint line
+  for (int r = 30; r < 60; ++r)
+    for (int c = 30; c < 60; ++c)
+      if ((r - 45) * (r - 45) + (c - 45) * (c - 45) < 144) img.at(r, c) = 60;  // dark round stain
+  const auto cands = detect::cannyCandidates(img, nullptr, config::CannyConfig{});
+  REQUIRE(!cands.empty());
+  for (const auto& c : cands) CHECK(c.score < 0.6);
+  const bool sawLine = std::any_of(cands.begin(), cands.end(), [](const auto& c) { return c.length_px > 100 && c.contrast < 0.2; });
+  const bool sawBlob = std::any_of(cands.begin(), cands.end(), [](const auto& c) { return c.length_px < 40 && c.elongation < 0.3; });
+  CHECK(sawLine);
+  CHECK(sawBlob);
+}
+
+TEST_CASE("Canny reports a dark line as a crack", "[detect]") {
+  deck::Image img(200, 200, 1, 150);
+  for (int r = 99; r < 102; ++r)
+    for (int c = 20; c < 180; ++c) img.at(r, c) = 40;
+  const detect::CannyDetector canny(config::CannyConfig{});
+  const auto v = canny.classify(img);
+  CHECK(v.crack);
+  CHECK(v.confidence > 0.8);
+}
