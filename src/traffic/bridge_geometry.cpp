@@ -36,6 +36,15 @@ bool convexOverlap(const std::vector<core::Vec2>& a, const std::vector<core::Vec
   return true;
 }
 
+// Lengthens a polyline by `d` m beyond both ends, along its end segments, so the shoulder
+// surrounds a lane at its ends as well as along its sides.
+void extendEnds(core::Polyline& line, double d) {
+  if (line.size() < 2 || d <= 0.0) return;
+  const core::Vec2 a = line[0] - line[1], b = line[line.size() - 1] - line[line.size() - 2];
+  if (a.norm() > 0.0) line.front() += a.normalized() * d;
+  if (b.norm() > 0.0) line.back() += b.normalized() * d;
+}
+
 }  // namespace
 
 double principalAxis(const std::vector<core::Polyline>& lines) {
@@ -79,6 +88,7 @@ core::BridgeGeometry bridgeGeometry(std::vector<core::LaneShape> lanes, double s
   for (const auto& lane : lanes) {
     core::Polyline local;
     for (const core::Vec2& p : lane.shape) local.push_back(g.frame.toLocal(p));
+    extendEnds(local, shoulder_m);
     for (auto& piece : core::thickenPolyline(local, lane.width + 2.0 * shoulder_m)) {
       all.insert(all.end(), piece.begin(), piece.end());
       g.area.push_back(std::move(piece));

@@ -9,7 +9,8 @@
 
 namespace shm::traffic {
 
-/// Deck geometry from the bridge lanes (net coordinates) plus a shoulder on each lane side, m.
+/// Deck geometry from the bridge lanes (net coordinates) plus a shoulder of `shoulder_m` around
+/// each lane (sides and ends), m.
 /// The deck x axis is the principal axis of the lane centre lines (PCA of the lines weighted by
 /// length, so diagonal and curved bridges align with their span), pointing towards +x of the net
 /// (towards +y if the span runs exactly north-south). The origin is put where the deck area has

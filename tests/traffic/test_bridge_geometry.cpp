@@ -15,14 +15,14 @@ core::LaneShape lane(core::Polyline shape, double width = 3.2) {
 }
 }  // namespace
 
-TEST_CASE("straight lane along x gives a deck of lane length and width plus shoulders", "[traffic]") {
+TEST_CASE("straight lane along x gives a deck of lane length and width plus shoulders all round", "[traffic]") {
   const auto g = traffic::bridgeGeometry({lane({{100, 50}, {500, 50}}, 3.0)}, 1.0);
   CHECK(g.frame.angle == Approx(0.0).margin(1e-12));
-  CHECK(g.length == Approx(400.0));
+  CHECK(g.length == Approx(402.0));
   CHECK(g.breadth == Approx(5.0));
-  // Net (100, 47.5) is the deck's base corner.
-  CHECK((g.frame.toLocal({100, 47.5}) - Vec2(0, 0)).norm() == Approx(0.0).margin(1e-9));
-  CHECK((g.frame.toLocal({500, 52.5}) - Vec2(400, 5)).norm() == Approx(0.0).margin(1e-9));
+  // Net (99, 47.5) is the deck's base corner.
+  CHECK((g.frame.toLocal({99, 47.5}) - Vec2(0, 0)).norm() == Approx(0.0).margin(1e-9));
+  CHECK((g.frame.toLocal({501, 52.5}) - Vec2(402, 5)).norm() == Approx(0.0).margin(1e-9));
 }
 
 TEST_CASE("the axis is the same whichever way the lane runs and is oriented towards +x", "[traffic]") {

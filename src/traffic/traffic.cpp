@@ -1,0 +1,38 @@
+#include "traffic/traffic.hpp"
+
+#include "core/error.hpp"
+#include "traffic/fcd_replay.hpp"
+#include "traffic/sumo/sumo_source.hpp"
+
+namespace shm::traffic {
+
+core::BridgeGeometry readDeck(const config::TrafficConfig& cfg, const std::string& net) {
+  return sumo::readBridgeNet(net, cfg.bridge_edges, cfg.shoulder_m).geometry;
+}
+
+Traffic makeTraffic(const config::TrafficConfig& cfg, const TrafficRun& run) {
+  Traffic t;
+  const sumo::SumoRun sr{run.net, run.seed, run.route_files};
+  switch (cfg.backend) {
+    case config::TrafficBackend::Libsumo:
+    case config::TrafficBackend::Traci: {
+      const bool traci = cfg.backend == config::TrafficBackend::Traci || cfg.gui;
+      auto s = traci ? sumo::startTraci(cfg, sr) : sumo::startEmbedded(cfg, sr);
+      t.geometry = s->geometry();
+      t.source = std::move(s);
+      break;
+    }
+    case config::TrafficBackend::Fcd:
+      if (cfg.fcd_input.empty()) throw core::Error("traffic", "backend fcd needs traffic.fcd_input");
+      t.geometry = readDeck(cfg, run.net);
+      t.source = std::make_unique<FcdReplay>(cfg.fcd_input, t.geometry, cfg.warmup_s, run.route_files);
+      break;
+    case config::TrafficBackend::None:
+      t.geometry = readDeck(cfg, run.net);
+      t.source = std::make_unique<NoTraffic>(cfg.step_length_s);
+      break;
+  }
+  return t;
+}
+
+}  // namespace shm::traffic

@@ -1,0 +1,56 @@
+#include "traffic/flows.hpp"
+
+#include "core/error.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace shm;
+
+namespace {
+traffic::RoadEdge edge(std::string id, std::string from, std::string to, std::vector<std::string> succ, int lanes = 2) {
+  return traffic::RoadEdge{std::move(id), std::move(from), std::move(to), lanes, 100.0, std::move(succ)};
+}
+// Two-way road a-b-c-d with the bridge between b and c, U-turn connections at b and c.
+std::vector<traffic::RoadEdge> twoWay() {
+  return {edge("ab", "a", "b", {"bc", "ba"}), edge("bc", "b", "c", {"cd", "cb"}), edge("cd", "c", "d", {}),
+          edge("dc", "d", "c", {"cb"}),        edge("cb", "c", "b", {"ba", "bc"}), edge("ba", "b", "a", {})};
+}
+}  // namespace
+
+TEST_CASE("bridge routes run through every bridge direction from an approach to an approach", "[traffic]") {
+  const auto routes = traffic::bridgeRoutes(twoWay(), {"bc", "cb"});
+  REQUIRE(routes.size() == 2);
+  CHECK(routes[0].edges == std::vector<std::string>{"ab", "bc", "cd"});
+  CHECK(routes[1].edges == std::vector<std::string>{"dc", "cb", "ba"});
+  CHECK(routes[0].first_bridge == 1);
+  CHECK(routes[0].last_bridge == 1);
+  CHECK(routes[0].lanes == 2);
+}
+
+TEST_CASE("a corridor follows a chain of bridge edges and skips U-turns", "[traffic]") {
+  const std::vector<traffic::RoadEdge> net = {edge("in", "a", "b", {"b1"}), edge("b1", "b", "c", {"b2", "b1r"}),
+                                              edge("b2", "c", "d", {"out"}),  edge("out", "d", "e", {}),
+                                              edge("b1r", "c", "b", {})};
+  const auto routes = traffic::bridgeRoutes(net, {"b1", "b2", "b1r"});
+  REQUIRE(routes.size() == 2);
+  CHECK(routes[0].edges == std::vector<std::string>{"in", "b1", "b2", "out"});
+  CHECK(routes[1].edges == std::vector<std::string>{"b1r"});  // reached only by a U-turn: a corridor of its own
+}
+
+TEST_CASE("route XML has the type mix, deck routes and one flow per lane", "[traffic]") {
+  traffic::FlowSpec spec;
+  spec.vph_per_lane = 900;
+  const std::string xml = traffic::routesXml(traffic::bridgeRoutes(twoWay(), {"bc", "cb"}), spec);
+  CHECK(xml.find("<vType id=\"bus\" vClass=\"bus\" length=\"12\" width=\"2.5\"") != std::string::npos);
+  CHECK(xml.find("<route id=\"shm.r0\" edges=\"ab bc cd\"/>") != std::string::npos);
+  CHECK(xml.find("<route id=\"shm.r0.deck\" edges=\"bc\"/>") != std::string::npos);
+  CHECK(xml.find("id=\"shm.r1.l1\"") != std::string::npos);
+  CHECK(xml.find("probability=\"0.25\" departLane=\"0\"") != std::string::npos);
+  spec.vph_per_lane = 0;
+  CHECK(traffic::routesXml(traffic::bridgeRoutes(twoWay(), {"bc"}), spec).find("<flow") == std::string::npos);
+  spec.vph_per_lane = 4000;
+  CHECK_THROWS_AS(traffic::routesXml({}, spec), core::Error);
+  spec.vph_per_lane = 100;
+  spec.mix = {0, 0, 0, 0};
+  CHECK_THROWS_AS(traffic::routesXml({}, spec), core::Error);
+}
