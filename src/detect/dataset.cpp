@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace shm::detect {
 
@@ -34,11 +37,15 @@ std::string contents(const fs::path& dir) {
   return out;
 }
 
+void requireFolder(const fs::path& root, const char* cls) {
+  std::error_code ec;
+  if (!fs::is_directory(root / cls, ec))
+    throw core::Error("dataset", "no " + std::string(cls) + "/ folder in " + root.string() + " (" + contents(root) + ")");
+}
+
 void addClass(const fs::path& root, const char* cls, bool crack, std::vector<Sample>& out) {
   const fs::path dir = root / cls;
   std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw core::Error("dataset", "no " + std::string(cls) + "/ folder in " + root.string() + " (" + contents(root) + ")");
   std::vector<std::string> paths;
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.is_regular_file() && isImage(e.path())) paths.push_back(e.path().string());
@@ -48,11 +55,49 @@ void addClass(const fs::path& root, const char* cls, bool crack, std::vector<Sam
   for (std::string& p : paths) out.push_back({std::move(p), crack});
 }
 
+std::uint32_t crc32(const std::uint8_t* p, size_t n) {  // PNG's CRC (ISO 3309), bitwise: chunks are small
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (size_t i = 0; i < n; ++i) {
+    c ^= p[i];
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xFFFFFFFFu;
+}
+
+std::uint32_t be32(const std::uint8_t* p) { return std::uint32_t(p[0]) << 24 | p[1] << 16 | p[2] << 8 | p[3]; }
+
+// Why the bytes are not a whole PNG or JPEG, or "" when they look whole. The codecs print their
+// own complaints to stderr and decode truncated files partially, so broken files are caught here
+// and reported once, by name.
+std::string containerProblem(const std::vector<std::uint8_t>& b) {
+  static const std::uint8_t png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (b.size() >= 8 && std::equal(png, png + 8, b.begin())) {
+    size_t at = 8;
+    while (at + 12 <= b.size()) {
+      const std::uint32_t len = be32(&b[at]);
+      if (len > b.size() - at - 12) return "truncated PNG chunk";
+      if (crc32(&b[at + 4], len + 4) != be32(&b[at + 8 + len])) return "PNG chunk checksum mismatch";
+      if (std::equal(b.begin() + long(at) + 4, b.begin() + long(at) + 8, "IEND")) return "";
+      at += 12 + len;
+    }
+    return "truncated PNG (no IEND chunk)";
+  }
+  if (b.size() >= 4 && b[0] == 0xFF && b[1] == 0xD8) {
+    size_t end = b.size();
+    while (end > 2 && b[end - 1] != 0xD9) --end;  // trailing padding after EOI is common
+    return end > 2 && b[end - 2] == 0xFF ? "" : "truncated JPEG (no end marker)";
+  }
+  return "not a PNG or JPEG file";
+}
+
 }  // namespace
 
 std::vector<Sample> listDataset(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw core::Error("dataset", "no dataset folder " + dir);
+  // Both folders first: a mislabelled set is named as such before any folder is read.
+  requireFolder(dir, "Positive");
+  requireFolder(dir, "Negative");
   std::vector<Sample> out;
   addClass(dir, "Positive", true, out);
   addClass(dir, "Negative", false, out);
@@ -60,13 +105,18 @@ std::vector<Sample> listDataset(const std::string& dir) {
 }
 
 deck::Image loadSample(const std::string& path, int side) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::Error("dataset", "cannot read image " + path);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (const std::string why = containerProblem(bytes); !why.empty())
+    throw core::Error("dataset", "cannot read image " + path + ": " + why);
   cv::Mat bgr;
   try {
-    bgr = cv::imread(path, cv::IMREAD_COLOR);
+    bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
   } catch (const cv::Exception&) {
-    bgr.release();  // a decoder that throws on a corrupt file is reported like one that returns empty
+    bgr.release();  // a decoder that throws is reported like one that returns nothing
   }
-  if (bgr.empty()) throw core::Error("dataset", "cannot read image " + path + " (missing, unreadable or corrupt)");
+  if (bgr.empty()) throw core::Error("dataset", "cannot read image " + path + ": the decoder rejected it");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   if (side > 0 && (rgb.cols != side || rgb.rows != side)) {
