@@ -1,0 +1,17 @@
+#include <catch2/catch.hpp>
+
+#include "rl/seeds.hpp"
+
+#include <set>
+
+using namespace shm::rl;
+
+TEST_CASE("derived seeds are deterministic and distinct across streams and indices", "[rl]") {
+  CHECK(deriveSeed(1, Stream::Episode, 3) == deriveSeed(1, Stream::Episode, 3));
+  std::set<std::uint64_t> seen;
+  for (std::uint64_t base : {0ULL, 1ULL, 2ULL})
+    for (Stream s : {Stream::Init, Stream::Episode, Stream::Rollout, Stream::Minibatch, Stream::Eval})
+      for (std::uint64_t i = 0; i < 50; ++i) seen.insert(deriveSeed(base, s, i));
+  CHECK(seen.size() == 3 * 5 * 50);
+  CHECK(splitmix64(0) == 0xE220A8397B1DCDAFULL);  // the reference SplitMix64 output for state 0
+}
