@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "nn/init.hpp"
+#include "nn/scratch.hpp"
 
 #include <algorithm>
 
@@ -41,6 +42,8 @@ void im2col(const T* x, const Geo& g, T* patches, Eigen::Index ld) {
           std::fill(dst, dst + lo, T(0));
           if (g.s == 1)
             std::copy(row + lo + off, row + hi + off, dst + lo);
+          else if (g.s == 2)  // a constant stride lets the compiler vectorise the gather
+            for (int ox = lo; ox < hi; ++ox) dst[ox] = row[2 * ox + off];
           else
             for (int ox = lo; ox < hi; ++ox) dst[ox] = row[ox * g.s + off];
           std::fill(dst + hi, dst + g.wo, T(0));
@@ -101,7 +104,8 @@ void Conv2d<T>::forward(const Mat<T>& x, Mat<T>& y) const {
   const Geo g{in.c, in.h, in.w, kernel_, stride_, padding_, out.h, out.w};
   const Eigen::Index n = x.cols(), hw = Eigen::Index(out.h) * out.w, cs = chunk(n);
   y.resize(out.size(), n);
-  Mat<T> patches(cs * hw, w_.value.cols()), prod(cs * hw, out.c);
+  auto patches = detail::scratch<T>(0, cs * hw, w_.value.cols());
+  auto prod = detail::scratch<T>(1, cs * hw, out.c);
   for (Eigen::Index s0 = 0; s0 < n; s0 += cs) {
     const Eigen::Index m = std::min(cs, n - s0);
     for (Eigen::Index s = 0; s < m; ++s) im2col(x.col(s0 + s).data(), g, patches.data() + s * hw, patches.rows());
@@ -119,10 +123,9 @@ void Conv2d<T>::backward(const Mat<T>& x, const Mat<T>& /*y*/, const Mat<T>& dy,
   const Eigen::Index n = x.cols(), hw = Eigen::Index(out.h) * out.w, cs = chunk(n);
   const Eigen::Index kk = w_.value.cols();
   if (dx) dx->setZero(in.size(), n);
-  Mat<T> dprod(cs * hw, out.c), patches;
-  if (param_grads) patches.resize(cs * hw, kk);
-  Mat<T> dpatches;
-  if (dx) dpatches.resize(cs * hw, kk);
+  auto dprod = detail::scratch<T>(1, cs * hw, out.c);
+  auto patches = detail::scratch<T>(0, param_grads ? cs * hw : 0, kk);
+  auto dpatches = detail::scratch<T>(2, dx ? cs * hw : 0, kk);
   for (Eigen::Index s0 = 0; s0 < n; s0 += cs) {
     const Eigen::Index m = std::min(cs, n - s0), rows = m * hw;
     for (Eigen::Index s = 0; s < m; ++s)

@@ -25,6 +25,18 @@ void MaxPool2d<T>::forward(const Mat<T>& x, Mat<T>& y) const {
   for (Eigen::Index n = 0; n < x.cols(); ++n) {
     const T* src = x.col(n).data();
     T* dst = y.col(n).data();
+    if (kernel_ == 2 && stride_ == 2) {
+      // The common 2x2 case with fixed offsets, which the compiler unrolls and vectorises.
+      for (int c = 0; c < in.c; ++c)
+        for (int oy = 0; oy < out.h; ++oy) {
+          const T* r0 = src + (c * in.h + 2 * oy) * in.w;
+          const T* r1 = r0 + in.w;
+          T* o = dst + (c * out.h + oy) * out.w;
+          for (int ox = 0; ox < out.w; ++ox)
+            o[ox] = std::max(std::max(r0[2 * ox], r0[2 * ox + 1]), std::max(r1[2 * ox], r1[2 * ox + 1]));
+        }
+      continue;
+    }
     for (int c = 0; c < in.c; ++c)
       for (int oy = 0; oy < out.h; ++oy)
         for (int ox = 0; ox < out.w; ++ox) {

@@ -42,13 +42,14 @@ Mat<T> Sequential<T>::predict(const Mat<T>& x) const {
   if (x.rows() != input_.size())
     throw core::Error("nn", "input has " + std::to_string(x.rows()) + " rows, network takes " + input_.str());
   if (layers_.empty()) return x;
-  Mat<T> a, b;
-  layers_[0]->forward(x, a);
-  for (std::size_t i = 1; i < layers_.size(); ++i) {
-    layers_[i]->forward(a, b);
-    a.swap(b);
-  }
-  return a;
+  // One buffer per layer position, kept per thread: repeated calls with the same batch size then
+  // reuse their memory instead of faulting in fresh pages (see scratch.hpp), and const predict()
+  // stays safe to call from several threads.
+  thread_local std::vector<Mat<T>> acts;
+  if (acts.size() < layers_.size()) acts.resize(layers_.size());
+  layers_[0]->forward(x, acts[0]);
+  for (std::size_t i = 1; i < layers_.size(); ++i) layers_[i]->forward(acts[i - 1], acts[i]);
+  return acts[layers_.size() - 1];
 }
 
 template <class T>
@@ -62,17 +63,17 @@ void Sequential<T>::backward(const Mat<T>& dy, Mat<T>* dx) {
       lowest = i;
       break;
     }
-  Mat<T> grad = dy, next;
+  grad_ = dy;
   for (int i = size() - 1; i >= 0; --i) {
     const bool wants_dx = dx != nullptr || i > lowest;
     if (i < lowest && !wants_dx) break;
     Layer<T>& l = *layers_[std::size_t(i)];
-    l.backward(acts_[std::size_t(i)], acts_[std::size_t(i) + 1], grad, wants_dx ? &next : nullptr,
+    l.backward(acts_[std::size_t(i)], acts_[std::size_t(i) + 1], grad_, wants_dx ? &next_ : nullptr,
                !frozen_[std::size_t(i)]);
     if (!wants_dx) break;
-    grad.swap(next);
+    grad_.swap(next_);
   }
-  if (dx) *dx = std::move(grad);
+  if (dx) *dx = grad_;
 }
 
 template <class T>

@@ -76,6 +76,7 @@ private:
   std::vector<std::unique_ptr<Layer<T>>> layers_;
   std::vector<bool> frozen_;
   std::vector<Mat<T>> acts_;
+  Mat<T> grad_, next_;  // backward's gradient buffers, kept to reuse their memory
 };
 
 }  // namespace shm::nn
