@@ -1,3 +1,4 @@
 shm_add_module(rl
-  SOURCES conformance.cpp gae.cpp buffer.cpp
+  SOURCES conformance.cpp gae.cpp buffer.cpp categorical.cpp actor_critic.cpp ppo_loss.cpp ppo.cpp policy.cpp
+          evaluate.cpp collector.cpp trainer.cpp
   PUBLIC_DEPS shm::nn shm::config Eigen3::Eigen)

@@ -1,0 +1,96 @@
+#include "rl/ppo.hpp"
+
+#include "core/error.hpp"
+#include "rl/gae.hpp"
+#include "rl/ppo_loss.hpp"
+#include "rl/seeds.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace shm::rl {
+namespace {
+
+nn::AdamConfig adamConfig(const config::PpoConfig& cfg) {
+  nn::AdamConfig a;
+  a.lr = cfg.learning_rate;
+  a.eps = cfg.adam_eps;
+  return a;
+}
+
+const config::PpoConfig& checked(const config::PpoConfig& cfg) {
+  if (cfg.buffer < 1 || cfg.minibatch < 1 || cfg.epochs < 1 || cfg.hidden.empty())
+    throw core::Error("rl", "ppo: buffer, minibatch, epochs and hidden layers must be >= 1");
+  return cfg;
+}
+
+ActorCritic<float> initialModel(int obs_size, int num_actions, const config::PpoConfig& cfg, std::uint64_t seed) {
+  core::Rng rng(deriveSeed(seed, Stream::Init, 0));
+  return ActorCritic<float>(obs_size, num_actions, cfg.hidden, rng);
+}
+
+}  // namespace
+
+Ppo::Ppo(int obs_size, int num_actions, const config::PpoConfig& cfg, std::uint64_t seed)
+    : cfg_(checked(cfg)), seed_(seed), model_(initialModel(obs_size, num_actions, cfg_, seed)),
+      adam_(adamConfig(cfg)) {}
+
+double Ppo::learningRate(std::int64_t index, std::int64_t total) const {
+  if (!cfg_.anneal_lr || total <= 0) return cfg_.learning_rate;
+  const double frac = 1.0 - double(std::min(index, total - 1)) / double(total);
+  return frac * cfg_.learning_rate;
+}
+
+UpdateStats Ppo::update(const RolloutBuffer& buf, std::int64_t index, double lr) {
+  if (!buf.finished()) throw core::Error("rl", "ppo: update() on a buffer without advantages (finish() it first)");
+  adam_.setLearningRate(lr);
+  UpdateStats st;
+  st.learning_rate = lr;
+  st.explained_variance = explainedVariance(buf.values().head(buf.size()), buf.returns());
+  core::Rng rng(deriveSeed(seed_, Stream::Minibatch, std::uint64_t(index)));
+  std::vector<int> order(std::size_t(buf.size()));
+  std::vector<nn::ParamRef<float>> params = model_.params();
+  double kl_sum = 0;
+  int kl_count = 0;
+  for (int epoch = 0; epoch < cfg_.epochs && !st.early_stopped; ++epoch) {
+    std::iota(order.begin(), order.end(), 0);
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[std::size_t(rng.index(i))]);
+    for (std::size_t start = 0; start < order.size(); start += std::size_t(cfg_.minibatch)) {
+      const std::size_t end = std::min(order.size(), start + std::size_t(cfg_.minibatch));
+      const Minibatch<float> mb = gatherMinibatch<float>(buf, {order.begin() + long(start), order.begin() + long(end)});
+      model_.zeroGrads();
+      const LossParts l = ppoLoss(model_, mb, cfg_, true);
+      kl_sum += l.approx_kl;
+      ++kl_count;
+      if (cfg_.target_kl > 0 && l.approx_kl > 1.5 * cfg_.target_kl) {
+        st.early_stopped = true;  // SB3 stops before stepping on the offending minibatch
+        break;
+      }
+      if (hook_) {
+        Eigen::VectorXf g = model_.flatGrads();
+        hook_(g);
+        model_.setFlatGrads(g);
+      }
+      st.grad_norm += cfg_.max_grad_norm > 0 ? nn::clipGradNorm(params, cfg_.max_grad_norm) : nn::gradNorm(params);
+      adam_.step(params);
+      st.policy_loss += l.policy;
+      st.value_loss += l.value;
+      st.entropy_loss += l.entropy;
+      st.clip_fraction += l.clip_fraction;
+      ++st.minibatches;
+    }
+    ++st.epochs;
+  }
+  if (st.minibatches > 0) {
+    const double n = st.minibatches;
+    st.policy_loss /= n;
+    st.value_loss /= n;
+    st.entropy_loss /= n;
+    st.clip_fraction /= n;
+    st.grad_norm /= n;
+  }
+  st.approx_kl = kl_count > 0 ? kl_sum / kl_count : 0.0;
+  return st;
+}
+
+}  // namespace shm::rl

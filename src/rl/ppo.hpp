@@ -1,0 +1,64 @@
+#pragma once
+// The PPO update (Schulman et al. 2017, with Stable-Baselines3's choices): given a finished rollout
+// buffer, `epochs` passes over it in shuffled minibatches; per minibatch the loss of ppo_loss.hpp, its
+// gradient, an optional gradient hook (the place for a data-parallel all-reduce of the flat gradient,
+// as in OpenAI baselines' MpiAdam / DD-PPO), global grad-norm clipping and one Adam step. Optional
+// target-KL early stop ends the update when approx KL exceeds 1.5 x target_kl (SB3's rule). The class
+// holds no I/O and no clock: everything it does follows from its inputs and seeds.
+
+#include "config/ppo.hpp"
+#include "nn/adam.hpp"
+#include "rl/actor_critic.hpp"
+#include "rl/buffer.hpp"
+
+#include <cstdint>
+#include <functional>
+
+namespace shm::rl {
+
+/// Called with the flat gradient (actor then critic) before clipping; may change it in place.
+using GradientHook = std::function<void(Eigen::VectorXf&)>;
+
+/// What one update did, averaged over its minibatches (SB3's train/ logs).
+struct UpdateStats {
+  double policy_loss = 0, value_loss = 0, entropy_loss = 0;
+  double approx_kl = 0, clip_fraction = 0;
+  double explained_variance = 0;  ///< of the rollout's values against its returns
+  double learning_rate = 0;       ///< the rate this update used
+  double grad_norm = 0;           ///< mean global gradient norm before clipping
+  int epochs = 0;                 ///< epochs run (fewer than configured after a KL early stop)
+  int minibatches = 0;            ///< Adam steps taken
+  bool early_stopped = false;
+};
+
+class Ppo {
+public:
+  /// Networks for `obs_size` observations and `num_actions` actions, initialised from `seed`.
+  /// Throws core::Error("rl") on a config the update cannot run (non-positive sizes).
+  Ppo(int obs_size, int num_actions, const config::PpoConfig& cfg, std::uint64_t seed);
+
+  /// The learning rate of update `index` (0-based) out of `total` updates: constant, or with
+  /// anneal_lr decayed linearly from learning_rate to learning_rate / total (CleanRL's schedule).
+  double learningRate(std::int64_t index, std::int64_t total) const;
+
+  /// Runs one update on a finished buffer at learning rate `lr`; `index` seeds its minibatch shuffles.
+  UpdateStats update(const RolloutBuffer& buf, std::int64_t index, double lr);
+
+  /// Installs (or with an empty function removes) the gradient hook.
+  void setGradientHook(GradientHook hook) { hook_ = std::move(hook); }
+
+  ActorCritic<float>& model() { return model_; }
+  const ActorCritic<float>& model() const { return model_; }
+  nn::Adam<float>& optimizer() { return adam_; }
+  const nn::Adam<float>& optimizer() const { return adam_; }
+  const config::PpoConfig& config() const { return cfg_; }
+
+private:
+  config::PpoConfig cfg_;
+  std::uint64_t seed_;
+  ActorCritic<float> model_;
+  nn::Adam<float> adam_;
+  GradientHook hook_;
+};
+
+}  // namespace shm::rl

@@ -1,0 +1,73 @@
+#pragma once
+// The training driver behind shm_train: rollouts, PPO updates, periodic greedy evaluation,
+// checkpoints and the learning curve on disk. All file I/O of the rl module lives in trainer.cpp;
+// the algorithm it drives (Collector, Ppo) is pure.
+//
+// Files in out_dir: learning_curve.csv (one row per update), eval.csv (one row per evaluation),
+// checkpoint.shmnn (networks, Adam state and the trainer's counters, written atomically), policy.shmnn
+// (the final actor and critic, the file `--policy ppo --model` loads). A resumed run continues from
+// checkpoint.shmnn and ends with the same files as an uninterrupted run (timing columns aside).
+
+#include "config/ppo.hpp"
+#include "rl/actor_critic.hpp"
+#include "rl/env.hpp"
+#include "rl/evaluate.hpp"
+#include "rl/ppo.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace shm::rl {
+
+struct TrainOptions {
+  std::int64_t steps = 0;                 ///< environment steps, rounded up to whole rollouts of cfg.buffer
+  std::uint64_t seed = 1;                 ///< every random draw of the run follows from it
+  std::string out_dir;                    ///< created if missing
+  std::int64_t checkpoint_every = 0;      ///< steps between checkpoints; 0 = only at the end (or on stop)
+  std::int64_t eval_every = 0;            ///< steps between greedy evaluations; 0 = only at the end
+  int eval_episodes = 5;                  ///< episodes per evaluation; 0 = no evaluation
+  bool resume = false;                    ///< continue from out_dir/checkpoint.shmnn
+  std::vector<std::string> info_columns;  ///< env info keys averaged over recent episodes into the curve
+                                          ///< (e.g. "completion_time_s")
+  long eval_max_steps = 1000000;          ///< an evaluation episode longer than this is an error
+};
+
+/// What the progress callback sees after each update.
+struct UpdateLog {
+  std::int64_t update = 0;     ///< updates done (1 after the first)
+  std::int64_t total_updates = 0;
+  std::int64_t steps = 0;      ///< environment steps done
+  double mean_reward = 0;      ///< over the last 100 finished training episodes (NaN before the first)
+  double mean_length = 0;
+  std::map<std::string, double> info;  ///< the info_columns' means
+  UpdateStats stats;
+  double steps_per_second = 0; ///< of this update's rollout and optimisation together
+  bool evaluated = false;      ///< whether `eval` holds a fresh evaluation
+  EvalResult eval;
+};
+
+/// Return false to stop training after this update (a checkpoint is written first).
+using TrainCallback = std::function<bool(const UpdateLog&)>;
+
+struct TrainResult {
+  std::int64_t updates = 0, steps = 0;
+  bool stopped = false;        ///< the callback asked to stop before the step budget was reached
+  EvalResult last_eval;        ///< the final evaluation (empty when eval_episodes is 0 or stopped early)
+  std::string policy_path, checkpoint_path, curve_path;
+};
+
+/// Trains a PPO actor-critic on `env` for opts.steps steps. Throws core::Error on bad options, an
+/// unreadable or mismatched checkpoint on resume (another architecture, a corrupt file, another seed),
+/// or unwritable output.
+TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& opts, const TrainCallback& callback = {});
+
+/// Writes the actor and critic to `path` atomically (SHMNN format, no optimiser state).
+void savePolicy(const std::string& path, const ActorCritic<float>& model);
+/// Loads a policy file into networks for the given sizes; core::Error("model") when the file's
+/// architecture differs or the file is corrupt.
+ActorCritic<float> loadPolicy(const std::string& path, int obs_size, int num_actions, const std::vector<int>& hidden);
+
+}  // namespace shm::rl

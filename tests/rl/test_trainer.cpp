@@ -1,0 +1,165 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.hpp"
+#include "gridworld.hpp"
+#include "rl/seeds.hpp"
+#include "rl/trainer.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <unistd.h>
+
+using namespace shm;
+using namespace shm::rl;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("shm_rl_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Every CSV row without its last field (steps per second, a wall-clock figure).
+std::vector<std::string> rowsWithoutTiming(const fs::path& p) {
+  std::vector<std::string> out;
+  std::istringstream in(slurp(p));
+  for (std::string line; std::getline(in, line);) out.push_back(line.substr(0, line.rfind(',')));
+  return out;
+}
+
+config::PpoConfig smallConfig() {
+  config::PpoConfig cfg;
+  cfg.hidden = {16, 16};
+  cfg.buffer = 96;
+  cfg.minibatch = 32;
+  cfg.epochs = 2;
+  cfg.learning_rate = 1e-3;
+  cfg.anneal_lr = true;
+  cfg.entropy_coef = 0.01;
+  cfg.value_clip = 0.2;
+  return cfg;
+}
+
+TrainOptions options(const fs::path& dir, std::int64_t steps) {
+  TrainOptions o;
+  o.steps = steps;
+  o.seed = 77;
+  o.out_dir = dir.string();
+  o.eval_every = 192;
+  o.eval_episodes = 2;
+  o.info_columns = {"steps"};
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("PPO learns the gridworld's shortest paths to >= 95 % of the optimal return", "[rl]") {
+  test::Gridworld env;
+  config::PpoConfig cfg;
+  cfg.hidden = {64, 64};
+  cfg.buffer = 512;
+  cfg.minibatch = 128;
+  cfg.epochs = 4;
+  cfg.learning_rate = 1e-3;
+  cfg.entropy_coef = 0.01;
+  TrainOptions o = options(freshDir("learn"), 40000);
+  o.eval_every = 0;
+  o.eval_episodes = 20;
+  const TrainResult r = train(env, cfg, o);
+  double optimum = 0;
+  for (int i = 0; i < o.eval_episodes; ++i) optimum += env.optimalReturn(deriveSeed(o.seed, Stream::Eval, std::uint64_t(i)));
+  optimum /= o.eval_episodes;
+  INFO("greedy mean return " << r.last_eval.mean_reward << ", optimum " << optimum);
+  CHECK(r.last_eval.mean_reward >= 0.95 * optimum);
+  CHECK(r.steps == 40448);  // rounded up to whole rollouts of 512
+  fs::remove_all(o.out_dir);
+}
+
+TEST_CASE("training writes the curve, evaluations, checkpoint and policy; the same seed gives the same bytes", "[rl]") {
+  test::Gridworld env;
+  const fs::path a = freshDir("same_a"), b = freshDir("same_b");
+  int calls = 0;
+  const TrainResult ra = train(env, smallConfig(), options(a, 400), [&](const UpdateLog& log) {
+    ++calls;
+    CHECK(log.update == calls);
+    CHECK(log.total_updates == 5);
+    CHECK(log.steps == 96 * calls);
+    CHECK(log.steps_per_second > 0);
+    return true;
+  });
+  train(env, smallConfig(), options(b, 400));
+  CHECK(calls == 5);
+  CHECK(ra.updates == 5);
+  CHECK(ra.last_eval.episodes.size() == 2);
+  CHECK(slurp(a / "checkpoint.shmnn") == slurp(b / "checkpoint.shmnn"));
+  CHECK(slurp(a / "policy.shmnn") == slurp(b / "policy.shmnn"));
+  const auto curve = rowsWithoutTiming(a / "learning_curve.csv");
+  REQUIRE(curve.size() == 6);
+  CHECK(curve[0] == "update,steps,mean_reward,mean_length,mean_steps,policy_loss,value_loss,entropy_loss,approx_kl,"
+                    "clip_frac,explained_var,learning_rate,epochs");
+  CHECK(curve == rowsWithoutTiming(b / "learning_curve.csv"));
+  CHECK(slurp(a / "eval.csv") == slurp(b / "eval.csv"));
+  CHECK(rowsWithoutTiming(a / "eval.csv").size() == 1 + 3);  // after 192 and 384 steps, and at the end
+  const ActorCritic<float> loaded = loadPolicy(ra.policy_path, 25, 5, {16, 16});
+  CHECK(loaded.numParams() > 0);
+  CHECK_THROWS_WITH(loadPolicy(ra.policy_path, 25, 5, {32}), Catch::Contains("architecture mismatch"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST_CASE("a stopped and resumed run ends bit for bit where the uninterrupted run ends", "[rl]") {
+  test::Gridworld env;
+  const fs::path whole = freshDir("whole"), split = freshDir("split");
+  train(env, smallConfig(), options(whole, 500));
+  TrainOptions o = options(split, 500);
+  o.checkpoint_every = 96;
+  const TrainResult first = train(env, smallConfig(), o, [](const UpdateLog& log) { return log.update < 3; });
+  CHECK(first.stopped);
+  CHECK(first.updates == 3);
+  // A later write of the curve that the checkpoint does not cover is dropped on resume.
+  { std::ofstream(split / "learning_curve.csv", std::ios::app) << "4,384,junk\n"; }
+  o.resume = true;
+  test::Gridworld other;  // a fresh env instance: the trainer replays the unfinished episode
+  const TrainResult second = train(other, smallConfig(), o);
+  CHECK_FALSE(second.stopped);
+  CHECK(second.updates == 6);
+  CHECK(slurp(whole / "checkpoint.shmnn") == slurp(split / "checkpoint.shmnn"));
+  CHECK(slurp(whole / "policy.shmnn") == slurp(split / "policy.shmnn"));
+  CHECK(rowsWithoutTiming(whole / "learning_curve.csv") == rowsWithoutTiming(split / "learning_curve.csv"));
+  CHECK(slurp(whole / "eval.csv") == slurp(split / "eval.csv"));
+  fs::remove_all(whole);
+  fs::remove_all(split);
+}
+
+TEST_CASE("resuming from a corrupt, foreign-architecture, other-seed or missing checkpoint fails clearly", "[rl]") {
+  test::Gridworld env;
+  const fs::path d = freshDir("bad");
+  train(env, smallConfig(), options(d, 96));
+  TrainOptions o = options(d, 192);
+  o.resume = true;
+  config::PpoConfig wide = smallConfig();
+  wide.hidden = {32, 16};
+  CHECK_THROWS_WITH(train(env, wide, o), Catch::Contains("architecture mismatch"));
+  TrainOptions other_seed = o;
+  other_seed.seed = 78;
+  CHECK_THROWS_WITH(train(env, smallConfig(), other_seed), Catch::Contains("seed 77"));
+  std::string bytes = slurp(d / "checkpoint.shmnn");
+  bytes[bytes.size() / 2] ^= 0x5a;
+  { std::ofstream(d / "checkpoint.shmnn", std::ios::binary | std::ios::trunc) << bytes; }
+  CHECK_THROWS_WITH(train(env, smallConfig(), o), Catch::Contains("corrupt"));
+  fs::remove(d / "checkpoint.shmnn");
+  CHECK_THROWS_WITH(train(env, smallConfig(), o), Catch::Contains("no checkpoint"));
+  TrainOptions none = options(d, 0);
+  CHECK_THROWS_AS(train(env, smallConfig(), none), core::Error);
+  fs::remove_all(d);
+}
