@@ -18,6 +18,11 @@ struct EnvConfig {
   double cell_complete_fraction = 0.98; ///< share of a cell's deck pixels seen unoccluded to complete it
   int max_steps = 5000;              ///< truncation limit per episode, steps
   bool mask_vehicles = true;         ///< drop detections inside vehicle footprints
+  double dedupe_radius_m = 2.0;      ///< a detection within this gap of an earlier one is the same crack, m
+                                     ///< (project choice: the match tolerance, so one crack earns r_c once)
+  int obs_window = 5;                ///< side of the egocentric cell window in the observation, cells, odd
+                                     ///< (project choice: the UAV sees two cells each way)
+  int obs_coarse = 4;                ///< side of the pooled map of unfinished work, blocks (project choice)
 };
 
 }  // namespace shm::config

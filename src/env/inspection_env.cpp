@@ -1,0 +1,283 @@
+#include "env/inspection_env.hpp"
+
+#include "core/error.hpp"
+#include "deck/ground_truth.hpp"
+#include "deck/surface.hpp"
+#include "env/vehicles.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+namespace shm::env {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+void validate(const config::Settings& s) {
+  const config::EnvConfig& e = s.env;
+  if (e.pause_limit < 0) throw core::Error("env", "env.pause_limit " + std::to_string(e.pause_limit) + " must be >= 0");
+  if (e.max_steps <= 0) throw core::Error("env", "env.max_steps " + std::to_string(e.max_steps) + " must be > 0");
+  if (!(e.cell_complete_fraction > 0.0 && e.cell_complete_fraction <= 1.0))
+    throw core::Error("env", "env.cell_complete_fraction " + std::to_string(e.cell_complete_fraction) + " must be in (0, 1]");
+  if (!(e.dedupe_radius_m >= 0.0)) throw core::Error("env", "env.dedupe_radius_m must be >= 0");
+  if (!(s.uav.max_speed_mps > 0.0)) throw core::Error("env", "uav.max_speed_mps must be > 0");
+}
+
+}  // namespace
+
+std::vector<char> flyableCells(const deck::DeckModel& model) {
+  const deck::Grid& g = model.grid;
+  std::vector<char> seen(size_t(g.count()), 0);
+  std::deque<deck::Cell> open{model.base};
+  seen[size_t(g.index(model.base))] = 1;
+  int reached = 1;
+  while (!open.empty()) {
+    const deck::Cell c = open.front();
+    open.pop_front();
+    for (Action a : kMoves) {
+      const deck::Cell n = target(c, a);
+      if (!g.inside(n) || seen[size_t(g.index(n))] || !model.surveyable[size_t(g.index(n))]) continue;
+      seen[size_t(g.index(n))] = 1;
+      ++reached;
+      open.push_back(n);
+    }
+  }
+  if (reached == model.surveyableCount()) return seen;
+  return std::vector<char>(size_t(g.count()), 1);
+}
+
+InspectionEnv::InspectionEnv(const config::Settings& settings, const core::BridgeGeometry& geometry,
+                             TrafficFactory traffic, std::shared_ptr<const detect::Detector> detector)
+    : settings_((validate(settings), settings)),
+      camera_(deck::makeCamera(settings.uav, settings.camera)),
+      deck_(deck::buildDeckModel(geometry, settings.deck, camera_.footprint_m)),
+      flyable_(flyableCells(deck_)),
+      layout_{settings.env.obs_window, settings.env.obs_coarse},
+      texture_res_(deck::textureResolution(settings.deck, camera_)),
+      factory_(std::move(traffic)),
+      detector_(std::move(detector)),
+      occupancy_(geometry, settings.traffic.occupancy_resolution_m) {
+  layout_.validate();
+  if (!factory_) throw core::Error("env", "no traffic factory given");
+  if (!detector_) throw core::Error("env", "no detector given");
+}
+
+rl::Observation InspectionEnv::reset(std::uint64_t seed) {
+  core::Rng rng(seed);
+  core::Rng features = rng.split();
+  model_.seed = seed;
+  model_.truth = deck::placeFeatures(deck_, settings_.cracks, features);
+  renderer_.reset();  // it refers to the old texture
+  model_.texture = deck::renderDeckTexture(deck_, model_.truth, texture_res_, rng.next());
+  renderer_ = std::make_unique<deck::FrameRenderer>(model_.texture, camera_, settings_.camera);
+  traffic_.reset();  // libsumo runs one simulation per process: end the old one first
+  traffic_ = factory_(rng.next());
+  if (!traffic_) throw core::Error("env", "the traffic factory returned no source");
+
+  const size_t n = size_t(deck_.grid.count());
+  state_ = EpisodeState{};
+  state_.noise = rng.split();
+  state_.uav = deck_.base;
+  state_.start_time_s = traffic_->time();
+  state_.visited.assign(n, 0);
+  state_.complete.assign(n, 0);
+  state_.crack.assign(n, 0);
+  state_.queued.assign(n, 0);
+  state_.traffic.assign(n, 0);
+  state_.coverage = std::make_unique<deck::Coverage>(deck_);
+  state_.detections = DetectionLog(settings_.env.dedupe_radius_m);
+  state_.metrics.begin(int(model_.truth.cracks.size()));
+  for (size_t i = 0; i < n; ++i)
+    state_.complete[i] = state_.coverage->cellComplete(deck_.grid.cell(int(i)), settings_.env.cell_complete_fraction);
+  state_.visited[size_t(deck_.grid.index(deck_.base))] = 1;
+  state_.path = {deck_.base};
+  last_ = StepRecord{};
+  state_.pending_cracks = observe(core::Vec2::Zero());
+  state_.completed = allComplete();
+  return observation();
+}
+
+int InspectionEnv::observe(const core::Vec2& motion) {
+  const auto t0 = Clock::now();
+  const deck::Grid& g = deck_.grid;
+  const std::vector<traffic::Footprint>& fp = traffic_->footprints();
+  occupancy_.update(fp);
+  state_.traffic = occupancy_.cells(g.cell_m, g.cols, g.rows);
+  state_.metrics.traffic(occupancy_);
+  const core::Vec2 centre = g.centre(state_.uav);
+  const core::OrientedBox view = deck::footprintAt(camera_, centre);
+  vehiclesInView(fp, view, views_);
+  const auto t1 = Clock::now();
+
+  renderer_->render(centre, views_, motion, state_.noise, frame_);
+  const auto t2 = Clock::now();
+
+  std::vector<detect::Detection> found = detector_->detect(
+      frame_.image, settings_.env.mask_vehicles ? &frame_.occlusion : nullptr, detect::FrameGeometry::of(frame_));
+  last_.detections = int(found.size());
+  const auto t3 = Clock::now();
+
+  occluders_ = deck::footprints(views_);
+  const std::vector<size_t> fresh = state_.detections.fresh(found);
+  if (!fresh.empty()) {
+    std::vector<detect::Detection> chosen;
+    for (size_t i : fresh) chosen.push_back(std::move(found[i]));
+    const detect::MatchResult m =
+        detect::matchDetections(chosen, model_.truth, occluders_, settings_.detect.match_tolerance_m);
+    const double time = traffic_->time() - state_.start_time_s;
+    for (size_t k = 0; k < chosen.size(); ++k) {
+      const deck::Cell c = g.cellOf(chosen[k].region.center);
+      if (g.inside(c)) state_.crack[size_t(g.index(c))] = 1;
+      state_.metrics.detection(m.matches[k]);
+      state_.detections.add({std::move(chosen[k]), m.matches[k], state_.steps, time});
+    }
+  }
+
+  state_.coverage->observe(view, occluders_);
+  // Only the cells under the footprint can have changed.
+  const double half = 0.5 * camera_.footprint_m;
+  const int c0 = std::max(0, int(std::floor((centre.x() - half) / g.cell_m)));
+  const int c1 = std::min(g.cols - 1, int(std::ceil((centre.x() + half) / g.cell_m)) - 1);
+  const int r0 = std::max(0, int(std::floor((centre.y() - half) / g.cell_m)));
+  const int r1 = std::min(g.rows - 1, int(std::ceil((centre.y() + half) / g.cell_m)) - 1);
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c) {
+      const size_t i = size_t(g.index({c, r}));
+      if (state_.complete[i] || !state_.coverage->cellComplete({c, r}, settings_.env.cell_complete_fraction)) continue;
+      state_.complete[i] = 1;
+      state_.queued[i] = 0;
+      std::erase(state_.revisit_queue, int(i));
+    }
+
+  times_.occupancy += seconds(t0, t1);
+  times_.render += seconds(t1, t2);
+  times_.detect += seconds(t2, t3);
+  times_.bookkeeping += seconds(t3, Clock::now());
+  return int(fresh.size());
+}
+
+bool InspectionEnv::allComplete() const {
+  for (size_t i = 0; i < deck_.surveyable.size(); ++i)
+    if (deck_.surveyable[i] && !state_.complete[i]) return false;
+  return true;
+}
+
+rl::ActionMask InspectionEnv::actionMask() const {
+  rl::ActionMask mask(kNumActions, false);
+  mask[size_t(Action::Pause)] = true;
+  for (Action a : kMoves) {
+    const deck::Cell t = target(state_.uav, a);
+    mask[size_t(a)] = deck_.grid.inside(t) && flyable_[size_t(deck_.grid.index(t))];
+  }
+  return mask;
+}
+
+rl::StepResult InspectionEnv::step(int action) {
+  if (!traffic_) throw core::Error("env", "step before reset()");
+  if (done()) throw core::Error("env", "step after the episode ended; call reset()");
+  const Action requested = actionOf(action);
+  if (!actionMask()[size_t(action)])
+    throw core::Error("env", std::string("action ") + toString(requested) + " leaves the flyable grid at cell (" +
+                                 std::to_string(state_.uav.col) + ", " + std::to_string(state_.uav.row) + ")");
+  const auto t0 = Clock::now();
+  const deck::Grid& g = deck_.grid;
+  const config::EnvConfig& cfg = settings_.env;
+  const size_t here = size_t(g.index(state_.uav));
+  const Control ctl = applyPauseRule(requested, {state_.traffic[here] != 0, state_.complete[here] != 0, state_.pauses},
+                                     cfg.pause_limit);
+  if (ctl.skip && !state_.queued[here]) {
+    state_.queued[here] = 1;
+    state_.revisit_queue.push_back(int(here));
+  }
+  const double dt = stepDuration(ctl.action, g.cell_m, settings_.uav.max_speed_mps, traffic_->stepLength());
+  const auto t1 = Clock::now();
+  traffic_->advance(dt);
+  const auto t2 = Clock::now();
+
+  StepEvents ev;
+  ev.paused = ctl.action == Action::Pause;
+  bool returned = false;
+  core::Vec2 motion = core::Vec2::Zero();
+  if (ev.paused) {
+    ++state_.pauses;
+  } else {
+    const deck::Cell next = target(state_.uav, ctl.action);
+    const size_t i = size_t(g.index(next));
+    returned = state_.visited[i] != 0;
+    ev.new_location = !returned;
+    ev.revisit = returned && state_.complete[i];
+    state_.visited[i] = 1;
+    motion = g.centre(next) - g.centre(state_.uav);
+    state_.uav = next;
+    state_.pauses = 0;
+    state_.path.push_back(next);
+  }
+  ++state_.steps;
+  const double before = times_.occupancy + times_.render + times_.detect + times_.bookkeeping;
+  ev.new_cracks = observe(motion) + state_.pending_cracks;
+  const double observed = times_.occupancy + times_.render + times_.detect + times_.bookkeeping - before;
+  state_.pending_cracks = 0;
+  state_.time_s = traffic_->time() - state_.start_time_s;
+  state_.completed = allComplete();
+  ev.completed = state_.completed && !state_.end_paid;
+  state_.end_paid = state_.completed;
+  const double reward = stepReward(cfg.reward, ev);
+  state_.truncated = !state_.completed && state_.steps >= cfg.max_steps;
+  state_.metrics.step(ctl, returned, reward);
+
+  last_.requested = requested;
+  last_.control = ctl;
+  last_.events = ev;
+  last_.reward = reward;
+  last_.duration_s = dt;
+  rl::StepResult out = result(reward);
+
+  times_.traffic += seconds(t1, t2);
+  times_.bookkeeping += seconds(t0, Clock::now()) - seconds(t1, t2) - observed;
+  ++times_.steps;
+  return out;
+}
+
+rl::StepResult InspectionEnv::result(double reward) const {
+  rl::StepResult r;
+  r.observation = observation();
+  r.reward = reward;
+  r.terminated = state_.completed;
+  r.truncated = state_.truncated;
+  r.info = {{"forced_pause", last_.control.forced ? 1.0 : 0.0},
+            {"skip", last_.control.skip ? 1.0 : 0.0},
+            {"paused", last_.events.paused ? 1.0 : 0.0},
+            {"new_cracks", double(last_.events.new_cracks)},
+            {"time_s", state_.time_s},
+            {"coverage", state_.coverage->fraction()},
+            {"queued", double(state_.revisit_queue.size())}};
+  if (done()) r.info["completion_time_s"] = state_.time_s;
+  return r;
+}
+
+rl::Observation InspectionEnv::observation() const {
+  GridState s;
+  s.grid = &deck_.grid;
+  s.surveyable = &deck_.surveyable;
+  s.complete = &state_.complete;
+  s.crack = &state_.crack;
+  s.traffic = &state_.traffic;
+  s.queued = &state_.queued;
+  s.uav = state_.uav;
+  s.pauses = state_.pauses;
+  s.pause_limit = settings_.env.pause_limit;
+  s.coverage = state_.coverage ? state_.coverage->fraction() : 0.0;
+  return encodeObservation(layout_, s);
+}
+
+EpisodeMetrics InspectionEnv::metrics() const {
+  return state_.metrics.snapshot(state_.time_s, state_.coverage ? state_.coverage->fraction() : 0.0, state_.completed,
+                                 state_.truncated);
+}
+
+}  // namespace shm::env

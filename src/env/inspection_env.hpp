@@ -1,0 +1,119 @@
+#pragma once
+// The paper's inspection MDP (Sec. IV) over a bridge deck with live traffic, as an rl::Env. One
+// step: the pause/skip rule (Alg. 1) turns the requested action into the one taken; traffic is
+// advanced by the step's duration (a move: cell / speed, a pause: one traffic step); the
+// footprints become occupancy (s_t) and vehicles in the frame; the camera renders the frame under
+// the UAV; the detector reports cracks, deduplicated by location; coverage grows by the deck
+// pixels seen unoccluded; the reward follows Sec. IV-C. The env knows traffic only through
+// TrafficSource and detectors only through detect::Detector.
+
+#include "config/settings.hpp"
+#include "core/bridge.hpp"
+#include "deck/camera.hpp"
+#include "deck/deck_model.hpp"
+#include "deck/renderer.hpp"
+#include "detect/detector.hpp"
+#include "env/episode.hpp"
+#include "env/observation.hpp"
+#include "env/rules.hpp"
+#include "env/traffic_feed.hpp"
+#include "rl/env.hpp"
+#include "traffic/occupancy.hpp"
+
+#include <memory>
+
+namespace shm::env {
+
+/// What the last step did, for policies, recorders and tests.
+struct StepRecord {
+  Action requested = Action::Pause;
+  Control control;          ///< the action taken and whether it was forced or a skip
+  StepEvents events;
+  double reward = 0.0;
+  double duration_s = 0.0;  ///< simulated seconds the step took
+  int detections = 0;       ///< detections the frame gave before deduplication
+};
+
+/// Wall time spent per phase over the env's life, s (for the benchmark's split).
+struct PhaseTimes {
+  double traffic = 0.0;     ///< TrafficSource::advance (SUMO)
+  double occupancy = 0.0;   ///< footprints into occupancy and vehicles in view
+  double render = 0.0;      ///< the camera frame
+  double detect = 0.0;      ///< the detector
+  double bookkeeping = 0.0; ///< rule, coverage, dedupe, matching, reward, observation
+  long steps = 0;
+};
+
+class InspectionEnv final : public rl::Env {
+public:
+  /// The deck of `geometry` surveyed under `settings` (uav, camera, deck, cracks, env, detect,
+  /// traffic.occupancy_resolution_m). `traffic` gives each episode's source; `detector` is flown
+  /// in every episode. Throws core::Error("env", ...) on an invalid setting.
+  InspectionEnv(const config::Settings& settings, const core::BridgeGeometry& geometry, TrafficFactory traffic,
+                std::shared_ptr<const detect::Detector> detector);
+
+  /// New features and texture from `seed`, a new traffic source, the UAV at the base having
+  /// taken its first frame there.
+  rl::Observation reset(std::uint64_t seed) override;
+  /// One control step; throws core::Error("env", ...) for an invalid action or a finished episode.
+  rl::StepResult step(int action) override;
+  /// Pause always; a move only onto a flyable cell of the grid.
+  rl::ActionMask actionMask() const override;
+  int observationSize() const override { return layout_.size(); }
+  int numActions() const override { return kNumActions; }
+
+  /// The current observation (as reset() and step() return it).
+  rl::Observation observation() const;
+  /// The figures of the episode so far.
+  EpisodeMetrics metrics() const;
+
+  const config::Settings& settings() const { return settings_; }
+  const deck::DeckModel& deck() const { return deck_; }
+  const deck::Camera& camera() const { return camera_; }
+  /// Per cell: the UAV may fly there (surveyable cells, or every cell when those are not connected).
+  const std::vector<char>& flyable() const { return flyable_; }
+  const EpisodeModel& episode() const { return model_; }
+  const EpisodeState& state() const { return state_; }
+  const StepRecord& lastStep() const { return last_; }
+  /// The last frame (at the UAV's cell) and the vehicles drawn into it.
+  const deck::Frame& frame() const { return frame_; }
+  const std::vector<deck::VehicleView>& vehiclesInFrame() const { return views_; }
+  const traffic::TrafficSource& traffic() const { return *traffic_; }
+  const detect::Detector& detector() const { return *detector_; }
+  const PhaseTimes& phaseTimes() const { return times_; }
+  /// True once the episode terminated or was truncated.
+  bool done() const { return state_.completed || state_.truncated; }
+
+private:
+  // Traffic has moved: refresh occupancy, then frame, detections and coverage at the UAV cell.
+  // Returns the number of new (deduplicated) detections.
+  int observe(const core::Vec2& motion);
+  bool allComplete() const;
+  rl::StepResult result(double reward) const;
+
+  config::Settings settings_;
+  deck::Camera camera_;
+  deck::DeckModel deck_;
+  std::vector<char> flyable_;
+  ObservationLayout layout_;
+  double texture_res_;
+  TrafficFactory factory_;
+  std::shared_ptr<const detect::Detector> detector_;
+  traffic::Occupancy occupancy_;
+
+  EpisodeModel model_;
+  std::unique_ptr<deck::FrameRenderer> renderer_;
+  std::unique_ptr<traffic::TrafficSource> traffic_;
+  EpisodeState state_;
+  StepRecord last_;
+  deck::Frame frame_;
+  std::vector<deck::VehicleView> views_;
+  std::vector<core::OrientedBox> occluders_;
+  PhaseTimes times_;
+};
+
+/// Cells the UAV may fly over: the surveyable ones when they are 4-connected (a move never has
+/// to leave the deck), otherwise every grid cell, so that a survey can always be completed.
+std::vector<char> flyableCells(const deck::DeckModel& model);
+
+}  // namespace shm::env

@@ -1,0 +1,86 @@
+#include "env/lawnmower.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+
+namespace shm::env {
+
+std::vector<deck::Cell> serpentineOrder(const deck::DeckModel& model) {
+  const deck::Grid& g = model.grid;
+  std::vector<int> rows;
+  for (int r = model.base.row; r < g.rows; ++r) rows.push_back(r);
+  for (int r = model.base.row - 1; r >= 0; --r) rows.push_back(r);
+  // The first row runs away from the base's side of the deck, so the sweep starts where the UAV is.
+  bool forward = model.base.col <= g.cols / 2;
+  std::vector<deck::Cell> out;
+  for (int r : rows) {
+    for (int k = 0; k < g.cols; ++k) {
+      const deck::Cell c{forward ? k : g.cols - 1 - k, r};
+      if (model.surveyable[size_t(g.index(c))]) out.push_back(c);
+    }
+    forward = !forward;
+  }
+  return out;
+}
+
+std::vector<deck::Cell> shortestPath(const deck::Grid& grid, const std::vector<char>& flyable, const deck::Cell& from,
+                                     const deck::Cell& to) {
+  if (!grid.inside(from) || !grid.inside(to)) return {};
+  std::vector<int> parent(size_t(grid.count()), -1);
+  const int start = grid.index(from), goal = grid.index(to);
+  parent[size_t(start)] = start;
+  std::deque<int> open{start};
+  while (!open.empty() && parent[size_t(goal)] < 0) {
+    const int i = open.front();
+    open.pop_front();
+    for (Action a : kMoves) {
+      const deck::Cell n = target(grid.cell(i), a);
+      if (!grid.inside(n)) continue;
+      const int j = grid.index(n);
+      if (parent[size_t(j)] >= 0 || !flyable[size_t(j)]) continue;
+      parent[size_t(j)] = i;
+      open.push_back(j);
+    }
+  }
+  if (parent[size_t(goal)] < 0) return {};
+  std::vector<deck::Cell> path;
+  for (int i = goal; i != start; i = parent[size_t(i)]) path.push_back(grid.cell(i));
+  path.push_back(from);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+LawnmowerPolicy::LawnmowerPolicy(const InspectionEnv& env) : env_(env), order_(serpentineOrder(env.deck())) {}
+
+deck::Cell LawnmowerPolicy::goal() const {
+  const EpisodeState& s = env_.state();
+  const deck::Grid& g = env_.deck().grid;
+  for (const deck::Cell& c : order_)
+    if (!s.visited[size_t(g.index(c))]) return c;
+  // Sweep done: the nearest unfinished cell, the queue's order breaking ties. The current cell
+  // comes last, so a cell skipped again is left for the others first.
+  std::vector<int> todo = s.revisit_queue;
+  for (size_t i = 0; i < s.complete.size(); ++i)
+    if (env_.deck().surveyable[i] && !s.complete[i] && std::find(todo.begin(), todo.end(), int(i)) == todo.end())
+      todo.push_back(int(i));
+  deck::Cell best = s.uav;
+  size_t best_len = std::numeric_limits<size_t>::max();
+  for (int i : todo) {
+    const deck::Cell c = g.cell(i);
+    if (c == s.uav) continue;
+    const size_t len = shortestPath(g, env_.flyable(), s.uav, c).size();
+    if (len > 0 && len < best_len) best = c, best_len = len;
+  }
+  return best;
+}
+
+int LawnmowerPolicy::act(const rl::Observation&, const rl::ActionMask&, core::Rng&) {
+  const deck::Cell here = env_.state().uav;
+  const deck::Cell to = goal();
+  if (to == here) return int(Action::Pause);
+  const std::vector<deck::Cell> path = shortestPath(env_.deck().grid, env_.flyable(), here, to);
+  return path.size() >= 2 ? int(moveBetween(here, path[1])) : int(Action::Pause);
+}
+
+}  // namespace shm::env

@@ -1,0 +1,24 @@
+#include "env/rules.hpp"
+
+namespace shm::env {
+
+Control applyPauseRule(Action requested, const CellStatus& cell, int pause_limit) {
+  if (cell.traffic && !cell.complete && cell.pauses < pause_limit)
+    return {Action::Pause, requested != Action::Pause, false};
+  return {requested, false, requested != Action::Pause && !cell.complete};
+}
+
+double stepDuration(Action taken, double cell_m, double speed_mps, double traffic_step_s) {
+  return taken == Action::Pause ? traffic_step_s : cell_m / speed_mps;
+}
+
+double stepReward(const config::RewardConfig& r, const StepEvents& e) {
+  double total = e.paused ? r.pause : r.move;
+  if (e.new_location) total += r.new_location;
+  if (e.revisit) total += r.revisit;
+  total += r.crack * e.new_cracks;
+  if (e.completed) total += r.end;
+  return total;
+}
+
+}  // namespace shm::env

@@ -1,0 +1,48 @@
+#pragma once
+// The rules of the inspection MDP as pure functions, so they are tested without rendering:
+// the pause/skip rule of Algorithm 1, the time model of a step and the reward of Sec. IV-C.
+
+#include "config/env.hpp"
+#include "env/action.hpp"
+
+namespace shm::env {
+
+/// What the pause/skip rule sees of the UAV's current cell.
+struct CellStatus {
+  bool traffic = false;   ///< s_t: a vehicle covers deck area of the cell now
+  bool complete = false;  ///< the cell's inspected share reached env.cell_complete_fraction
+  int pauses = 0;         ///< consecutive pauses taken at this cell so far (Alg. 1's t_pause)
+};
+
+/// The action the UAV really takes.
+struct Control {
+  Action action = Action::Pause;
+  bool forced = false;  ///< the rule turned the requested move into a pause
+  bool skip = false;    ///< the UAV leaves the cell incomplete; it is queued for a revisit
+};
+
+/// Algorithm 1: while the cell has traffic, is not complete and fewer than `pause_limit` (delta)
+/// pauses were taken here, the UAV pauses whatever was requested; otherwise the requested
+/// action is taken. A move away from an incomplete cell (after delta pauses, or when no traffic
+/// hides what is left) is a skip.
+Control applyPauseRule(Action requested, const CellStatus& cell, int pause_limit);
+
+/// Simulated seconds a step takes: a move flies one cell at the UAV's speed (cell_m / speed),
+/// a pause waits one traffic step. Traffic is advanced by exactly this.
+double stepDuration(Action taken, double cell_m, double speed_mps, double traffic_step_s);
+
+/// What happened in a step, as the reward sees it.
+struct StepEvents {
+  bool paused = false;        ///< the action taken was a pause
+  bool new_location = false;  ///< entered a cell never visited before
+  bool revisit = false;       ///< entered a cell already surveyed (complete)
+  int new_cracks = 0;         ///< detections not seen before (deduplicated by location)
+  bool completed = false;     ///< the survey became complete with this step
+};
+
+/// Sec. IV-C: r_p for a pause, else r_m (a pause is the neutral step, the temporal penalty is
+/// for flying), plus r_nl for a new location, r_v for a revisit, r_c per new crack and r_e on
+/// completion.
+double stepReward(const config::RewardConfig& r, const StepEvents& e);
+
+}  // namespace shm::env

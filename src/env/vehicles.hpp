@@ -1,0 +1,22 @@
+#pragma once
+// Traffic footprints as the camera and the coverage see them. Only vehicles that can touch the
+// camera footprint are kept: at high density hundreds of vehicles are on the deck, a frame shows
+// a handful, and every kept one costs rasterisation.
+
+#include "core/geometry.hpp"
+#include "deck/vehicle.hpp"
+#include "traffic/traffic_source.hpp"
+
+#include <vector>
+
+namespace shm::env {
+
+/// True when `box` may overlap `view`: its bounding circle against the view's axis-aligned bounds.
+bool mayOverlap(const core::OrientedBox& box, const core::OrientedBox& view);
+
+/// The footprints that may overlap `view`, as VehicleViews (kind from the SUMO type, a stable
+/// paint grey from the id). `out` is reused.
+void vehiclesInView(const std::vector<traffic::Footprint>& footprints, const core::OrientedBox& view,
+                    std::vector<deck::VehicleView>& out);
+
+}  // namespace shm::env

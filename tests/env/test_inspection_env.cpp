@@ -1,0 +1,177 @@
+#include "core/error.hpp"
+#include "env/inspection_env.hpp"
+#include "fixture.hpp"
+#include "rl/conformance.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace shm;
+using namespace shm::env;
+
+namespace {
+
+// Steps `env` with a requested action that must be valid; returns the result.
+rl::StepResult act(InspectionEnv& env, Action a) { return env.step(int(a)); }
+
+}  // namespace
+
+TEST_CASE("InspectionEnv passes the rl conformance check without traffic", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
+  const rl::ConformanceResult r = rl::checkConformance(env, {2, 1000, 7});
+  INFO(r.report());
+  CHECK(r.ok());
+  CHECK(r.episodes == 2);
+}
+
+TEST_CASE("InspectionEnv passes the rl conformance check with scripted moving traffic", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  s.env.pause_limit = 20;
+  InspectionEnv env(s, deck, test::laneTraffic(deck, 12), test::canny());
+  const rl::ConformanceResult r = rl::checkConformance(env, {2, 1000, 11});
+  INFO(r.report());
+  CHECK(r.ok());
+}
+
+TEST_CASE("grid, observation size and mask on a 5 x 3 deck", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
+  CHECK(env.deck().grid.cols == 5);
+  CHECK(env.deck().grid.rows == 3);
+  CHECK(env.observationSize() == 5 * 25 + 5 + 16);
+  CHECK(env.numActions() == 5);
+  const rl::Observation o = env.reset(3);
+  CHECK(o.size() == env.observationSize());
+  CHECK(env.state().uav == deck::Cell{0, 0});
+  // At the base corner only up, right and pause are allowed.
+  CHECK(env.actionMask() == rl::ActionMask{true, false, false, true, true});
+  CHECK_THROWS_AS(act(env, Action::Left), core::Error);
+  // The base is inspected by the reset frame: with no traffic, complete.
+  CHECK(env.state().complete[0]);
+  CHECK(env.state().visited[0]);
+}
+
+TEST_CASE("a move takes cell / speed and advances traffic by it; a pause one step", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
+  env.reset(1);
+  const rl::StepResult r = act(env, Action::Right);
+  CHECK(r.info.at("time_s") == Approx(1.0));  // 20 m at 20 m/s: two traffic steps of 0.5 s
+  CHECK(env.traffic().time() == Approx(1.0));
+  CHECK(env.lastStep().duration_s == Approx(1.0));
+  act(env, Action::Pause);
+  CHECK(env.traffic().time() == Approx(1.5));
+  CHECK(env.metrics().completion_time_s == Approx(1.5));
+  CHECK(env.state().uav == deck::Cell{1, 0});
+}
+
+TEST_CASE("rewards: new location, revisit of a surveyed cell, and a neutral pause", "[env]") {
+  config::Settings s = test::smallSettings();
+  s.cracks.count = 0;  // no crack rewards in the way
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(s, deck, test::noTraffic(), test::canny());
+  env.reset(5);
+  CHECK(act(env, Action::Right).reward == Approx(-1 + 5));
+  CHECK(act(env, Action::Left).reward == Approx(-1 - 1));
+  CHECK(act(env, Action::Pause).reward == Approx(0.0));
+  const EpisodeMetrics m = env.metrics();
+  CHECK(m.steps == 3);
+  CHECK(m.revisits == 1);
+  CHECK(m.total_reward == Approx(2.0));
+}
+
+TEST_CASE("traffic over an unfinished cell overrides a move with a pause and says so", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  s.env.pause_limit = 3;
+  // A truck parked in the base cell for 10 s: the reset frame cannot complete the base.
+  InspectionEnv env(s, deck,
+                    [](std::uint64_t) { return std::make_unique<test::ParkedTraffic>(core::Vec2(10, 10), 10.0); },
+                    test::canny());
+  env.reset(2);
+  CHECK_FALSE(env.state().complete[0]);
+  CHECK(env.state().traffic[0]);
+  for (int i = 0; i < 3; ++i) {
+    const rl::StepResult r = act(env, Action::Right);
+    CHECK(r.info.at("forced_pause") == 1.0);
+    CHECK(env.state().uav == deck::Cell{0, 0});
+    CHECK(r.reward == Approx(10.0 * r.info.at("new_cracks")));  // r_p = 0, plus any crack the reset frame found
+  }
+  CHECK(env.state().pauses == 3);
+  // delta pauses reached: the move goes through and the base is queued.
+  const rl::StepResult r = act(env, Action::Right);
+  CHECK(r.info.at("skip") == 1.0);
+  CHECK(r.info.at("forced_pause") == 0.0);
+  CHECK(env.state().uav == deck::Cell{1, 0});
+  CHECK(env.state().queued[0]);
+  CHECK(env.state().revisit_queue == std::vector<int>{0});
+  CHECK(env.metrics().skips == 1);
+  CHECK(env.metrics().forced_pauses == 3);
+}
+
+TEST_CASE("same seed, same actions: the same trajectory; another seed: another deck", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(test::smallSettings(), deck, test::laneTraffic(deck, 8), test::canny());
+  const std::vector<Action> plan = {Action::Right, Action::Up, Action::Pause, Action::Right, Action::Down, Action::Right};
+  auto run = [&](std::uint64_t seed) {
+    std::vector<rl::Observation> obs{env.reset(seed)};
+    std::vector<double> rewards;
+    for (Action a : plan) {
+      const rl::StepResult r = act(env, a);
+      obs.push_back(r.observation);
+      rewards.push_back(r.reward);
+    }
+    return std::pair{obs, rewards};
+  };
+  const auto a = run(9);
+  const auto truth9 = env.episode().truth.cracks.front().spine;
+  const auto b = run(9);
+  CHECK(a.second == b.second);
+  for (size_t i = 0; i < a.first.size(); ++i) CHECK(a.first[i] == b.first[i]);
+  run(10);
+  CHECK(env.episode().truth.cracks.front().spine != truth9);
+}
+
+TEST_CASE("stepping a finished episode is refused", "[env]") {
+  config::Settings s = test::smallSettings();
+  s.env.max_steps = 2;
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(s, deck, test::noTraffic(), test::canny());
+  env.reset(1);
+  CHECK_FALSE(act(env, Action::Pause).truncated);
+  const rl::StepResult r = act(env, Action::Pause);
+  CHECK(r.truncated);
+  CHECK_FALSE(r.terminated);
+  CHECK(env.metrics().truncated);
+  CHECK_THROWS_AS(act(env, Action::Pause), core::Error);
+}
+
+TEST_CASE("invalid settings are refused with the setting's name", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  s.env.obs_window = 4;
+  CHECK_THROWS_WITH(InspectionEnv(s, deck, test::noTraffic(), test::canny()), Catch::Contains("env.obs_window"));
+  s = test::smallSettings();
+  s.env.cell_complete_fraction = 1.5;
+  CHECK_THROWS_WITH(InspectionEnv(s, deck, test::noTraffic(), test::canny()), Catch::Contains("cell_complete_fraction"));
+}
+
+TEST_CASE("flyable cells are the surveyable ones when connected, else the whole grid", "[env]") {
+  core::BridgeGeometry g = test::rectangleDeck(100, 60);
+  // An L-shaped deck: bottom row and the left column.
+  g.area = {{core::Vec2(0, 0), core::Vec2(100, 0), core::Vec2(100, 20), core::Vec2(20, 20), core::Vec2(20, 60),
+             core::Vec2(0, 60)}};
+  const deck::DeckModel l = deck::buildDeckModel(g, {}, 20.0);
+  const std::vector<char> fl = flyableCells(l);
+  CHECK(std::count(fl.begin(), fl.end(), 1) == 7);
+  CHECK_FALSE(fl[size_t(l.grid.index({2, 1}))]);
+  // Two pieces joined only at a corner: not 4-connected, so every cell is flyable.
+  g.area = {{core::Vec2(0, 0), core::Vec2(20, 0), core::Vec2(20, 20), core::Vec2(0, 20)},
+            {core::Vec2(20, 20), core::Vec2(40, 20), core::Vec2(40, 40), core::Vec2(20, 40)}};
+  g.length = 40;
+  g.breadth = 40;
+  const deck::DeckModel d = deck::buildDeckModel(g, {}, 20.0);
+  const std::vector<char> all = flyableCells(d);
+  CHECK(std::count(all.begin(), all.end(), 1) == 4);
+}

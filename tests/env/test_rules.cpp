@@ -1,0 +1,69 @@
+#include "env/rules.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace shm;
+using namespace shm::env;
+
+TEST_CASE("pause rule: traffic over an unfinished cell forces a pause until delta pauses", "[env]") {
+  const int delta = 200;
+  const Control c = applyPauseRule(Action::Right, {true, false, 0}, delta);
+  CHECK(c.action == Action::Pause);
+  CHECK(c.forced);
+  CHECK_FALSE(c.skip);
+  CHECK(applyPauseRule(Action::Right, {true, false, 199}, delta).action == Action::Pause);
+  // A requested pause under the rule is not an override.
+  const Control asked = applyPauseRule(Action::Pause, {true, false, 3}, delta);
+  CHECK(asked.action == Action::Pause);
+  CHECK_FALSE(asked.forced);
+}
+
+TEST_CASE("pause rule: after delta pauses the move is a skip of the unfinished cell", "[env]") {
+  const Control c = applyPauseRule(Action::Up, {true, false, 200}, 200);
+  CHECK(c.action == Action::Up);
+  CHECK_FALSE(c.forced);
+  CHECK(c.skip);
+  // Staying after delta is the policy's choice, not a skip.
+  CHECK_FALSE(applyPauseRule(Action::Pause, {true, false, 250}, 200).skip);
+}
+
+TEST_CASE("pause rule: no traffic or a complete cell lets the move through", "[env]") {
+  const Control free = applyPauseRule(Action::Left, {false, true, 0}, 200);
+  CHECK(free.action == Action::Left);
+  CHECK_FALSE(free.forced);
+  CHECK_FALSE(free.skip);
+  const Control done = applyPauseRule(Action::Left, {true, true, 0}, 200);
+  CHECK(done.action == Action::Left);
+  CHECK_FALSE(done.skip);
+  // Leaving an unfinished cell without traffic (footprint smaller than the cell) is a skip too.
+  CHECK(applyPauseRule(Action::Down, {false, false, 0}, 200).skip);
+  // delta = 0: never pause.
+  CHECK(applyPauseRule(Action::Down, {true, false, 0}, 0).action == Action::Down);
+}
+
+TEST_CASE("a move takes cell / speed, a pause one traffic step", "[env]") {
+  CHECK(stepDuration(Action::Up, 100.0, 25.0, 0.5) == Approx(4.0));
+  CHECK(stepDuration(Action::Right, 20.0, 25.0, 0.5) == Approx(0.8));
+  CHECK(stepDuration(Action::Pause, 100.0, 25.0, 0.5) == Approx(0.5));
+  CHECK(stepDuration(Action::Pause, 100.0, 25.0, 1.0) == Approx(1.0));
+}
+
+TEST_CASE("rewards follow Sec. IV-C with the paper's defaults", "[env]") {
+  const config::RewardConfig r;
+  CHECK(stepReward(r, {}) == Approx(-1.0));                           // r_m
+  CHECK(stepReward(r, {true, false, false, 0, false}) == Approx(0.0)); // r_p replaces r_m
+  CHECK(stepReward(r, {false, true, false, 0, false}) == Approx(4.0)); // r_m + r_nl
+  CHECK(stepReward(r, {false, false, true, 0, false}) == Approx(-2.0));// r_m + r_v
+  CHECK(stepReward(r, {true, false, false, 2, false}) == Approx(20.0));// r_p + 2 r_c
+  CHECK(stepReward(r, {false, true, false, 1, true}) == Approx(-1 + 5 + 10 + 20));
+}
+
+TEST_CASE("rewards come from the config", "[env]") {
+  config::RewardConfig r;
+  r.move = -0.5;
+  r.pause = -0.1;
+  r.crack = 3.0;
+  r.end = 100.0;
+  CHECK(stepReward(r, {}) == Approx(-0.5));
+  CHECK(stepReward(r, {true, false, false, 1, true}) == Approx(-0.1 + 3.0 + 100.0));
+}
