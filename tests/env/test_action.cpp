@@ -6,7 +6,7 @@
 using namespace shm;
 using namespace shm::env;
 
-TEST_CASE("moves change one grid coordinate, up is +row and right is +col", "[env]") {
+TEST_CASE("moves change one grid coordinate - up is +row and right is +col", "[env]") {
   const deck::Cell c{3, 2};
   CHECK(target(c, Action::Up) == deck::Cell{3, 3});
   CHECK(target(c, Action::Down) == deck::Cell{3, 1});

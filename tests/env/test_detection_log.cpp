@@ -18,13 +18,13 @@ detect::Detection along(double x0, double x1, double y) {
 
 }  // namespace
 
-TEST_CASE("detection gap: overlapping regions touch, parallel ones are apart by their spacing", "[env]") {
+TEST_CASE("detection gap: overlapping regions touch - parallel ones are apart by their spacing", "[env]") {
   CHECK(detectionGap(along(0, 10, 0), along(5, 15, 0)) == Approx(0.0));
   CHECK(detectionGap(along(0, 10, 0), along(0, 10, 3)) == Approx(2.5));  // 3 m minus two half-widths
   CHECK(detectionGap(along(0, 10, 0), along(14, 20, 0)) == Approx(3.5));
 }
 
-TEST_CASE("the same crack seen again, or its other end from the next cell, is not new", "[env]") {
+TEST_CASE("the same crack seen again or its other end seen from the next cell is not new", "[env]") {
   DetectionLog log(2.0);
   CHECK(log.fresh({along(0, 10, 0)}) == std::vector<size_t>{0});
   log.add({along(0, 10, 0), {}, 0, 0.0});

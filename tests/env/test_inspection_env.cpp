@@ -34,7 +34,7 @@ TEST_CASE("InspectionEnv passes the rl conformance check with scripted moving tr
   CHECK(r.ok());
 }
 
-TEST_CASE("grid, observation size and mask on a 5 x 3 deck", "[env]") {
+TEST_CASE("grid and observation size and mask on a 5 x 3 deck", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
   CHECK(env.deck().grid.cols == 5);
@@ -66,7 +66,7 @@ TEST_CASE("a move takes cell / speed and advances traffic by it; a pause one ste
   CHECK(env.state().uav == deck::Cell{1, 0});
 }
 
-TEST_CASE("rewards: new location, revisit of a surveyed cell, and a neutral pause", "[env]") {
+TEST_CASE("rewards: new location and revisit of a surveyed cell and a neutral pause", "[env]") {
   config::Settings s = test::smallSettings();
   s.cracks.count = 0;  // no crack rewards in the way
   const auto deck = test::rectangleDeck(100, 60);
@@ -110,7 +110,7 @@ TEST_CASE("traffic over an unfinished cell overrides a move with a pause and say
   CHECK(env.metrics().forced_pauses == 3);
 }
 
-TEST_CASE("same seed, same actions: the same trajectory; another seed: another deck", "[env]") {
+TEST_CASE("same seed - same actions: the same trajectory; another seed: another deck", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::laneTraffic(deck, 8), test::canny());
   const std::vector<Action> plan = {Action::Right, Action::Up, Action::Pause, Action::Right, Action::Down, Action::Right};
@@ -157,7 +157,7 @@ TEST_CASE("invalid settings are refused with the setting's name", "[env]") {
   CHECK_THROWS_WITH(InspectionEnv(s, deck, test::noTraffic(), test::canny()), Catch::Contains("cell_complete_fraction"));
 }
 
-TEST_CASE("flyable cells are the surveyable ones when connected, else the whole grid", "[env]") {
+TEST_CASE("flyable cells are the surveyable ones when connected - else the whole grid", "[env]") {
   core::BridgeGeometry g = test::rectangleDeck(100, 60);
   // An L-shaped deck: bottom row and the left column.
   g.area = {{core::Vec2(0, 0), core::Vec2(100, 0), core::Vec2(100, 20), core::Vec2(20, 20), core::Vec2(20, 60),

@@ -7,7 +7,7 @@
 using namespace shm;
 using namespace shm::env;
 
-TEST_CASE("serpentine order visits every surveyable cell, neighbours in turn on a rectangle", "[env]") {
+TEST_CASE("serpentine order visits every surveyable cell - neighbours in turn on a rectangle", "[env]") {
   const deck::DeckModel m = deck::buildDeckModel(test::rectangleDeck(100, 60), {}, 20.0);
   const std::vector<deck::Cell> order = serpentineOrder(m);
   REQUIRE(order.size() == 15);
@@ -50,7 +50,7 @@ TEST_CASE("without traffic the lawnmower completes a rectangle in exactly n - 1 
   CHECK(r.metrics.total_reward == Approx(14 * 4 + 20 + 10 * r.metrics.detections));
 }
 
-TEST_CASE("a cell blocked past delta pauses is skipped, then revisited and completed", "[env]") {
+TEST_CASE("a cell blocked past delta pauses is skipped - then revisited and completed", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   config::Settings s = test::smallSettings();
   s.env.pause_limit = 10;

@@ -5,7 +5,7 @@
 using namespace shm;
 using namespace shm::env;
 
-TEST_CASE("metrics count steps, pauses, skips, revisits and reward", "[env]") {
+TEST_CASE("metrics count steps pauses skips revisits and reward", "[env]") {
   MetricsTracker t;
   t.begin(4);
   t.step({Action::Right, false, false}, false, 4.0);
@@ -27,7 +27,7 @@ TEST_CASE("metrics count steps, pauses, skips, revisits and reward", "[env]") {
   CHECK(m.cracks_total == 4);
 }
 
-TEST_CASE("cracks detected counts distinct real cracks, false detections the rest", "[env]") {
+TEST_CASE("cracks detected counts distinct real cracks - false detections the rest", "[env]") {
   MetricsTracker t;
   t.begin(3);
   t.detection({detect::MatchKind::TrueCrack, 1, 0.0});

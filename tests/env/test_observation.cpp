@@ -74,7 +74,7 @@ TEST_CASE("cells outside the grid read as zero in every channel", "[env]") {
   CHECK(o.segment(0, 25).sum() == Approx(6));
 }
 
-TEST_CASE("scalars: position, s_t, pause counter and coverage", "[env]") {
+TEST_CASE("scalars: position s_t pause counter and coverage", "[env]") {
   World w(5, 3);
   w.traffic[size_t(w.grid.index({4, 1}))] = 1;
   const Eigen::VectorXf o = encodeObservation({3, 2}, w.at({4, 1}, 50));

@@ -41,7 +41,7 @@ TEST_CASE("pause rule: no traffic or a complete cell lets the move through", "[e
   CHECK(applyPauseRule(Action::Down, {true, false, 0}, 0).action == Action::Down);
 }
 
-TEST_CASE("a move takes cell / speed, a pause one traffic step", "[env]") {
+TEST_CASE("a move takes cell / speed - a pause one traffic step", "[env]") {
   CHECK(stepDuration(Action::Up, 100.0, 25.0, 0.5) == Approx(4.0));
   CHECK(stepDuration(Action::Right, 20.0, 25.0, 0.5) == Approx(0.8));
   CHECK(stepDuration(Action::Pause, 100.0, 25.0, 0.5) == Approx(0.5));

@@ -7,7 +7,7 @@
 using namespace shm;
 using namespace shm::env;
 
-TEST_CASE("runEpisode returns the path, the detections and a frame per step", "[env]") {
+TEST_CASE("runEpisode returns the path and the detections and a frame per step", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::laneTraffic(deck, 6), test::canny());
   LawnmowerPolicy mower(env);
@@ -30,7 +30,7 @@ TEST_CASE("runEpisode returns the path, the detections and a frame per step", "[
   }
 }
 
-TEST_CASE("Canny in the loop finds real cracks, each rewarded once", "[env]") {
+TEST_CASE("Canny in the loop finds real cracks - each rewarded once", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   config::Settings s = test::smallSettings();
   s.cracks.min_width_m = 0.3;  // wide enough for a 0.16 m GSD camera to see clearly
