@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -34,8 +35,12 @@ public:
       std::ifstream in(path);
       std::string line;
       std::getline(in, line);
-      while (std::getline(in, line))
-        if (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= keep_upto) body += line + "\n";
+      while (std::getline(in, line)) {
+        // Rows whose update number does not parse are half-written lines from an interrupted run.
+        char* end = nullptr;
+        const long long update = std::strtoll(line.c_str(), &end, 10);
+        if (end != line.c_str() && *end == ',' && update <= keep_upto) body += line + "\n";
+      }
     }
     std::ofstream out(path, std::ios::trunc);
     out << body;
