@@ -127,7 +127,7 @@ TEST_CASE("a stopped and resumed run ends bit for bit where the uninterrupted ru
   CHECK(first.stopped);
   CHECK(first.updates == 3);
   // A later write of the curve that the checkpoint does not cover is dropped on resume.
-  { std::ofstream(split / "learning_curve.csv", std::ios::app) << "4,384,junk\n3,half-writ"; }
+  { std::ofstream(split / "learning_curve.csv", std::ios::app) << "4,384,junk\nhalf-wri"; }
   o.resume = true;
   test::Gridworld other;  // a fresh env instance: the trainer replays the unfinished episode
   const TrainResult second = train(other, smallConfig(), o);
