@@ -175,6 +175,7 @@ public:
 private:
   static constexpr const char* kPoi = "shm.deck";
   static inline bool active_ = false;  ///< libsumo holds one simulation per process; so do we
+  static constexpr double kLateral = 5.0;  ///< m, lateral offset allowance of a front position (TraCI; libsumo: half lane width)
 
   struct Managed {
     std::string road;
@@ -228,14 +229,14 @@ private:
     });
     if (!cfg.fcd_output.empty()) writeSizes(vehicleSizesPath(cfg.fcd_output));
 
-    const core::Vec2 centre = geometry_.frame.toParent({0.5 * geometry_.length, 0.5 * geometry_.breadth});
-    const double radius = 0.5 * std::hypot(geometry_.length, geometry_.breadth) + 30.0;
-    std::vector<int> vars{libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
-                          libsumo::VAR_WIDTH, libsumo::VAR_TYPE, libsumo::VAR_SPEED};
-    if (fixed_ >= 0) vars.insert(vars.end(), {libsumo::VAR_ROAD_ID, libsumo::VAR_LANEPOSITION, libsumo::VAR_LANE_INDEX});
     sumoCall("SUMO subscription", [&] {
-      Api::POI::add(kPoi, centre.x(), centre.y(), libsumo::TraCIColor(0, 0, 0, 0));
-      Api::POI::subscribeContext(kPoi, libsumo::CMD_GET_VEHICLE_VARIABLE, radius, vars);
+      if constexpr (Api::traci) {
+        const core::Vec2 centre = geometry_.frame.toParent({0.5 * geometry_.length, 0.5 * geometry_.breadth});
+        Api::POI::add(kPoi, centre.x(), centre.y(), libsumo::TraCIColor(0, 0, 0, 0));
+      } else {
+        readLaneShapes();
+      }
+      widenSearch();
       return 0;
     });
     if (fixed_ > 0) placeFixed();
@@ -303,42 +304,212 @@ private:
       if (fixed_ >= 0) {
         for (long i = 0; i < n; ++i) {
           keepFixed();
-          Api::Simulation::step();
-          ++steps_;
+          step();
           refresh();
         }
-      } else {
+      } else if constexpr (Api::traci) {
         steps_ += n;
         Api::Simulation::step(double(steps_) * step_);
+        refresh();
+      } else {
+        for (long i = 0; i < n; ++i) step();
         refresh();
       }
       return 0;
     });
   }
 
+  void step() {
+    Api::Simulation::step();
+    ++steps_;
+    if constexpr (!Api::traci) trackParking();
+  }
+
+  // ---- vehicle data ----------------------------------------------------------------------------
+  //
+  // A vehicle's footprint lies within reach_ of its reported front position (reach_ >= the
+  // diagonal of the largest type seen, and >= 30 m), so every vehicle overlapping the deck has its
+  // front inside the deck rectangle grown by reach_ (plus half a lane width for lateral offsets).
+  // TraCI: one context subscription on a POI at the deck centre whose radius covers that grown
+  // rectangle. libsumo: the lanes (internal ones too) whose shape passes through the grown
+  // rectangle, with the span of lane positions that does, read once; per step the vehicles on
+  // those lanes plus the parked ones. Both then keep the footprints that overlap the deck, so both
+  // give the same vehicles, ordered by id.
+
+  struct TypeSize {
+    double length = 0, width = 0;
+  };
+
+  /// A lane whose vehicles may overlap the deck: those with lane position in [from, to].
+  struct Candidate {
+    std::string lane;
+    double from = 0, to = 0;
+    bool whole = true;  ///< every position on the lane qualifies
+  };
+
+  struct LaneGeom {
+    std::string id;
+    std::vector<core::Vec2> deck;  ///< shape in deck coordinates
+    double posPerShape = 1.0;      ///< lane position per m along the shape
+    double length = 0.0, halfWidth = 0.0;
+  };
+
+  void readLaneShapes() {
+    for (const auto& id : Api::Lane::getIDList()) {
+      LaneGeom g;
+      g.id = id;
+      for (const auto& p : Api::Lane::getShape(id).value) g.deck.push_back(geometry_.frame.toLocal({p.x, p.y}));
+      g.length = Api::Lane::getLength(id);
+      g.halfWidth = 0.5 * Api::Lane::getWidth(id);
+      double shape = 0.0;
+      for (size_t i = 1; i < g.deck.size(); ++i) shape += (g.deck[i] - g.deck[i - 1]).norm();
+      if (shape > 0.0 && g.length > 0.0) g.posPerShape = g.length / shape;
+      lanes_.push_back(std::move(g));
+    }
+  }
+
+  /// Sets up the search for the current reach_: the subscription (TraCI) or the candidate lanes.
+  void widenSearch() {
+    if constexpr (Api::traci) {
+      const double grow = reach_ + kLateral;
+      const double radius = std::hypot(0.5 * geometry_.length + grow, 0.5 * geometry_.breadth + grow);
+      std::vector<int> vars{libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_TYPE, libsumo::VAR_SPEED};
+      if (fixed_ >= 0) vars.insert(vars.end(), {libsumo::VAR_ROAD_ID, libsumo::VAR_LANEPOSITION, libsumo::VAR_LANE_INDEX});
+      Api::POI::subscribeContext(kPoi, libsumo::CMD_GET_VEHICLE_VARIABLE, radius, vars);
+    } else {
+      candidates_.clear();
+      for (const LaneGeom& g : lanes_) {
+        const double m = reach_ + g.halfWidth;
+        const double x0 = -m, y0 = -m, x1 = geometry_.length + m, y1 = geometry_.breadth + m;
+        double lo = 1e300, hi = -1e300, along = 0.0;
+        const auto inside = [&](const core::Vec2& p) { return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1; };
+        if (g.deck.size() == 1 && inside(g.deck[0])) lo = hi = 0.0;
+        for (size_t i = 1; i < g.deck.size(); ++i) {
+          // Liang-Barsky: the part of segment a-b inside the grown rectangle.
+          const core::Vec2 a = g.deck[i - 1], d = g.deck[i] - a;
+          const double len = d.norm();
+          double t0 = 0.0, t1 = 1.0;
+          bool hit = true;
+          for (const auto& [p, q] : {std::pair{-d.x(), a.x() - x0}, std::pair{d.x(), x1 - a.x()},
+                                     std::pair{-d.y(), a.y() - y0}, std::pair{d.y(), y1 - a.y()}}) {
+            if (p == 0.0) {
+              if (q < 0.0) hit = false;
+            } else if (p < 0.0) {
+              t0 = std::max(t0, q / p);
+            } else {
+              t1 = std::min(t1, q / p);
+            }
+          }
+          if (hit && t0 <= t1) {
+            lo = std::min(lo, along + t0 * len);
+            hi = std::max(hi, along + t1 * len);
+          }
+          along += len;
+        }
+        if (lo > hi) continue;
+        Candidate c;
+        c.lane = g.id;
+        c.from = lo * g.posPerShape - 1.0;
+        c.to = hi * g.posPerShape + 1.0;
+        c.whole = c.from <= 0.0 && c.to >= g.length;
+        candidates_.push_back(std::move(c));
+      }
+    }
+  }
+
+  /// Length and width of a vehicle type, read once per type. A type longer than the current
+  /// reach widens the search from the next step on (both clients alike).
+  const TypeSize& sizeOf(const std::string& type, const std::string& vehicle) {
+    auto it = sizes_.find(type);
+    if (it != sizes_.end()) return it->second;
+    TypeSize t;
+    try {
+      t = {Api::VehicleType::getLength(type), Api::VehicleType::getWidth(type)};
+    } catch (const std::exception&) {
+      // A vehicle-specific type ("type@vehicle") is not listed with the types; its id is unique.
+      t = {Api::Vehicle::getLength(vehicle), Api::Vehicle::getWidth(vehicle)};
+    }
+    const double needed = std::hypot(t.length, t.width) + 2.0;
+    if (needed > reach_) {
+      reach_ = needed;
+      widen_ = true;
+    }
+    return sizes_.emplace(type, t).first->second;
+  }
+
+  /// Adds a vehicle's footprint if it overlaps the deck.
+  void add(const std::string& id, double x, double y, double angle, const std::string& type, double speed) {
+    const TypeSize& size = sizeOf(type, id);
+    Footprint f;
+    f.box = footprintFromSumo(x, y, angle, size.length, size.width, geometry_.frame);
+    if (!overlapsDeck(f.box, geometry_)) return;
+    f.id = id;
+    f.type = type;
+    f.speed_mps = speed;
+    footprints_.push_back(std::move(f));
+  }
+
   void refresh() {
     footprints_.clear();
     managed_.clear();
-    for (const auto& [id, res] : Api::POI::getContextSubscriptionResults(kPoi)) {
-      const auto& pos = static_cast<const libsumo::TraCIPosition&>(*res.at(libsumo::VAR_POSITION));
-      const auto dbl = [&](int var) { return static_cast<const libsumo::TraCIDouble&>(*res.at(var)).value; };
-      Footprint f;
-      f.id = id;
-      f.type = static_cast<const libsumo::TraCIString&>(*res.at(libsumo::VAR_TYPE)).value;
-      const double length = dbl(libsumo::VAR_LENGTH);
-      f.box = footprintFromSumo(pos.x, pos.y, dbl(libsumo::VAR_ANGLE), length, dbl(libsumo::VAR_WIDTH), geometry_.frame);
-      f.speed_mps = dbl(libsumo::VAR_SPEED);
-      if (fixed_ >= 0) {
-        Managed m;
-        m.road = static_cast<const libsumo::TraCIString&>(*res.at(libsumo::VAR_ROAD_ID)).value;
-        m.pos = dbl(libsumo::VAR_LANEPOSITION);
-        m.lane = static_cast<const libsumo::TraCIInt&>(*res.at(libsumo::VAR_LANE_INDEX)).value;
-        m.speed = f.speed_mps;
-        m.length = length;
-        managed_[id] = m;
+    if constexpr (Api::traci) {
+      for (const auto& [id, res] : Api::POI::getContextSubscriptionResults(kPoi)) {
+        const auto& pos = static_cast<const libsumo::TraCIPosition&>(*res.at(libsumo::VAR_POSITION));
+        const auto dbl = [&](int var) { return static_cast<const libsumo::TraCIDouble&>(*res.at(var)).value; };
+        const std::string& type = static_cast<const libsumo::TraCIString&>(*res.at(libsumo::VAR_TYPE)).value;
+        const double speed = dbl(libsumo::VAR_SPEED);
+        add(id, pos.x, pos.y, dbl(libsumo::VAR_ANGLE), type, speed);
+        if (fixed_ >= 0) {
+          Managed& m = managed_[id];
+          m.road = static_cast<const libsumo::TraCIString&>(*res.at(libsumo::VAR_ROAD_ID)).value;
+          m.pos = dbl(libsumo::VAR_LANEPOSITION);
+          m.lane = static_cast<const libsumo::TraCIInt&>(*res.at(libsumo::VAR_LANE_INDEX)).value;
+          m.speed = speed;
+          m.length = sizeOf(type, id).length;
+        }
       }
-      if (overlapsDeck(f.box, geometry_)) footprints_.push_back(std::move(f));
+    } else {
+      // libsumo getters are plain function calls into the simulation in this process, cheaper
+      // than the subscription machinery (a map of shared results per vehicle and value per step).
+      const auto read = [&](const std::string& id) {
+        const libsumo::TraCIPosition pos = Api::Vehicle::getPosition(id);
+        const std::string type = Api::Vehicle::getTypeID(id);
+        const double speed = Api::Vehicle::getSpeed(id);
+        add(id, pos.x, pos.y, Api::Vehicle::getAngle(id), type, speed);
+        if (fixed_ >= 0) {
+          Managed& m = managed_[id];
+          m.road = Api::Vehicle::getRoadID(id);
+          m.pos = Api::Vehicle::getLanePosition(id);
+          m.lane = Api::Vehicle::getLaneIndex(id);
+          m.speed = speed;
+          m.length = sizeOf(type, id).length;
+        }
+      };
+      for (const Candidate& c : candidates_) {
+        for (const std::string& id : Api::Lane::getLastStepVehicleIDs(c.lane)) {
+          if (!c.whole) {
+            const double p = Api::Vehicle::getLanePosition(id);
+            if (p < c.from || p > c.to) continue;
+          }
+          read(id);
+        }
+      }
+      for (const std::string& id : parked_) read(id);
+      std::sort(footprints_.begin(), footprints_.end(), [](const Footprint& a, const Footprint& b) { return a.id < b.id; });
+      footprints_.erase(std::unique(footprints_.begin(), footprints_.end(),
+                                    [](const Footprint& a, const Footprint& b) { return a.id == b.id; }),
+                        footprints_.end());
     }
+    if (widen_) {
+      widen_ = false;
+      widenSearch();
+    }
+  }
+
+  // Parked vehicles are off their lane's vehicle list; the TraCI context includes them, so do we.
+  void trackParking() {
+    for (auto& id : Api::Simulation::getParkingStartingVehiclesIDList()) parked_.insert(std::move(id));
+    for (const auto& id : Api::Simulation::getParkingEndingVehiclesIDList()) parked_.erase(id);
   }
 
   TempDir tmp_;
@@ -353,6 +524,12 @@ private:
   std::map<std::string, Managed> managed_;
   std::map<std::string, size_t> managedRoute_;
   std::map<std::string, double> lengths_;
+  double reach_ = 30.0;  ///< m, see "vehicle data"
+  bool widen_ = false;
+  std::map<std::string, TypeSize> sizes_;
+  std::vector<LaneGeom> lanes_;         // libsumo only
+  std::vector<Candidate> candidates_;   // libsumo only
+  std::set<std::string> parked_;        // libsumo only
 };
 
 }  // namespace

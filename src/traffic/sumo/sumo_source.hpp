@@ -4,10 +4,16 @@
 // the same arguments, so for one seed they give the same vehicles. This header names no SUMO type;
 // the SUMO headers are included only by this folder's .cpp files.
 //
-// Per step the source makes one SUMO call for all vehicle data: a context subscription on a
-// point of interest at the deck centre (radius: the deck's half diagonal plus 30 m for vehicle
-// lengths) returns position, angle, length, width, type and speed of every vehicle near the deck;
-// the footprints that overlap the deck area are kept.
+// Vehicle data per step. TraCI (every getter a socket round trip): one context subscription on a
+// point of interest at the deck centre returns position, angle, type and speed of every vehicle
+// whose front lies within a radius covering the deck rectangle grown by the reach (>= 30 m and
+// >= the diagonal of the largest vehicle type seen, + 5 m lateral allowance). Embedded (libsumo,
+// getters are direct calls, and cheaper than libsumo's subscription results, which build a map of
+// shared results per vehicle and value): the lanes (internal ones included) whose shape passes
+// through the grown rectangle are found once, with the span of lane positions that does; per step
+// the source reads the vehicles on them (plus parked ones) with getters. Length and width come
+// from the vehicle type, read once per type. Both keep the footprints that overlap the deck area,
+// ordered by id, so for one seed they give the same footprints.
 //
 // Fixed-count mode (TrafficConfig.fixed_count = N >= 0): no flows; N "passenger" vehicles drive
 // routes made of bridge edges only, spread over the bridge corridors and their lanes. Before every
