@@ -3,6 +3,7 @@
 #include "../test_nets.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace shm;
 namespace tt = shm::traffic::test;
@@ -17,21 +18,16 @@ std::vector<std::vector<traffic::Footprint>> record(traffic::TrafficSource& src)
   }
   return out;
 }
-}  // namespace
 
-TEST_CASE("TraCI gives the same footprints as embedded SUMO for the same seed", "[traffic]") {
-  const auto dir = tt::freshDir("traci");
-  const std::string net = tt::straightBridgeNet(dir);
-  config::TrafficConfig cfg;
-  cfg.warmup_s = 30.0;
-  cfg.density = config::Density::Medium;
+// Embedded and TraCI runs of `net` with the same seed; returns the number of footprints compared.
+size_t compareSources(const std::string& net, const config::TrafficConfig& cfg, std::uint64_t seed) {
   std::vector<std::vector<traffic::Footprint>> embedded, traci;
   {
-    auto src = traffic::sumo::startEmbedded(cfg, {net, 11, {}});
+    auto src = traffic::sumo::startEmbedded(cfg, {net, seed, {}});
     embedded = record(*src);
   }
   {
-    auto src = traffic::sumo::startTraci(cfg, {net, 11, {}});
+    auto src = traffic::sumo::startTraci(cfg, {net, seed, {}});
     traci = record(*src);
   }
   REQUIRE(embedded.size() == traci.size());
@@ -46,8 +42,41 @@ TEST_CASE("TraCI gives the same footprints as embedded SUMO for the same seed", 
       CHECK(a.box.center.y() == b.box.center.y());
       CHECK(a.box.heading == b.box.heading);
       CHECK(a.box.length == b.box.length);
+      CHECK(a.box.width == b.box.width);
+      CHECK(a.speed_mps == b.speed_mps);
       ++vehicles;
     }
   }
-  CHECK(vehicles > 100);
+  return vehicles;
+}
+}  // namespace
+
+TEST_CASE("TraCI gives the same footprints as embedded SUMO for the same seed", "[traffic]") {
+  const auto dir = tt::freshDir("traci");
+  const std::string net = tt::straightBridgeNet(dir);
+  config::TrafficConfig cfg;
+  cfg.warmup_s = 30.0;
+  cfg.density = config::Density::Medium;
+  CHECK(compareSources(net, cfg, 11) > 100);
+}
+
+// The embedded source finds vehicles by the lanes near the deck, TraCI by a radius around it; on
+// a diagonal deck between approaches, with vehicles entering and leaving, both find the same.
+TEST_CASE("TraCI and embedded agree on a diagonal deck between approaches", "[traffic]") {
+  const auto dir = tt::freshDir("traci-diagonal");
+  const double s = 200 * std::sqrt(0.5);
+  std::string nodes, edges;
+  for (int i = 0; i < 4; ++i)
+    nodes += "<node id='n" + std::to_string(i) + "' x='" + std::to_string(i * s) + "' y='" + std::to_string(i * s) + "'/>";
+  for (int i = 0; i < 3; ++i) {
+    const std::string a = "n" + std::to_string(i), b = "n" + std::to_string(i + 1);
+    const std::string param = i == 1 ? "<param key='bridge' value='true'/>" : "";
+    edges += "<edge id='f" + std::to_string(i) + "' from='" + a + "' to='" + b + "' numLanes='2'>" + param + "</edge>";
+    edges += "<edge id='r" + std::to_string(i) + "' from='" + b + "' to='" + a + "' numLanes='2'>" + param + "</edge>";
+  }
+  const std::string net = tt::netconvert(dir, nodes, edges);
+  config::TrafficConfig cfg;
+  cfg.warmup_s = 40.0;
+  cfg.density = config::Density::High;
+  CHECK(compareSources(net, cfg, 5) > 100);
 }
