@@ -4,7 +4,7 @@
 
 #include "config/settings.hpp"
 #include "core/error.hpp"
-#include "detect/canny.hpp"
+#include "detect/detector.hpp"
 #include "detect/dataset.hpp"
 #include "detect/evaluate.hpp"
 
@@ -27,12 +27,13 @@ int fail(const std::string& msg) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"shm_detect: Canny crack detector as an image classifier (paper Table III)"};
+  CLI::App app{"shm_detect: the Canny or CNN crack detector as an image classifier (paper Table III)"};
   app.set_version_flag("--version", "shm_detect " SHM_VERSION);
-  std::string detector = "canny", dataset, configPath;
+  std::string detector = "canny", dataset, configPath, model;
   std::vector<std::string> images;
   bool quiet = false;
-  app.add_option("--detector", detector, "detector: canny")->check(CLI::IsMember({"canny"}));
+  app.add_option("--detector", detector, "detector: canny or cnn")->check(CLI::IsMember({"canny", "cnn"}));
+  app.add_option("--model", model, "CNN weights (default: the shipped models/crack_cnn.shmnn)");
   app.add_option("--dataset", dataset, "folder with Positive/ and Negative/ images (any size, png or jpg)");
   app.add_option("--config", configPath, "YAML config for the detector settings (default: paper defaults)");
   app.add_flag("--quiet", quiet, "no progress line");
@@ -49,9 +50,11 @@ int main(int argc, char** argv) {
   if (dataset.empty() == images.empty()) return fail("give either --dataset DIR or one or more IMAGE paths");
 
   try {
-    const config::Settings settings = config::loadSettings(configPath);
-    const detect::CannyDetector canny(settings.detect.canny);
-    const detect::Detector& det = canny;
+    config::Settings settings = config::loadSettings(configPath);
+    settings.detect.kind = detector == "cnn" ? config::DetectorKind::Cnn : config::DetectorKind::Canny;
+    if (!model.empty()) settings.detect.cnn.model = model;
+    const std::unique_ptr<detect::Detector> made = detect::makeDetector(settings.detect);
+    const detect::Detector& det = *made;
     if (!dataset.empty()) {
       const detect::Evaluation e = detect::evaluate(det, detect::listDataset(dataset), quiet);
       nlohmann::json j = nlohmann::json::parse(detect::toJson(e));

@@ -1,12 +1,22 @@
-// shm_train_cnn: writes the synthetic crack image set (--make-dataset) in the public
-// "Concrete Crack Images for Classification" layout.
+// shm_train_cnn: the CNN detector's data and training.
+//   --make-dataset DIR --images N --seed S   synthetic close-ups in the public crack set layout
+//   --make-tiles DIR --frames N --seed S     tiles cut from simulator frames (for fine-tuning)
+//   --dataset DIR [--init MODEL] [--freeze-conv] --epochs N --out MODEL
+// Training holds out every 5th image of each class (20 %, as the paper's 32,000 / 8,000 split)
+// and prints one JSON line per epoch and a final line with the held-out accuracy.
 
 #include "core/error.hpp"
+#include "detect/cnn.hpp"
+#include "detect/dataset.hpp"
+#include "detect/sim_frames.hpp"
 #include "detect/synthetic.hpp"
+#include "detect/train_cnn.hpp"
+#include "nn/param_file.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -19,18 +29,30 @@ int fail(const std::string& msg) {
   return 2;
 }
 
+constexpr int kHoldoutStride = 5;  // every 5th image per class is held out: a 80 / 20 split
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"shm_train_cnn: synthetic crack image sets for the CNN detector"};
+  CLI::App app{"shm_train_cnn: data sets and training for the CNN crack detector"};
   app.set_version_flag("--version", "shm_train_cnn " SHM_VERSION);
-  std::string makeDataset;
-  int images = 2000;
+  std::string makeDataset, makeTiles, dataset, out;
+  detect::CnnTrainOptions o;
+  int images = 2000, frames = 100;
   std::uint64_t seed = 1;
   bool quiet = false;
-  app.add_option("--make-dataset", makeDataset, "write a synthetic set to DIR/Positive and DIR/Negative")->required();
-  app.add_option("--images", images, "images in the set, half of them with cracks")->check(CLI::Range(2, 10000000));
-  app.add_option("--seed", seed, "seed: the same seed writes the same images");
+  app.add_option("--make-dataset", makeDataset, "write synthetic close-ups to DIR/Positive and DIR/Negative");
+  app.add_option("--images", images, "close-ups to write, half of them with cracks")->check(CLI::Range(2, 10000000));
+  app.add_option("--make-tiles", makeTiles, "write tiles cut from simulator frames to DIR/Positive and DIR/Negative");
+  app.add_option("--frames", frames, "simulator frames to cut tiles from")->check(CLI::Range(1, 1000000));
+  app.add_option("--dataset", dataset, "train on DIR/Positive and DIR/Negative (any size, png or jpg)");
+  app.add_option("--init", o.init, "start from these weights (fine-tuning)");
+  app.add_flag("--freeze-conv", o.freeze_conv, "with --init: keep its convolutions frozen, train a new head");
+  app.add_option("--epochs", o.epochs, "training epochs")->check(CLI::Range(1, 10000));
+  app.add_option("--lr", o.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
+  app.add_option("--tile", o.tile_px, "net input side, pixels")->check(CLI::Range(32, 512));
+  app.add_option("--out", out, "where to write the trained weights");
+  app.add_option("--seed", seed, "seed: data sets and training are reproducible from it");
   app.add_flag("--quiet", quiet, "no progress line");
   try {
     app.parse(argc, argv);
@@ -41,9 +63,40 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(e.what());
   }
+  const int modes = !makeDataset.empty() + !makeTiles.empty() + !dataset.empty();
+  if (modes != 1) return fail("give exactly one of --make-dataset DIR, --make-tiles DIR or --dataset DIR");
+  if (o.freeze_conv && o.init.empty()) return fail("--freeze-conv needs --init MODEL");
+  o.seed = seed;
+
   try {
-    detect::writeSyntheticDataset(makeDataset, images, seed, quiet);
-    std::cout << nlohmann::json{{"dataset", makeDataset}, {"images", images}, {"seed", seed}}.dump() << std::endl;
+    if (!makeDataset.empty()) {
+      detect::writeSyntheticDataset(makeDataset, images, seed, quiet);
+      std::cout << nlohmann::json{{"dataset", makeDataset}, {"images", images}, {"seed", seed}}.dump() << std::endl;
+      return 0;
+    }
+    if (!makeTiles.empty()) {
+      const auto [pos, neg] = detect::writeTileDataset(makeTiles, frames, seed, o.tile_px, 12, quiet);
+      std::cout << nlohmann::json{{"dataset", makeTiles}, {"frames", frames}, {"positive", pos}, {"negative", neg}, {"seed", seed}}.dump()
+                << std::endl;
+      return 0;
+    }
+    if (out.empty()) return fail("--dataset needs --out MODEL");
+    const auto all = detect::listDataset(dataset);
+    const auto t0 = std::chrono::steady_clock::now();
+    const detect::TileSet train = detect::loadTiles(detect::splitRest(all, kHoldoutStride, 0), o.tile_px, quiet);
+    const detect::TileSet held = detect::loadTiles(detect::splitEvery(all, kHoldoutStride, 0), o.tile_px, quiet);
+    const nn::Sequential<float> net = detect::trainCrackNet(train, o, [&](const nn::EpochStats& e) {
+      std::cout << nlohmann::json{{"epoch", e.epoch}, {"loss", e.loss}, {"train_accuracy", e.accuracy}, {"seconds", e.seconds}}.dump()
+                << std::endl;
+    });
+    const double acc = detect::tileAccuracy(net, held);
+    nn::saveParams(out, net);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << nlohmann::json{{"model", out},          {"dataset", dataset},     {"train_images", train.size()},
+                                {"heldout_images", held.size()}, {"heldout_accuracy", acc}, {"epochs", o.epochs},
+                                {"init", o.init},        {"freeze_conv", o.freeze_conv}, {"seconds", secs}}
+                     .dump()
+              << std::endl;
     return 0;
   } catch (const core::Error& e) {
     return fail(e.what());

@@ -45,15 +45,24 @@ void forEachPixel(const cv::Mat& labels, int label, const Candidate& c, Fn&& fn)
 
 std::vector<Candidate> cannyCandidates(const deck::Image& image, const core::Mask* occlusion,
                                        const config::CannyConfig& cfg) {
+  // Per-thread scratch images, reused between calls: freshly allocated ones are fresh pages from
+  // the kernel, and faulting them in cost several times the image work itself on a 512 x 512 frame.
+  thread_local struct {
+    cv::Mat smooth, dx, dy, edges, wide, blackhat, labels;
+  } scratch;
+  cv::Mat& smooth = scratch.smooth;
+  cv::Mat& dx = scratch.dx;
+  cv::Mat& dy = scratch.dy;
+  cv::Mat& edges = scratch.edges;
+  cv::Mat& blackhat = scratch.blackhat;
+  cv::Mat& labels = scratch.labels;
   const cv::Mat grey = greyView(image);
-  cv::Mat smooth;
   if (cfg.gaussian_sigma_px > 0.0)
     cv::GaussianBlur(grey, smooth, cv::Size(0, 0), cfg.gaussian_sigma_px, cfg.gaussian_sigma_px, cv::BORDER_REPLICATE);
   else
-    smooth = grey;
+    grey.copyTo(smooth);
   // Gradients first, then Canny on them: OpenCV's image overload runs a parallel loop whose
   // per-call set-up costs more than the whole edge pass on one 512 x 512 frame.
-  cv::Mat dx, dy, edges;
   cv::Sobel(smooth, dx, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
   cv::Sobel(smooth, dy, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
   cv::Canny(dx, dy, edges, cfg.low_threshold, cfg.high_threshold, false);
@@ -64,20 +73,17 @@ std::vector<Candidate> cannyCandidates(const deck::Image& image, const core::Mas
     const cv::Mat occ(occlusion->height, occlusion->width, CV_8UC1, const_cast<std::uint8_t*>(occlusion->data.data()));
     if (cv::countNonZero(occ) > 0) {
       // A vehicle's outline edges lie just outside its body: widen the mask by two pixels.
-      cv::Mat wide;
-      cv::dilate(occ, wide, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
-      edges.setTo(0, wide);
+      cv::dilate(occ, scratch.wide, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+      edges.setTo(0, scratch.wide);
     }
   }
   if (cfg.close_px > 1)
     cv::morphologyEx(edges, edges, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(cfg.close_px, cfg.close_px)));
-  cv::Mat blackhat;
   const int bh = std::max(3, cfg.blackhat_px | 1);
   cv::morphologyEx(smooth, blackhat, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(bh, bh)));
 
   // Labels without OpenCV's statistics (whose parallel pass is slow on one core); area, box,
   // moments and darkness come from one pass of our own.
-  cv::Mat labels;
   const int n = cv::connectedComponents(edges, labels, 8, CV_32S);
   std::vector<Moments> mom(n);
   for (int r = 0; r < labels.rows; ++r) {

@@ -1,8 +1,20 @@
 #include "detect/detector.hpp"
 
+#include "detect/canny.hpp"
+#include "detect/cnn.hpp"
+
+#include <opencv2/core.hpp>
+
 #include <algorithm>
 
 namespace shm::detect {
+
+std::unique_ptr<Detector> makeDetector(const config::DetectConfig& cfg) {
+  if (cfg.kind == config::DetectorKind::Cnn) return std::make_unique<CnnDetector>(cfg.cnn);
+  return std::make_unique<CannyDetector>(cfg.canny);
+}
+
+void setImageThreads(int threads) { cv::setNumThreads(threads > 0 ? threads : -1); }
 
 deck::Image cropImage(const deck::Image& image, int r0, int c0, int r1, int c1) {
   r0 = std::clamp(r0, 0, image.height), r1 = std::clamp(r1, r0, image.height);

@@ -5,6 +5,7 @@
 #include "core/raster.hpp"
 #include "detect/detection.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,14 @@ public:
   /// "canny" or "cnn", as in the config and the CLI.
   virtual std::string name() const = 0;
 };
+
+/// The detector named by cfg.kind: Canny from cfg.canny, or the CNN loading cfg.cnn.model (the
+/// shipped model when empty; core::Error("model", ...) naming a missing or bad file).
+std::unique_ptr<Detector> makeDetector(const config::DetectConfig& cfg);
+
+/// Sets how many worker threads OpenCV may use for the detectors' image work (1 = one core, the
+/// way the speed targets are measured; 0 = OpenCV's default).
+void setImageThreads(int threads);
 
 /// `image` cut to rows [r0, r1) x cols [c0, c1), clipped to the image.
 deck::Image cropImage(const deck::Image& image, int r0, int c0, int r1, int c1);

@@ -1,0 +1,159 @@
+#include "detect/cnn.hpp"
+
+#include "core/error.hpp"
+#include "detect/cv_view.hpp"
+#include "nn/param_file.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shm::detect {
+
+namespace {
+
+constexpr float kScale = 1.0f / 64.0f;  // input scale: a strong crack's contrast maps to ~1
+
+nn::Sequential<float> loadNet(const config::CnnConfig& cfg) {
+  const std::string path = cfg.model.empty() ? shippedModelPath() : cfg.model;
+  core::Rng rng(0);  // the initial weights are overwritten by the file
+  nn::Sequential<float> net = nn::makeCrackNet(crackNetConfig(cfg.tile_px), rng);
+  nn::loadParams(path, net);
+  return net;
+}
+
+// Softmax probability of class 1 (crack) from a column of two logits.
+float crackProbability(float no, float yes) { return 1.0f / (1.0f + std::exp(no - yes)); }
+
+// Start of tile k along a side: tiles abut, the last one is shifted to end at the border.
+int tileStart(int k, int tile, int side) { return std::max(0, std::min(k * tile, side - tile)); }
+
+}  // namespace
+
+nn::CrackNetConfig crackNetConfig(int tile_px) {
+  nn::CrackNetConfig c;
+  c.input_px = tile_px;
+  c.channels = 1;
+  return c;
+}
+
+void tileInput(const deck::Image& tile, float* column, const std::uint8_t* hidden) {
+  const cv::Mat grey = greyView(tile);
+  double sum = 0.0;
+  int seen = 0;
+  for (int r = 0; r < grey.rows; ++r) {
+    const std::uint8_t* p = grey.ptr<std::uint8_t>(r);
+    for (int c = 0; c < grey.cols; ++c)
+      if (!hidden || !hidden[r * grey.cols + c]) sum += p[c], ++seen;
+  }
+  const float mean = seen > 0 ? float(sum / seen) : 0.0f;
+  for (int r = 0; r < grey.rows; ++r) {
+    const std::uint8_t* p = grey.ptr<std::uint8_t>(r);
+    for (int c = 0; c < grey.cols; ++c) {
+      const int i = r * grey.cols + c;
+      column[i] = hidden && hidden[i] ? 0.0f : (float(p[c]) - mean) * kScale;
+    }
+  }
+}
+
+std::string shippedModelPath() { return std::string(SHM_SOURCE_DIR) + "/models/crack_cnn.shmnn"; }
+
+CnnDetector::CnnDetector(const config::CnnConfig& cfg) : cfg_(cfg), net_(loadNet(cfg)) {}
+
+CnnDetector::CnnDetector(const config::CnnConfig& cfg, nn::Sequential<float> net) : cfg_(cfg), net_(std::move(net)) {
+  if (!(net_.inputShape() == nn::Shape{1, cfg.tile_px, cfg.tile_px}))
+    throw core::Error("model", "the crack net takes " + net_.inputShape().str() + " tiles, the config asks for 1x" +
+                                   std::to_string(cfg.tile_px) + "x" + std::to_string(cfg.tile_px));
+}
+
+std::vector<float> CnnDetector::tileProbabilities(const deck::Image& frame, const core::Mask* occlusion) const {
+  const int t = cfg_.tile_px;
+  if (frame.width < t || frame.height < t)
+    throw core::Error("detect", "a " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                                    " frame is smaller than one " + std::to_string(t) + " px tile");
+  if (occlusion && (occlusion->width != frame.width || occlusion->height != frame.height))
+    throw core::Error("detect", "occlusion mask does not match the frame");
+  const int across = tilesAcross(frame.width), down = tilesAcross(frame.height);
+  nn::Mat<float> x(t * t, across * down);
+  std::vector<char> usable(size_t(across) * down, 1);
+  std::vector<std::uint8_t> hidden(size_t(t) * t);
+  for (int i = 0; i < down; ++i)
+    for (int j = 0; j < across; ++j) {
+      const int r0 = tileStart(i, t, frame.height), c0 = tileStart(j, t, frame.width);
+      const deck::Image tile = cropImage(frame, r0, c0, r0 + t, c0 + t);
+      int nHidden = 0;
+      if (occlusion)
+        for (int r = 0; r < t; ++r)
+          for (int c = 0; c < t; ++c) nHidden += hidden[size_t(r) * t + c] = occlusion->at(r0 + r, c0 + c) != 0;
+      usable[size_t(i) * across + j] = nHidden <= t * t / 2;
+      tileInput(tile, x.col(i * across + j).data(), occlusion ? hidden.data() : nullptr);
+    }
+  const nn::Mat<float> logits = net_.predict(x);
+  std::vector<float> p(usable.size());
+  for (size_t k = 0; k < p.size(); ++k) p[k] = usable[k] ? crackProbability(logits(0, Eigen::Index(k)), logits(1, Eigen::Index(k))) : 0.0f;
+  return p;
+}
+
+std::vector<Detection> CnnDetector::detect(const deck::Image& frame, const core::Mask* occlusion,
+                                           const FrameGeometry& where) const {
+  const std::vector<float> p = tileProbabilities(frame, occlusion);
+  const int t = cfg_.tile_px, across = tilesAcross(frame.width), down = tilesAcross(frame.height);
+  std::vector<int> group(p.size(), -1);
+  std::vector<Detection> out;
+  for (size_t seed = 0; seed < p.size(); ++seed) {
+    if (group[seed] >= 0 || p[seed] < cfg_.threshold) continue;
+    // Flood fill over 4-connected crack tiles: one crack across several tiles is one detection.
+    int r0 = frame.height, c0 = frame.width, r1 = 0, c1 = 0, tiles = 0;
+    float best = 0.0f;
+    std::vector<size_t> stack{seed};
+    group[seed] = int(out.size());
+    while (!stack.empty()) {
+      const size_t k = stack.back();
+      stack.pop_back();
+      const int i = int(k) / across, j = int(k) % across;
+      const int tr = tileStart(i, t, frame.height), tc = tileStart(j, t, frame.width);
+      r0 = std::min(r0, tr), c0 = std::min(c0, tc), r1 = std::max(r1, tr + t), c1 = std::max(c1, tc + t);
+      best = std::max(best, p[k]);
+      ++tiles;
+      const int di[4] = {-1, 1, 0, 0}, dj[4] = {0, 0, -1, 1};
+      for (int d = 0; d < 4; ++d) {
+        const int ni = i + di[d], nj = j + dj[d];
+        if (ni < 0 || nj < 0 || ni >= down || nj >= across) continue;
+        const size_t nk = size_t(ni) * across + nj;
+        if (group[nk] < 0 && p[nk] >= cfg_.threshold) group[nk] = int(out.size()), stack.push_back(nk);
+      }
+    }
+    Detection d;
+    const bool wide = c1 - c0 >= r1 - r0;
+    const core::Vec2 centre = where.toDeck(0.5 * (r0 + r1) - 0.5, 0.5 * (c0 + c1) - 0.5);
+    const double along = (wide ? c1 - c0 : r1 - r0) * where.m_per_px, across_m = (wide ? r1 - r0 : c1 - c0) * where.m_per_px;
+    d.region = core::OrientedBox{centre, along, across_m, wide ? 0.0 : M_PI / 2};
+    const core::Vec2 u = wide ? core::Vec2(1, 0) : core::Vec2(0, 1);
+    d.axis = {centre - u * (0.5 * along), centre + u * (0.5 * along)};
+    d.confidence = best;
+    d.area_px = tiles * t * t;
+    d.crop = cropImage(frame, r0, c0, r1, c1);
+    out.push_back(std::move(d));
+  }
+  std::sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });
+  return out;
+}
+
+Verdict CnnDetector::classify(const deck::Image& image) const {
+  const int t = cfg_.tile_px;
+  deck::Image tile = image;
+  if (image.width != t || image.height != t) {
+    cv::Mat small;
+    const bool shrink = image.width > t || image.height > t;
+    cv::resize(matView(image), small, cv::Size(t, t), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+    tile = toImage(small);
+  }
+  nn::Mat<float> x(t * t, 1);
+  tileInput(tile, x.col(0).data());
+  const nn::Mat<float> logits = net_.predict(x);
+  const float p = crackProbability(logits(0, 0), logits(1, 0));
+  return {p >= cfg_.threshold, p};
+}
+
+}  // namespace shm::detect

@@ -1,0 +1,114 @@
+#include "detect/sim_frames.hpp"
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "deck/camera.hpp"
+#include "deck/deck_model.hpp"
+#include "deck/surface.hpp"
+#include "detect/detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace shm::detect {
+
+namespace {
+
+constexpr double kSide = 100.0;  // m: the deck is one camera footprint
+
+core::BridgeGeometry fourLaneDeck() {
+  core::BridgeGeometry g;
+  g.length = kSide;
+  g.breadth = kSide;
+  g.area = {{core::Vec2(0, 0), core::Vec2(kSide, 0), core::Vec2(kSide, kSide), core::Vec2(0, kSide)}};
+  for (int i = 0; i < 4; ++i) {
+    const double y = 44.75 + 3.5 * i;  // four 3.5 m lanes about the middle
+    g.lanes.push_back({"bridge_" + std::to_string(i), "bridge", {core::Vec2(0, y), core::Vec2(kSide, y)}, 3.5});
+  }
+  return g;
+}
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+SimFrame renderSimFrame(std::uint64_t seed, int cracks, int falses, int vehicles) {
+  SimFrame s;
+  const config::CameraConfig camCfg;
+  const deck::Camera cam = deck::makeCamera(config::UavConfig{}, camCfg);
+  const deck::DeckModel model = deck::buildDeckModel(fourLaneDeck(), config::DeckConfig{}, cam.footprint_m);
+  config::CrackConfig cc;
+  cc.count = cracks;
+  cc.false_count = falses;
+  core::Rng rng(mix(seed));
+  s.truth = deck::placeFeatures(model, cc, rng);
+  for (int v = 0; v < vehicles; ++v) {
+    const int lane = int(rng.index(4));
+    const deck::VehicleKind kind = rng.bernoulli(0.7) ? deck::VehicleKind::Car : deck::VehicleKind(1 + rng.index(3));
+    const double len = kind == deck::VehicleKind::Car ? 4.6 : kind == deck::VehicleKind::Van ? 5.5 : 12.0;
+    const double wid = kind == deck::VehicleKind::Car ? 1.9 : 2.5;
+    const double heading = lane < 2 ? 0.0 : M_PI;
+    s.vehicles.push_back({core::OrientedBox{core::Vec2(rng.uniform(5.0, 95.0), 44.75 + 3.5 * lane), len, wid, heading}, kind,
+                          deck::bodyGreyFor(std::to_string(rng.next() % 1000))});
+  }
+  const deck::DeckTexture tex = deck::renderDeckTexture(model, s.truth, cam.gsd_m, rng.next());
+  const deck::FrameRenderer renderer(tex, cam, camCfg);
+  renderer.render(core::Vec2(0.5 * kSide, 0.5 * kSide), s.vehicles, core::Vec2::Zero(), rng, s.frame);
+  s.labels = deck::groundTruthMask(s.truth, s.frame.image.width, s.frame.image.height, s.frame.gsd_m);
+  return s;
+}
+
+std::pair<int, int> writeTileDataset(const std::string& dir, int frames, std::uint64_t seed, int tile_px, int min_crack_px,
+                                     bool quiet) {
+  namespace fs = std::filesystem;
+  if (frames < 1) throw core::Error("dataset", "--frames must be at least 1, got " + std::to_string(frames));
+  for (const char* cls : {"Positive", "Negative"}) {
+    std::error_code ec;
+    fs::create_directories(fs::path(dir) / cls, ec);
+    if (ec) throw core::Error("dataset", "cannot create " + (fs::path(dir) / cls).string() + ": " + ec.message());
+  }
+  int pos = 0, neg = 0;
+  core::Progress progress("tiles", frames, quiet);
+  for (int f = 0; f < frames; ++f) {
+    core::Rng rng(mix(seed ^ mix(std::uint64_t(f))));
+    const SimFrame s = renderSimFrame(rng.next(), 1 + int(rng.index(4)), int(rng.index(6)), int(rng.index(5)));
+    const deck::Image& img = s.frame.image;
+    std::vector<deck::Image> positives, busy, plain;  // busy: false crack, vehicle or paint in view
+    for (int r0 = 0; r0 + tile_px <= img.height; r0 += tile_px / 2)
+      for (int c0 = 0; c0 + tile_px <= img.width; c0 += tile_px / 2) {
+        int crack = 0, falsePx = 0, hidden = 0, bright = 0;
+        for (int r = r0; r < r0 + tile_px; ++r)
+          for (int c = c0; c < c0 + tile_px; ++c) {
+            crack += s.labels.at(r, c) == deck::kMaskCrack;
+            falsePx += s.labels.at(r, c) == deck::kMaskFalse;
+            hidden += s.frame.occlusion.at(r, c) != 0;
+            bright += img.at(r, c) > 205;
+          }
+        if (hidden > tile_px * tile_px / 2) continue;
+        const deck::Image tile = cropImage(img, r0, c0, r0 + tile_px, c0 + tile_px);
+        if (crack >= min_crack_px) positives.push_back(tile);
+        else if (crack == 0) (falsePx > 0 || hidden > 0 || bright > 20 ? busy : plain).push_back(tile);
+      }
+    // Balance the classes per frame, hard negatives first.
+    std::vector<deck::Image> negatives = busy;
+    for (size_t i = 0; negatives.size() < positives.size() && i < plain.size(); ++i) negatives.push_back(plain[rng.index(plain.size())]);
+    if (negatives.size() > positives.size() + 2) negatives.resize(positives.size() + 2);
+    for (const auto& [list, cls, count] : {std::tuple{&positives, "Positive", &pos}, std::tuple{&negatives, "Negative", &neg}})
+      for (const deck::Image& t : *list) {
+        char name[32];
+        std::snprintf(name, sizeof name, "%06d.png", ++*count);
+        deck::writePng((fs::path(dir) / cls / name).string(), t);
+      }
+    progress.update(f + 1);
+  }
+  progress.finish();
+  return {pos, neg};
+}
+
+}  // namespace shm::detect

@@ -1,0 +1,53 @@
+#pragma once
+// Training the crack net on an image set in the public layout: pre-training from scratch on
+// close-ups, and the paper's transfer step, fine-tuning on simulator tiles with the pre-trained
+// convolutions frozen under a fresh classifier head. Images are decoded once into grey tiles of
+// the net's input size (4 KB each at 64 px) and augmented per batch by the eight flips and
+// quarter turns, which leave "crack or not" unchanged.
+
+#include "detect/dataset.hpp"
+#include "nn/sequential.hpp"
+#include "nn/train.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace shm::detect {
+
+struct CnnTrainOptions {
+  int tile_px = 64;           ///< net input side, pixels (config detect.cnn.tile_px)
+  int epochs = 8;
+  int batch_size = 64;
+  double learning_rate = 3e-3;///< Adam, peak of a cosine decay over the epochs (project choice; the paper gives none)
+  std::string init;           ///< weights to start from; empty = He-initialised from the seed
+  bool freeze_conv = false;   ///< with init: keep its convolutions, train a fresh head only
+  std::uint64_t seed = 1;
+};
+
+/// Samples decoded to grey tiles of side tile_px with their labels (0 no crack, 1 crack).
+struct TileSet {
+  int tile_px = 0;
+  std::vector<std::uint8_t> pixels;  ///< size() * tile_px^2 bytes
+  std::vector<int> labels;
+  std::size_t size() const { return labels.size(); }
+};
+
+/// Decodes the samples (core::Error("dataset") naming a file that cannot be read).
+TileSet loadTiles(const std::vector<Sample>& samples, int tile_px, bool quiet = true);
+
+/// An nn::Dataset over the tiles; with `augment`, each batch applies one of the eight
+/// symmetries per sample, drawn from `rng` (which must outlive the dataset).
+nn::Dataset<float> tileDataset(const TileSet& tiles, core::Rng* augment);
+
+/// Trains the crack net on `train` and returns it; `on_epoch` sees each epoch's statistics.
+/// With options.init the file's net is loaded (core::Error("model") naming it when bad); with
+/// freeze_conv its trunk is copied under a new head and frozen.
+nn::Sequential<float> trainCrackNet(const TileSet& train, const CnnTrainOptions& options,
+                                    const std::function<void(const nn::EpochStats&)>& on_epoch = {});
+
+/// Accuracy of the net on tiles (no augmentation), in [0, 1].
+double tileAccuracy(const nn::Sequential<float>& net, const TileSet& tiles);
+
+}  // namespace shm::detect

@@ -1,0 +1,84 @@
+#include "core/error.hpp"
+#include "detect/cnn.hpp"
+#include "detect/train_cnn.hpp"
+#include "nn/param_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace shm;
+
+namespace {
+
+config::CnnConfig tiles32() {
+  config::CnnConfig c;
+  c.tile_px = 32;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("tile input removes the mean and blanks hidden pixels", "[detect]") {
+  deck::Image t(4, 4, 1, 100);
+  t.at(1, 1) = 164;
+  std::vector<std::uint8_t> hidden(16, 0);
+  hidden[15] = 1;
+  t.at(3, 3) = 255;  // hidden: ignored by the mean
+  std::vector<float> col(16);
+  detect::tileInput(t, col.data(), hidden.data());
+  const float mean = (100.0f * 14 + 164.0f) / 15;
+  CHECK(col[0] == Approx((100 - mean) / 64));
+  CHECK(col[5] == Approx((164 - mean) / 64));
+  CHECK(col[15] == 0.0f);
+}
+
+TEST_CASE("the CNN detector maps tile probabilities to merged detections in deck coordinates", "[detect]") {
+  // A net whose head says "crack" exactly for tiles darker in the middle is hard to build by
+  // hand; instead check the geometry with the threshold: at 0 every tile is a crack, so the whole
+  // frame is one detection, and above 1 there is none.
+  core::Rng rng(1);
+  config::CnnConfig cfg = tiles32();
+  cfg.threshold = 0.0;
+  const detect::CnnDetector all(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
+  const deck::Image frame(96, 64, 1, 120);
+  const detect::FrameGeometry where{core::Vec2(10, 20), 0.5};
+  const auto d = all.detect(frame, nullptr, where);
+  REQUIRE(d.size() == 1);
+  CHECK(d[0].region.center.x() == Approx(10 + 24));
+  CHECK(d[0].region.center.y() == Approx(20 + 16));
+  CHECK(d[0].region.length == Approx(48));
+  CHECK(d[0].region.width == Approx(32));
+  CHECK(all.tileProbabilities(frame, nullptr).size() == 6);
+  cfg.threshold = 1.01;
+  const detect::CnnDetector none(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
+  CHECK(none.detect(frame, nullptr, where).empty());
+  // A tile mostly hidden by a vehicle is never reported.
+  core::Mask occ(96, 64, 0.5);
+  for (int r = 0; r < 64; ++r)
+    for (int c = 0; c < 96; ++c) occ.at(r, c) = 1;
+  cfg.threshold = 0.0;
+  const detect::CnnDetector hidden(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
+  for (float p : hidden.tileProbabilities(frame, &occ)) CHECK(p == 0.0f);
+}
+
+TEST_CASE("the CNN detector rejects bad model files naming them", "[detect]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "shm_detect_cnn_model";
+  std::filesystem::create_directories(dir);
+  const std::string junk = (dir / "junk.shmnn").string(), other = (dir / "other.shmnn").string();
+  std::ofstream(junk) << "not a model";
+  core::Rng rng(2);
+  nn::saveParams(other, nn::makeCrackNet(detect::crackNetConfig(48), rng));  // another tile size
+  for (const std::string& path : {junk, other, (dir / "missing.shmnn").string()}) {
+    config::CnnConfig cfg = tiles32();
+    cfg.model = path;
+    try {
+      detect::CnnDetector det(cfg);
+      FAIL("loaded " << path);
+    } catch (const core::Error& e) {
+      CHECK(std::string(e.what()).find(path) != std::string::npos);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}

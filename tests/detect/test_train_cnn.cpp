@@ -1,0 +1,69 @@
+#include "core/error.hpp"
+#include "detect/cnn.hpp"
+#include "detect/train_cnn.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace shm;
+
+namespace {
+
+// 32 tiles of 32 px: half carry a dark line at a random place and angle, half are plain noise.
+detect::TileSet tinySet(std::uint64_t seed) {
+  detect::TileSet t;
+  t.tile_px = 32;
+  core::Rng rng(seed);
+  for (int i = 0; i < 32; ++i) {
+    const bool crack = i % 2 == 0;
+    std::vector<std::uint8_t> px(32 * 32);
+    for (auto& v : px) v = std::uint8_t(140 + rng.index(20));
+    if (crack) {
+      const double a = rng.uniform(0, M_PI), cx = rng.uniform(10, 22), cy = rng.uniform(10, 22);
+      for (double s = -14; s <= 14; s += 0.25) {
+        const int c = int(cx + s * std::cos(a)), r = int(cy + s * std::sin(a));
+        if (r >= 0 && r < 32 && c >= 0 && c < 32) px[size_t(r) * 32 + c] = 40;
+      }
+    }
+    t.pixels.insert(t.pixels.end(), px.begin(), px.end());
+    t.labels.push_back(crack ? 1 : 0);
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("the crack net learns a tiny tile set to 100 %", "[detect]") {
+  const detect::TileSet tiles = tinySet(3);
+  detect::CnnTrainOptions o;
+  o.tile_px = 32;
+  o.epochs = 30;
+  o.batch_size = 8;
+  o.seed = 4;
+  const auto net = detect::trainCrackNet(tiles, o);
+  CHECK(detect::tileAccuracy(net, tiles) == 1.0);
+}
+
+TEST_CASE("the same seed trains the same weights", "[detect]") {
+  const detect::TileSet tiles = tinySet(5);
+  detect::CnnTrainOptions o;
+  o.tile_px = 32;
+  o.epochs = 2;
+  o.batch_size = 8;
+  o.seed = 9;
+  const auto a = detect::trainCrackNet(tiles, o), b = detect::trainCrackNet(tiles, o);
+  CHECK(a.flatParams() == b.flatParams());
+  o.seed = 10;
+  CHECK(detect::trainCrackNet(tiles, o).flatParams() != a.flatParams());
+}
+
+TEST_CASE("a bad --init model fails naming the file", "[detect]") {
+  detect::CnnTrainOptions o;
+  o.tile_px = 32;
+  o.init = "/nonexistent/model.shmnn";
+  try {
+    detect::trainCrackNet(tinySet(1), o);
+    FAIL("no error");
+  } catch (const core::Error& e) {
+    CHECK(std::string(e.what()).find("/nonexistent/model.shmnn") != std::string::npos);
+  }
+}
