@@ -28,3 +28,11 @@ foreach(tool shm_detect shm_train_cnn)
     shm_set_warnings(app_${tool})
   endif()
 endforeach()
+
+# PPO training (Table II learner on the inspection env).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/shm_train.cpp)
+  add_executable(shm_train shm_train.cpp)
+  target_link_libraries(shm_train PRIVATE shm::experiment shm::rl shm::env shm::traffic shm::detect CLI11::CLI11)
+  target_compile_definitions(shm_train PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  shm_set_warnings(shm_train)
+endif()

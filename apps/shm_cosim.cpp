@@ -1,8 +1,12 @@
-// shm_cosim: the main job. Parses the command line into config overrides and sweep axes,
-// runs every sweep cell and writes summary.json into --out.
+// shm_cosim: the main job. Parses the command line into config overrides and sweep axes, runs
+// every sweep cell (inspection episodes, or with --duration traffic only) and writes the results
+// into --out: summary.json, episodes.csv, tables.md, a crack map per cell, optionally a video.
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
+#include "experiment/inspection_run.hpp"
 #include "experiment/output_dir.hpp"
+#include "experiment/recorder.hpp"
 #include "experiment/sweep.hpp"
 #include "experiment/traffic_run.hpp"
 
@@ -10,7 +14,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 using namespace shm;
 
@@ -23,31 +26,53 @@ int fail(const std::string& msg) {
   return 2;
 }
 
+/// A positive number of seconds, for CLI11's check().
+std::string positiveSeconds(const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  return (*end == '\0' && d > 0) ? std::string() : "'" + v + "' must be a positive number of seconds";
+}
+
+/// Folder name of a sweep cell inside --out: "density-high_cars-2_false-0_canny_lawnmower".
+std::string cellName(const experiment::CellSpec& c) {
+  const config::Settings& s = c.settings;
+  std::string n = std::string("density-") + config::toString(s.traffic.density);
+  if (s.traffic.fixed_count >= 0) n += "_cars-" + std::to_string(s.traffic.fixed_count);
+  n += "_cracks-" + std::to_string(s.cracks.count) + "_false-" + std::to_string(s.cracks.false_count) + "_" +
+       config::toString(s.detect.kind) + "_" + experiment::toString(c.policy);
+  return n;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"shm_cosim: UAV bridge-deck inspection under live SUMO traffic (SHM-Traffic)"};
   app.set_version_flag("--version", "shm_cosim " SHM_VERSION);
-  std::string net, density, cars, configPath, bridgeEdges, out = "out";
+  std::string net, density, cars, cracks, falseCracks, detector, policy = "lawnmower", model, configPath,
+      bridgeEdges, record, out = "out";
   std::uint64_t seed = 0;
-  double duration = 300.0;
+  int episodes = 1;
+  double duration = 0.0;
   bool traci = false, gui = false, quiet = false;
   app.add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
   app.add_option("--density", density, "traffic density none|low|medium|high, or a comma list to sweep");
   app.add_option("--cars", cars, "keep exactly N vehicles on the deck (paper: 2); a comma list sweeps");
+  app.add_option("--cracks", cracks, "real cracks per episode (paper: 5 or 10); a comma list sweeps");
+  app.add_option("--false-cracks", falseCracks, "false cracks per episode (paper: 0,1,2,5); a comma list sweeps");
+  app.add_option("--detector", detector, "canny|cnn, or a comma list");
+  app.add_option("--policy", policy, "random|lawnmower|ppo, or a comma list (default lawnmower)");
+  app.add_option("--model", model, "PPO policy file for --policy ppo (default: the shipped policy)");
+  app.add_option("--episodes", episodes, "episodes per sweep cell")->check(CLI::Range(1, 1000000));
   app.add_option("--seed", seed, "master seed (default: config seed)");
   app.add_option("--config", configPath, "YAML config (default: built-in paper defaults, see configs/default.yaml)");
   app.add_option("--bridge-edges", bridgeEdges, "comma list of the net's bridge edge ids");
-  app.add_option("--duration", duration, "simulated seconds of traffic after warm-up")
-      ->check([](const std::string& v) {
-        char* end = nullptr;
-        const double d = std::strtod(v.c_str(), &end);
-        return (*end == '\0' && d > 0) ? std::string() : "'" + v + "' must be a positive number of seconds";
-      });
-  app.add_option("--out", out, "output directory (summary.json)");
+  app.add_option("--out", out, "output directory (default: out)");
+  app.add_option("--record", record, "write a video (.mp4) of the first episode of the first cell");
+  app.add_option("--duration", duration, "traffic only: simulated seconds after warm-up, no inspection")
+      ->check(positiveSeconds);
   app.add_flag("--traci", traci, "run SUMO as a separate process over TraCI");
   app.add_flag("--gui", gui, "run sumo-gui over TraCI");
-  app.add_flag("--quiet", quiet, "no progress line");
+  app.add_flag("--quiet", quiet, "no progress lines");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -66,33 +91,73 @@ int main(int argc, char** argv) {
     if (gui) base.push_back({"traffic.gui", "true", "--gui"});
 
     std::vector<experiment::Axis> axes;
-    if (!density.empty()) axes.push_back({"traffic.density", "--density", experiment::splitList(density)});
-    if (!cars.empty()) axes.push_back({"traffic.fixed_count", "--cars", experiment::splitList(cars)});
-    for (const auto& a : axes)
-      if (a.values.empty()) return fail(a.flag + ": needs at least one value");
+    auto axis = [&](const std::string& text, const std::string& key, const std::string& flag) {
+      if (!app.count(flag)) return;
+      axes.push_back({key, flag, experiment::splitList(text)});
+      if (axes.back().values.empty()) throw core::Error(flag, "needs at least one value");
+    };
+    axis(density, "traffic.density", "--density");
+    axis(cars, "traffic.fixed_count", "--cars");
+    axis(cracks, "cracks.count", "--cracks");
+    axis(falseCracks, "cracks.false_count", "--false-cracks");
+    axis(detector, "detect.detector", "--detector");
+    std::vector<experiment::PolicyKind> policies;
+    for (const std::string& p : experiment::splitList(policy)) policies.push_back(experiment::parsePolicy(p));
+    if (policies.empty()) return fail("--policy: needs at least one value");
 
-    // Validate every cell's settings before anything runs, so bad input fails fast.
-    std::vector<config::Settings> cells;
+    // Validate every cell before anything runs, so bad input fails fast and writes nothing.
+    std::vector<config::Settings> settings;
     for (const auto& cell : experiment::expand(axes)) {
       std::vector<config::Override> o = base;
       o.insert(o.end(), cell.begin(), cell.end());
-      cells.push_back(config::loadSettings(configPath, o));
+      settings.push_back(config::loadSettings(configPath, o));
     }
-    if (net.empty()) net = cells.front().net.empty() ? kDefaultNet : cells.front().net;
+    if (net.empty()) net = settings.front().net.empty() ? kDefaultNet : settings.front().net;
     if (!std::filesystem::is_regular_file(net)) return fail("--net: cannot read '" + net + "'");
+    if (!record.empty() && std::filesystem::path(record).extension() != ".mp4")
+      return fail("--record: '" + record + "' must end in .mp4");
 
     experiment::OutputDir dir(out);
     nlohmann::json runs = nlohmann::json::array();
-    for (size_t i = 0; i < cells.size(); ++i) {
-      if (cells.size() > 1 && !quiet)
-        std::fprintf(stderr, "run %zu/%zu: density %s, cars %d\n", i + 1, cells.size(),
-                     config::toString(cells[i].traffic.density), cells[i].traffic.fixed_count);
-      runs.push_back(experiment::toJson(experiment::runTraffic(cells[i], net, duration, !quiet)));
+    if (duration > 0) {
+      for (size_t i = 0; i < settings.size(); ++i)
+        runs.push_back(experiment::toJson(experiment::runTraffic(settings[i], net, duration, !quiet)));
+    } else {
+      std::vector<experiment::CellSpec> specs;
+      for (const auto& s : settings)
+        for (auto p : policies) specs.push_back({s, net, p, model, episodes});
+      std::vector<experiment::CellResult> results;
+      std::string csv = experiment::episodesCsvHeader();
+      core::Progress progress("episodes", double(specs.size() * size_t(episodes)), quiet);
+      std::unique_ptr<experiment::Recorder> recorder;
+      for (size_t i = 0; i < specs.size(); ++i) {
+        const std::string name = cellName(specs[i]);
+        env::FrameCallback onFrame;
+        if (i == 0 && !record.empty()) {
+          recorder = std::make_unique<experiment::Recorder>(record);
+          onFrame = [&](const env::InspectionEnv& e) { recorder->frame(e); };
+        }
+        auto onEpisode = [&](int done, const env::EpisodeResult& e) {
+          progress.update(double(i * size_t(episodes) + size_t(done)),
+                          name + "  reward " + std::to_string(int(e.metrics.total_reward)));
+        };
+        // The crack map of each cell's first episode, as the UAV reports it to the base.
+        auto onEnv = [&](const env::InspectionEnv& e, const env::EpisodeResult& r, int index) {
+          if (index == 0) experiment::writeCrackMap(dir, name + "/crack_map", e, r);
+        };
+        results.push_back(experiment::runCell(specs[i], onEpisode, onEnv, onFrame));
+        runs.push_back(experiment::summaryJson(results.back()));
+        csv += experiment::episodesCsvRows(results.back());
+      }
+      progress.finish();
+      dir.writeText("episodes.csv", csv);
+      dir.writeText("tables.md", experiment::tablesMarkdown(results));
+      if (recorder) recorder->commit();
     }
     nlohmann::json summary = {{"tool", "shm_cosim " SHM_VERSION}, {"runs", runs}};
     dir.writeText("summary.json", summary.dump(2) + "\n");
     dir.commit();
-    if (!quiet) std::fprintf(stderr, "wrote %s\n", (dir.path() / "summary.json").c_str());
+    if (!quiet) std::fprintf(stderr, "wrote %s\n", dir.path().c_str());
     return 0;
   } catch (const core::Error& e) {
     return fail(e.what());

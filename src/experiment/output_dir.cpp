@@ -38,6 +38,13 @@ fs::path OutputDir::stage(const std::string& name) {
   return p;
 }
 
+fs::path OutputDir::stageDir(const std::string& name) {
+  const fs::path p = staging_ / name;
+  fs::create_directories(p);
+  files_.push_back(name);
+  return p;
+}
+
 void OutputDir::writeText(const std::string& name, const std::string& text) {
   const fs::path p = stage(name);
   std::ofstream f(p, std::ios::binary);
@@ -52,6 +59,7 @@ void OutputDir::commit() {
   for (const std::string& name : files_) {
     const fs::path target = out_ / name;
     fs::create_directories(target.parent_path(), ec);
+    if (fs::is_directory(staging_ / name)) fs::remove_all(target, ec);
     fs::rename(staging_ / name, target, ec);
     if (ec) throw core::Error("out", "cannot move results into '" + target.string() + "': " + ec.message());
   }

@@ -18,6 +18,8 @@ public:
 
   /// Path inside the staging area where the file `name` (may contain subfolders) is written.
   std::filesystem::path stage(const std::string& name);
+  /// A staged folder `name` that others fill; it replaces any folder of that name in --out on commit.
+  std::filesystem::path stageDir(const std::string& name);
   /// Writes `text` to the staged file `name`.
   void writeText(const std::string& name, const std::string& text);
   /// Moves every staged file into the output directory (each rename is atomic) and removes the stage.

@@ -1,0 +1,192 @@
+#include "experiment/inspection_run.hpp"
+
+#include "core/error.hpp"
+#include "detect/detector.hpp"
+#include "env/lawnmower.hpp"
+#include "rl/trainer.hpp"
+#include "traffic/traffic.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace shm::experiment {
+namespace {
+
+const std::vector<std::string> kPolicies = {"random", "lawnmower", "ppo"};
+
+/// The shipped PPO policy, trained on the shipped bridge (see scripts/train_ppo.sh).
+const char* kShippedPolicy = SHM_SOURCE_DIR "/models/ppo_bridge.shmnn";
+
+std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, const env::InspectionEnv& env) {
+  switch (spec.policy) {
+    case PolicyKind::Random:
+      return std::make_unique<rl::RandomPolicy>();
+    case PolicyKind::Lawnmower:
+      return std::make_unique<env::LawnmowerPolicy>(env);
+    case PolicyKind::Ppo: {
+      const std::string path = spec.model.empty() ? kShippedPolicy : spec.model;
+      return std::make_unique<rl::PpoPolicy>(
+          rl::loadPolicy(path, env.observationSize(), env.numActions(), spec.settings.ppo.hidden));
+    }
+  }
+  throw core::Error("policy", "unknown policy");
+}
+
+double tQuantile975(size_t dof) {
+  // Two-sided 95 % Student t quantiles; beyond 30 degrees of freedom the normal 1.96 is close.
+  static const double t[] = {0, 12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                             2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                             2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  return dof < std::size(t) ? t[dof] : 1.96;
+}
+
+template <typename Fn>
+std::vector<double> collect(const CellResult& r, Fn&& fn) {
+  std::vector<double> xs;
+  for (const auto& e : r.episodes) xs.push_back(double(fn(e.metrics)));
+  return xs;
+}
+
+std::string fmt(double v, int digits = 2) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+PolicyKind parsePolicy(const std::string& name) {
+  for (size_t i = 0; i < kPolicies.size(); ++i)
+    if (kPolicies[i] == name) return PolicyKind(i);
+  throw core::Error("policy", "'" + name + "' must be one of random, lawnmower, ppo");
+}
+
+const char* toString(PolicyKind p) { return kPolicies[size_t(p)].c_str(); }
+
+std::uint64_t episodeSeed(std::uint64_t master, int i) {
+  // splitmix64 of (master, i): well-spread seeds that do not depend on the cell.
+  std::uint64_t z = master * 0x9E3779B97F4A7C15ULL + std::uint64_t(i + 1) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+MeanCi meanCi(const std::vector<double>& xs) {
+  MeanCi m;
+  if (xs.empty()) return m;
+  for (double x : xs) m.mean += x;
+  m.mean /= double(xs.size());
+  if (xs.size() < 2) return m;
+  double ss = 0;
+  for (double x : xs) ss += (x - m.mean) * (x - m.mean);
+  m.half = tQuantile975(xs.size() - 1) * std::sqrt(ss / double(xs.size() - 1) / double(xs.size()));
+  return m;
+}
+
+CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const EnvCallback& onEnv,
+                   const env::FrameCallback& onFrame) {
+  const config::Settings& s = spec.settings;
+  const core::BridgeGeometry geometry = traffic::readDeck(s.traffic, spec.net);
+  env::TrafficFactory factory = [&s, &spec](std::uint64_t seed) {
+    return traffic::makeTraffic(s.traffic, {spec.net, seed, {}}).source;
+  };
+  std::shared_ptr<const detect::Detector> detector = detect::makeDetector(s.detect);
+  env::InspectionEnv env(s, geometry, factory, detector);
+  std::unique_ptr<rl::Policy> policy = makePolicy(spec, env);
+
+  CellResult result{spec, {}};
+  for (int i = 0; i < spec.episodes; ++i) {
+    result.episodes.push_back(env::runEpisode(env, *policy, episodeSeed(s.seed, i), i == 0 ? onFrame : env::FrameCallback{}));
+    if (onEnv) onEnv(env, result.episodes.back(), i);
+    if (onEpisode) onEpisode(i + 1, result.episodes.back());
+  }
+  return result;
+}
+
+nlohmann::json summaryJson(const CellResult& r) {
+  const config::Settings& s = r.spec.settings;
+  auto ci = [&](auto fn) {
+    MeanCi m = meanCi(collect(r, fn));
+    return std::pair{m.mean, m.half};
+  };
+  const auto [reward, rewardCi] = ci([](const env::EpisodeMetrics& m) { return m.total_reward; });
+  const auto [time, timeCi] = ci([](const env::EpisodeMetrics& m) { return m.completion_time_s; });
+  const auto sum = [&](auto fn) {
+    double t = 0;
+    for (double x : collect(r, fn)) t += x;
+    return t;
+  };
+  const double n = double(std::max<size_t>(1, r.episodes.size()));
+  return {{"density", config::toString(s.traffic.density)},
+          {"cars", s.traffic.fixed_count},
+          {"cracks", s.cracks.count},
+          {"false_cracks", s.cracks.false_count},
+          {"detector", config::toString(s.detect.kind)},
+          {"policy", toString(r.spec.policy)},
+          {"backend", config::toString(s.traffic.backend)},
+          {"net", r.spec.net},
+          {"seed", s.seed},
+          {"episodes", r.episodes.size()},
+          {"mean_reward", reward},
+          {"mean_reward_ci95", rewardCi},
+          {"mean_completion_time_s", time},
+          {"mean_completion_time_s_ci95", timeCi},
+          {"completed_fraction", sum([](const env::EpisodeMetrics& m) { return m.completed; }) / n},
+          {"mean_steps", sum([](const env::EpisodeMetrics& m) { return m.steps; }) / n},
+          {"cracks_total", sum([](const env::EpisodeMetrics& m) { return m.cracks_total; })},
+          {"cracks_detected", sum([](const env::EpisodeMetrics& m) { return m.cracks_detected; })},
+          {"false_detections", sum([](const env::EpisodeMetrics& m) { return m.false_detections; })},
+          {"coverage", sum([](const env::EpisodeMetrics& m) { return m.coverage; }) / n},
+          {"pauses", sum([](const env::EpisodeMetrics& m) { return m.pauses; }) / n},
+          {"skips", sum([](const env::EpisodeMetrics& m) { return m.skips; }) / n},
+          {"revisits", sum([](const env::EpisodeMetrics& m) { return m.revisits; }) / n},
+          {"mean_vehicles_on_deck", sum([](const env::EpisodeMetrics& m) { return m.mean_vehicles_on_deck; }) / n},
+          {"mean_occupancy", sum([](const env::EpisodeMetrics& m) { return m.mean_occupancy; }) / n}};
+}
+
+std::string episodesCsvHeader() {
+  return "density,cars,cracks,false_cracks,detector,policy,episode,seed,reward,completion_time_s,steps,moves,"
+         "pauses,forced_pauses,skips,revisits,cracks_total,cracks_detected,detections,false_detections,coverage,"
+         "mean_vehicles_on_deck,mean_occupancy,completed,truncated\n";
+}
+
+std::string episodesCsvRows(const CellResult& r) {
+  const config::Settings& s = r.spec.settings;
+  std::ostringstream o;
+  o.precision(10);
+  for (size_t i = 0; i < r.episodes.size(); ++i) {
+    const env::EpisodeResult& e = r.episodes[i];
+    const env::EpisodeMetrics& m = e.metrics;
+    o << config::toString(s.traffic.density) << ',' << s.traffic.fixed_count << ',' << s.cracks.count << ','
+      << s.cracks.false_count << ',' << config::toString(s.detect.kind) << ',' << toString(r.spec.policy) << ',' << i
+      << ',' << e.seed << ',' << m.total_reward << ',' << m.completion_time_s << ',' << m.steps << ',' << m.moves
+      << ',' << m.pauses << ',' << m.forced_pauses << ',' << m.skips << ',' << m.revisits << ',' << m.cracks_total
+      << ',' << m.cracks_detected << ',' << m.detections << ',' << m.false_detections << ',' << m.coverage << ','
+      << m.mean_vehicles_on_deck << ',' << m.mean_occupancy << ',' << m.completed << ',' << m.truncated << '\n';
+  }
+  return o.str();
+}
+
+std::string tablesMarkdown(const std::vector<CellResult>& cells) {
+  std::ostringstream o;
+  o << "| density | cars | false cracks | detector | policy | episodes | reward (95 % CI) | completion time s (95 % CI) "
+       "| cracks detected / total | false detections | coverage | pauses | skips | vehicles on deck |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const CellResult& c : cells) {
+    const nlohmann::json j = summaryJson(c);
+    o << "| " << j["density"].get<std::string>() << " | "
+      << (c.spec.settings.traffic.fixed_count < 0 ? std::string("-") : std::to_string(c.spec.settings.traffic.fixed_count))
+      << " | " << j["false_cracks"] << " | " << j["detector"].get<std::string>() << " | "
+      << j["policy"].get<std::string>() << " | " << j["episodes"] << " | " << fmt(j["mean_reward"]) << " ± "
+      << fmt(j["mean_reward_ci95"]) << " | " << fmt(j["mean_completion_time_s"], 1) << " ± "
+      << fmt(j["mean_completion_time_s_ci95"], 1) << " | " << j["cracks_detected"].get<double>() << " / "
+      << j["cracks_total"].get<double>() << " | " << j["false_detections"].get<double>() << " | "
+      << fmt(j["coverage"], 3) << " | " << fmt(j["pauses"], 1) << " | " << fmt(j["skips"], 1) << " | "
+      << fmt(j["mean_vehicles_on_deck"], 1) << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace shm::experiment

@@ -1,0 +1,65 @@
+#pragma once
+// One sweep cell of the main job: `episodes` inspection episodes of one policy under one
+// setting, each with its own SUMO run, summarised for summary.json, episodes.csv and tables.md.
+
+#include "config/settings.hpp"
+#include "env/run_episode.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace shm::experiment {
+
+enum class PolicyKind { Random, Lawnmower, Ppo };
+
+/// Parses "random", "lawnmower" or "ppo"; core::Error("policy", ...) otherwise.
+PolicyKind parsePolicy(const std::string& name);
+const char* toString(PolicyKind p);
+
+struct CellSpec {
+  config::Settings settings;   ///< validated, overrides applied
+  std::string net;             ///< SUMO net
+  PolicyKind policy = PolicyKind::Lawnmower;
+  std::string model;           ///< PPO policy file; empty = the shipped one
+  int episodes = 1;
+};
+
+struct CellResult {
+  CellSpec spec;
+  std::vector<env::EpisodeResult> episodes;
+};
+
+/// Seed of episode `i` of any cell: cells share episode seeds, so every scheme meets the same decks.
+std::uint64_t episodeSeed(std::uint64_t master, int i);
+
+/// Called after each episode with (episodes done, last result) for progress lines.
+using EpisodeCallback = std::function<void(int, const env::EpisodeResult&)>;
+/// Called after each episode (index from 0) with the env still holding it, for its crack map.
+using EnvCallback = std::function<void(const env::InspectionEnv&, const env::EpisodeResult&, int)>;
+
+/// Runs the cell's episodes one after another; `onFrame` (optional) sees every step of the
+/// first episode, for recording video.
+CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode = {}, const EnvCallback& onEnv = {},
+                   const env::FrameCallback& onFrame = {});
+
+/// The summary.json object: the sweep values and the means (95 % intervals where they help).
+nlohmann::json summaryJson(const CellResult& r);
+
+/// The header of episodes.csv and one line per episode of a cell.
+std::string episodesCsvHeader();
+std::string episodesCsvRows(const CellResult& r);
+
+/// tables.md: one row per cell with the headline figures.
+std::string tablesMarkdown(const std::vector<CellResult>& cells);
+
+/// Mean and the half-width of its 95 % confidence interval (Student t) over `xs`.
+struct MeanCi {
+  double mean = 0.0;
+  double half = 0.0;
+};
+MeanCi meanCi(const std::vector<double>& xs);
+
+}  // namespace shm::experiment

@@ -1,0 +1,106 @@
+#include "experiment/recorder.hpp"
+
+#include "core/error.hpp"
+#include "deck/crack_map.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace shm::experiment {
+
+struct Recorder::Impl {
+  cv::VideoWriter writer;
+  cv::Mat backdrop;          ///< BGR deck map of the current episode
+  double scale = 1.0;        ///< video pixels per deck metre
+  std::uint64_t episode = ~0ULL;
+  double fps;
+  int width;
+};
+
+namespace {
+
+cv::Point toPx(const core::Vec2& p, double scale) { return {int(std::lround(p.x() * scale)), int(std::lround(p.y() * scale))}; }
+
+void drawPolygon(cv::Mat& img, const core::Polygon& poly, double scale, const cv::Scalar& colour, bool fill) {
+  std::vector<cv::Point> pts;
+  for (const auto& p : poly) pts.push_back(toPx(p, scale));
+  if (pts.size() < 2) return;
+  if (fill) cv::fillConvexPoly(img, pts, colour, cv::LINE_AA);
+  else cv::polylines(img, pts, true, colour, 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+Recorder::Recorder(std::string path, double fps, int width_px)
+    : impl_(std::make_unique<Impl>()), path_(std::move(path)) {
+  impl_->fps = fps;
+  impl_->width = width_px;
+  const std::filesystem::path p = std::filesystem::absolute(path_);
+  std::error_code ec;
+  std::filesystem::create_directories(p.parent_path(), ec);
+  partial_ = (p.parent_path() / ("." + p.filename().string() + ".partial.mp4")).string();
+}
+
+Recorder::~Recorder() {
+  if (impl_->writer.isOpened()) impl_->writer.release();
+  std::remove(partial_.c_str());
+}
+
+void Recorder::frame(const env::InspectionEnv& env) {
+  Impl& m = *impl_;
+  const deck::DeckModel& model = env.deck();
+  if (env.episode().seed != m.episode || m.backdrop.empty()) {
+    m.episode = env.episode().seed;
+    deck::Image map = deck::crackMapImage(model, env.episode().texture, env.episode().truth, {}, {}, m.width);
+    cv::Mat rgb(map.height, map.width, CV_8UC3, map.data.data());
+    // Even sizes keep every mp4 encoder happy.
+    cv::cvtColor(rgb(cv::Rect(0, 0, map.width & ~1, map.height & ~1)), m.backdrop, cv::COLOR_RGB2BGR);
+    m.scale = double(map.width) / model.length();
+    if (!m.writer.isOpened()) {
+      m.writer.open(partial_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), m.fps, m.backdrop.size());
+      if (!m.writer.isOpened()) throw core::Error("record", "cannot write video '" + path_ + "'");
+    }
+  }
+  cv::Mat img = m.backdrop.clone();
+  for (const auto& f : env.traffic().footprints()) {
+    const auto c = f.box.corners();
+    drawPolygon(img, core::Polygon(c.begin(), c.end()), m.scale, {40, 40, 220}, true);
+  }
+  const env::EpisodeState& st = env.state();
+  std::vector<cv::Point> trail;
+  for (const auto& cell : st.path) trail.push_back(toPx(model.grid.centre(cell), m.scale));
+  if (trail.size() > 1) cv::polylines(img, trail, false, {255, 160, 0}, 2, cv::LINE_AA);
+  const auto fp = deck::footprintAt(env.camera(), model.grid.centre(st.uav)).corners();
+  drawPolygon(img, core::Polygon(fp.begin(), fp.end()), m.scale, {0, 255, 255}, false);
+  for (const auto& d : st.detections.all()) {
+    const cv::Point c = toPx(d.detection.region.center, m.scale);
+    cv::circle(img, c, 6, {0, 0, 255}, 2, cv::LINE_AA);
+  }
+  const env::EpisodeMetrics em = env.metrics();
+  char text[160];
+  std::snprintf(text, sizeof text, "t %.1f s   coverage %.1f %%   reward %.0f   detections %zu   vehicles %zu",
+                st.time_s, 100.0 * em.coverage, em.total_reward, st.detections.size(), env.traffic().footprints().size());
+  cv::rectangle(img, {0, 0}, {img.cols, 22}, {0, 0, 0}, cv::FILLED);
+  cv::putText(img, text, {6, 16}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);
+  m.writer.write(img);
+  ++frames_;
+}
+
+void Recorder::commit() {
+  if (!impl_->writer.isOpened()) throw core::Error("record", "no frames were recorded for '" + path_ + "'");
+  impl_->writer.release();
+  std::error_code ec;
+  std::filesystem::rename(partial_, path_, ec);
+  if (ec) throw core::Error("record", "cannot write '" + path_ + "': " + ec.message());
+}
+
+void writeCrackMap(OutputDir& dir, const std::string& name, const env::InspectionEnv& env,
+                   const env::EpisodeResult& result) {
+  deck::writeCrackMap(dir.stageDir(name).string(), env.deck(), env.episode().texture, env.episode().truth,
+                      env::crackMapDetections(result.detections), result.path);
+}
+
+}  // namespace shm::experiment
