@@ -1,0 +1,83 @@
+#include "experiment/env_factory.hpp"
+
+#include "core/error.hpp"
+#include "detect/detector.hpp"
+#include "env/traffic_feed.hpp"
+#include "traffic/traffic.hpp"
+
+namespace shm::experiment {
+namespace {
+
+const char* kModes[] = {"per-episode", "recorded", "continuing"};
+
+}  // namespace
+
+TrafficMode parseTrafficMode(const std::string& name) {
+  for (int i = 0; i < 3; ++i)
+    if (name == kModes[i]) return TrafficMode(i);
+  throw core::Error("traffic", "mode '" + name + "' must be one of per-episode, recorded, continuing");
+}
+
+const char* toString(TrafficMode m) { return kModes[int(m)]; }
+
+TrafficRecording::TrafficRecording(traffic::TrafficSource& source, double seconds) : step_(source.stepLength()) {
+  const long n = std::max(1L, traffic::stepsFor(seconds, step_));
+  frames_.reserve(std::size_t(n));
+  frames_.push_back(source.footprints());
+  for (long i = 1; i < n; ++i) {
+    try {
+      source.advance(step_);
+    } catch (const core::Error& e) {
+      if (e.where() == "fcd") break;  // a replayed recording ran out: keep what it had
+      throw;
+    }
+    frames_.push_back(source.footprints());
+  }
+}
+
+double TrafficRecording::meanVehicles() const {
+  double n = 0;
+  for (const auto& f : frames_) n += double(f.size());
+  return n / double(frames_.size());
+}
+
+env::TrafficFactory recordedFactory(std::shared_ptr<const TrafficRecording> rec) {
+  return [rec](std::uint64_t seed) {
+    return std::make_unique<RecordedTraffic>(rec, std::size_t(seed % std::uint64_t(rec->frames())));
+  };
+}
+
+EnvBundle makeEnv(const config::Settings& s, const std::string& net, const EnvOptions& opts) {
+  EnvBundle b;
+  std::shared_ptr<const detect::Detector> detector = detect::makeDetector(s.detect);
+  switch (opts.traffic) {
+    case TrafficMode::PerEpisode: {
+      const core::BridgeGeometry geometry = traffic::readDeck(s.traffic, net);
+      const config::TrafficConfig cfg = s.traffic;
+      env::TrafficFactory factory = [cfg, net](std::uint64_t seed) {
+        return traffic::makeTraffic(cfg, {net, seed, {}}).source;
+      };
+      b.env = std::make_unique<env::InspectionEnv>(s, geometry, std::move(factory), detector);
+      break;
+    }
+    case TrafficMode::Recorded: {
+      traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, opts.traffic_seed, {}});
+      auto rec = std::make_shared<const TrafficRecording>(*live.source, opts.record_s);
+      live.source.reset();  // the simulation ends here; episodes replay the recording
+      b.recording = rec;
+      b.traffic_owner = rec;
+      b.env = std::make_unique<env::InspectionEnv>(s, live.geometry, recordedFactory(rec), detector);
+      break;
+    }
+    case TrafficMode::Continuing: {
+      traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, opts.traffic_seed, {}});
+      std::shared_ptr<traffic::TrafficSource> shared = std::move(live.source);
+      b.traffic_owner = shared;
+      b.env = std::make_unique<env::InspectionEnv>(s, live.geometry, env::continuingFactory(*shared), detector);
+      break;
+    }
+  }
+  return b;
+}
+
+}  // namespace shm::experiment
