@@ -109,3 +109,51 @@ TEST_CASE("--help and --version exit 0", "[apps]") {
   CHECK(std::system((std::string(SHM_COSIM) + " --help >/dev/null").c_str()) == 0);
   CHECK(std::system((std::string(SHM_COSIM) + " --version >/dev/null").c_str()) == 0);
 }
+
+TEST_CASE("an episode sweep writes summary, episodes.csv, tables, crack maps and a video", "[apps]") {
+  fs::path dir = scratch("episodes");
+  fs::path out = dir / "out";
+  std::ofstream(dir / "empty_road.yaml") << "traffic:\n  backend: none\n  density: none\n";
+  Result r = run("--config " + (dir / "empty_road.yaml").string() +
+                 " --policy lawnmower,random --cracks 3 --false-cracks 0,2 --episodes 1 --record " +
+                 (dir / "video.mp4").string() + " --out " + out.string());
+  REQUIRE(r.code == 0);
+  std::ifstream f(out / "summary.json");
+  auto j = nlohmann::json::parse(f);
+  REQUIRE(j.at("runs").size() == 4);
+  CHECK(j["runs"][0]["policy"] == "lawnmower");
+  CHECK(j["runs"][1]["policy"] == "random");
+  CHECK(j["runs"][2]["false_cracks"] == 2);
+  std::ifstream csv(out / "episodes.csv");
+  std::string line;
+  size_t rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  CHECK(rows == 5);
+  CHECK(fs::exists(out / "tables.md"));
+  CHECK(fs::exists(out / "density-none_cracks-3_false-2_canny_random" / "crack_map" / "crack_map.png"));
+  CHECK(fs::exists(out / "density-none_cracks-3_false-0_canny_lawnmower" / "crack_map" / "detections.geojson"));
+  REQUIRE(fs::exists(dir / "video.mp4"));
+  CHECK(fs::file_size(dir / "video.mp4") > 10000);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("bad episode flags fail with one line and exit 2", "[apps]") {
+  fs::path dir = scratch("badep");
+  const std::pair<std::string, std::string> cases[] = {
+      {"--policy greedy", "'greedy' must be one of random, lawnmower, ppo"},
+      {"--detector sobel", "--detector: detect.detector = 'sobel' must be one of canny, cnn"},
+      {"--false-cracks 1,x", "--false-cracks"},
+      {"--episodes 0", "--episodes"},
+      {"--record " + (dir / "v.avi").string(), "must end in .mp4"},
+      {"--policy ppo --model " + (dir / "missing.shmnn").string(), "missing.shmnn"},
+  };
+  for (const auto& [args, expect] : cases) {
+    INFO(args);
+    Result r = run(args + " --density none --out " + (dir / "out").string());
+    CHECK(r.code == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::Matchers::Contains(expect));
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  fs::remove_all(dir);
+}

@@ -1,0 +1,72 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.hpp"
+#include "experiment/inspection_run.hpp"
+
+#include <sstream>
+
+using namespace shm;
+
+namespace {
+const std::string kBridge = std::string(SHM_SOURCE_DIR) + "/sumo_scenarios/bridge/bridge.net.xml";
+
+experiment::CellSpec emptyRoadCell(experiment::PolicyKind policy, int episodes) {
+  experiment::CellSpec c;
+  c.settings.traffic.backend = config::TrafficBackend::None;
+  c.settings.traffic.density = config::Density::None;
+  c.settings.cracks.count = 3;
+  c.net = kBridge;
+  c.policy = policy;
+  c.episodes = episodes;
+  return c;
+}
+}  // namespace
+
+TEST_CASE("95 % intervals follow Student's t", "[experiment]") {
+  auto m = experiment::meanCi({1.0, 2.0, 3.0});
+  CHECK(m.mean == Approx(2.0));
+  CHECK(m.half == Approx(4.303 * 1.0 / std::sqrt(3.0)).epsilon(1e-3));
+  CHECK(experiment::meanCi({5.0}).half == 0.0);
+}
+
+TEST_CASE("episode seeds are shared by cells and differ by episode", "[experiment]") {
+  CHECK(experiment::episodeSeed(1, 0) == experiment::episodeSeed(1, 0));
+  CHECK(experiment::episodeSeed(1, 0) != experiment::episodeSeed(1, 1));
+  CHECK(experiment::episodeSeed(1, 0) != experiment::episodeSeed(2, 0));
+}
+
+TEST_CASE("policies parse by name", "[experiment]") {
+  CHECK(experiment::parsePolicy("lawnmower") == experiment::PolicyKind::Lawnmower);
+  CHECK_THROWS_WITH(experiment::parsePolicy("greedy"), Catch::Matchers::Contains("'greedy' must be one of"));
+}
+
+TEST_CASE("a cell's summary holds the contract's fields and the episodes' figures", "[experiment]") {
+  auto r = experiment::runCell(emptyRoadCell(experiment::PolicyKind::Lawnmower, 2));
+  REQUIRE(r.episodes.size() == 2);
+  auto j = experiment::summaryJson(r);
+  for (const char* key : {"density", "cars", "false_cracks", "detector", "policy", "episodes", "mean_reward",
+                          "mean_completion_time_s", "cracks_total", "cracks_detected", "false_detections", "coverage",
+                          "pauses", "skips", "mean_vehicles_on_deck", "mean_occupancy"})
+    CHECK(j.contains(key));
+  CHECK(j["policy"] == "lawnmower");
+  CHECK(j["episodes"] == 2);
+  CHECK(j["cracks_total"].get<double>() == 6.0);
+  CHECK(j["pauses"].get<double>() == 0.0);
+  CHECK(j["mean_vehicles_on_deck"].get<double>() == 0.0);
+  CHECK(j["completed_fraction"].get<double>() == 1.0);
+  const double meanReward = (r.episodes[0].metrics.total_reward + r.episodes[1].metrics.total_reward) / 2;
+  CHECK(j["mean_reward"].get<double>() == Approx(meanReward));
+  // One CSV row per episode, as many columns as the header.
+  const std::string rows = experiment::episodesCsvRows(r);
+  CHECK(std::count(rows.begin(), rows.end(), '\n') == 2);
+  const std::string header = experiment::episodesCsvHeader();
+  CHECK(std::count(header.begin(), header.end(), ',') == std::count(rows.begin(), rows.begin() + long(rows.find('\n')), ','));
+  CHECK(experiment::tablesMarkdown({r}).find("| none | - | 0 | canny | lawnmower | 2 |") != std::string::npos);
+}
+
+TEST_CASE("the random policy takes longer than the lawnmower on the same decks", "[experiment][slow]") {
+  auto lawn = experiment::runCell(emptyRoadCell(experiment::PolicyKind::Lawnmower, 2));
+  auto rnd = experiment::runCell(emptyRoadCell(experiment::PolicyKind::Random, 2));
+  CHECK(experiment::summaryJson(rnd)["mean_completion_time_s"].get<double>() >
+        2.0 * experiment::summaryJson(lawn)["mean_completion_time_s"].get<double>());
+}
