@@ -82,8 +82,9 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
   rep.figure("env_steps_per_s", double(steps) / total, "steps/s", where + ",\"target\":500");
   rep.figure("env_steps_per_cpu_s", double(steps) / cpu, "steps/s", "\"what\":\"per CPU second of this process\"");
   rep.figure("env_step_ms", 1000.0 * total / double(steps), "ms", where);
-  rep.figure("env_sumo_steps_per_step", double(moves * 8 + (steps - moves)) / double(steps), "steps",
-             "\"what\":\"SUMO steps of 0.5 s per env step: a move flies 100 m at 25 m/s = 8, a pause 1\"");
+  const long per_move = traffic::stepsFor(env.deck().grid.cell_m / s.uav.max_speed_mps, live.source->stepLength());
+  rep.figure("env_sumo_steps_per_step", double(moves * per_move + (steps - moves)) / double(steps), "steps",
+             "\"what\":\"SUMO steps per env step: a move flies one cell (100 m at 25 m/s = 8 steps), a pause 1\"");
   rep.figure("env_sumo_ms", t.traffic * per, "ms", "\"what\":\"TrafficSource::advance per step (libsumo)\"");
   rep.figure("env_occupancy_ms", t.occupancy * per, "ms", "\"what\":\"occupancy raster, cells, vehicles in view\"");
   rep.figure("env_render_ms", t.render * per, "ms", "\"what\":\"512 x 512 frame\"");
