@@ -1,9 +1,10 @@
 #pragma once
 // The bridge as read from a SUMO net: lane shapes in net coordinates, and the deck frame that
 // follows the bridge's principal axis. Produced by traffic/ (from the net), consumed by deck/
-// (mask, grid, lane markings) and env/. Plain data, no behaviour.
+// (mask, grid, lane markings) and env/.
 
 #include "core/geometry.hpp"
+#include "core/raster.hpp"
 
 #include <string>
 #include <vector>
@@ -24,5 +25,9 @@ struct BridgeGeometry {
   double breadth = 0.0;              ///< deck extent along y, m
   std::vector<Polygon> area;         ///< deck area pieces in deck coordinates (lanes + shoulder), union = deck
 };
+
+/// Raster over [0, length] x [0, breadth] at `resolution` m per pixel (> 0), 1 where a pixel's
+/// centre lies in the deck area: the deck mask shared by occupancy, coverage and the texture.
+Mask deckAreaMask(const BridgeGeometry& geometry, double resolution);
 
 }  // namespace shm::core

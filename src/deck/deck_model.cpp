@@ -18,12 +18,6 @@ bool DeckModel::onDeck(const core::Vec2& p) const {
   return std::any_of(geometry.area.begin(), geometry.area.end(), [&](const core::Polygon& a) { return core::contains(a, p); });
 }
 
-core::Mask deckAreaMask(const core::BridgeGeometry& g, double resolution) {
-  core::Mask m(int(std::ceil(g.length / resolution - 1e-9)), int(std::ceil(g.breadth / resolution - 1e-9)), resolution);
-  for (const core::Polygon& a : g.area) core::fillPolygon(m, a, 1);
-  return m;
-}
-
 DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m) {
   if (!(geometry.length > 0.0 && geometry.breadth > 0.0) || geometry.area.empty())
     throw core::Error("deck", "bridge geometry has no deck area (length " + std::to_string(geometry.length) +
@@ -38,7 +32,7 @@ DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::Dec
   // A deck a hair longer than whole cells (float noise from the net) gets no sliver column.
   m.grid = {cell, std::max(1, int(std::ceil(geometry.length / cell - 1e-6))),
             std::max(1, int(std::ceil(geometry.breadth / cell - 1e-6)))};
-  m.mask = deckAreaMask(geometry, deck.coverage_resolution_m);
+  m.mask = core::deckAreaMask(geometry, deck.coverage_resolution_m);
   if (core::countSet(m.mask) == 0) throw core::Error("deck", "deck area covers no pixel at the coverage resolution");
 
   m.deck_pixels.assign(m.grid.count(), 0);

@@ -53,7 +53,4 @@ struct DeckModel {
 /// a geometry without extent or area, or a non-positive cell size or coverage resolution.
 DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m);
 
-/// A w x h mask at `resolution` over the deck frame with 1 on the deck area (union of pieces).
-core::Mask deckAreaMask(const core::BridgeGeometry& geometry, double resolution);
-
 }  // namespace shm::deck

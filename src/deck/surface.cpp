@@ -151,7 +151,7 @@ DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, 
     throw core::Error("deck", "a deck texture at " + std::to_string(res) + " m/px would have " + std::to_string(px / 1e6) +
                                   " Mpx; use a coarser deck.resolution_m (0 = the camera GSD)");
   DeckTexture t;
-  t.on_deck = deckAreaMask(model.geometry, res);
+  t.on_deck = core::deckAreaMask(model.geometry, res);
   const int w = t.on_deck.width, h = t.on_deck.height;
   t.grey = core::Raster<std::uint8_t>(w, h, res);
 

@@ -6,16 +6,8 @@
 
 namespace shm::traffic {
 
-core::Mask deckMask(const core::BridgeGeometry& deck, double resolution_m) {
-  if (!(resolution_m > 0.0)) throw core::Error("traffic", "occupancy resolution must be > 0 m");
-  core::Mask mask(std::max(1, int(std::ceil(deck.length / resolution_m))),
-                  std::max(1, int(std::ceil(deck.breadth / resolution_m))), resolution_m);
-  for (const auto& piece : deck.area) core::fillPolygon(mask, piece);
-  return mask;
-}
-
 Occupancy::Occupancy(const core::BridgeGeometry& deck, double resolution_m)
-    : deck_(deckMask(deck, resolution_m)), occupied_(deck_.width, deck_.height, resolution_m),
+    : deck_(core::deckAreaMask(deck, resolution_m)), occupied_(deck_.width, deck_.height, resolution_m),
       deckPixels_(core::countSet(deck_)) {}
 
 void Occupancy::update(const std::vector<Footprint>& footprints) {

@@ -13,9 +13,6 @@
 
 namespace shm::traffic {
 
-/// Deck mask of a bridge: pixels of `resolution_m` whose centre lies in the deck area.
-core::Mask deckMask(const core::BridgeGeometry& deck, double resolution_m);
-
 class Occupancy {
 public:
   /// Occupancy rasters over the deck at `resolution_m` per pixel (> 0).
@@ -24,7 +21,7 @@ public:
   /// Rasterises the footprints (deck coordinates), replacing the previous state.
   void update(const std::vector<Footprint>& footprints);
 
-  /// Pixels covered by a vehicle (1) or free (0); same size as deckMask().
+  /// Pixels covered by a vehicle (1) or free (0); same size as deck().
   const core::Mask& occupied() const { return occupied_; }
   /// Pixels that belong to the deck.
   const core::Mask& deck() const { return deck_; }

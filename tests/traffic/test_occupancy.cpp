@@ -23,13 +23,6 @@ traffic::Footprint car(double cx, double cy, double length, double width, double
 }
 }  // namespace
 
-TEST_CASE("deck mask covers the deck area", "[traffic]") {
-  const auto m = traffic::deckMask(rectDeck(), 1.0);
-  CHECK(m.width == 20);
-  CHECK(m.height == 10);
-  CHECK(core::countSet(m) == 200);
-}
-
 TEST_CASE("rasterising a known rectangle gives exactly its pixels", "[traffic]") {
   traffic::Occupancy occ(rectDeck(), 1.0);
   occ.update({car(5, 3, 4, 2, 0)});  // x in [3, 7], y in [2, 4]
