@@ -1,5 +1,8 @@
 #include "core/error.hpp"
+#include "detect/canny.hpp"
 #include "detect/cnn.hpp"
+#include "detect/matching.hpp"
+#include "detect/sim_frames.hpp"
 #include "detect/train_cnn.hpp"
 #include "nn/param_file.hpp"
 
@@ -81,4 +84,24 @@ TEST_CASE("the CNN detector rejects bad model files naming them", "[detect]") {
     }
   }
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the shipped model loads and beats Canny on rendered frames", "[detect]") {
+  const detect::CnnDetector cnn{config::CnnConfig{}};  // models/crack_cnn.shmnn
+  const detect::CannyDetector canny{config::CannyConfig{}};
+  // F1 of the detections: precision over detections, recall over the real cracks in view.
+  auto f1 = [](const detect::Detector& det) {
+    int cracks = 0, found = 0, tp = 0, all = 0;
+    for (std::uint64_t s = 0; s < 6; ++s) {
+      const auto f = detect::renderSimFrame(777 + s, 3, 3, 2);
+      const auto d = det.detect(f.frame.image, &f.frame.occlusion, detect::FrameGeometry::of(f.frame));
+      const auto m = detect::matchDetections(d, f.truth, deck::footprints(f.vehicles), 2.0);
+      cracks += int(f.truth.cracks.size()), found += m.cracks_detected, tp += m.true_positives, all += int(d.size());
+    }
+    const double p = all ? double(tp) / all : 0.0, r = double(found) / cracks;
+    return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
+  };
+  const double fc = f1(cnn), fk = f1(canny);
+  INFO("cnn f1 " << fc << ", canny f1 " << fk);
+  CHECK(fc > fk);
 }
