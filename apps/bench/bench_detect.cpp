@@ -116,7 +116,12 @@ static bench::Register cnn("detect_cnn", [](bench::Report& rep) {
   });
   rep.figure("cnn_frame_ms", ms, "ms", "\"frame_px\":512,\"tiles\":64,\"threads\":1,\"target_ms\":10,\"paper_ms\":60");
   reportFrames(rep, "cnn", det, frames(40));
+  // Close-ups are what the pre-trained net was made for; the shipped net's head was re-trained
+  // on simulator tiles, so both are reported.
   reportClassifier(rep, "cnn", closeUps(det, 1000), 0.996);
+  config::CnnConfig pre;
+  pre.model = std::string(SHM_SOURCE_DIR) + "/models/crack_cnn_pretrained.shmnn";
+  if (std::filesystem::exists(pre.model)) reportClassifier(rep, "cnn_pretrained", closeUps(detect::CnnDetector(pre), 1000), 0.996);
   detect::setImageThreads(0);
 });
 
