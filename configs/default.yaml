@@ -70,6 +70,9 @@ env:
   cell_complete_fraction: 0.98 # share of a cell's deck pixels seen unoccluded to complete it
   max_steps: 5000              # episode truncation, steps
   mask_vehicles: true          # drop detections inside vehicle footprints
+  dedupe_radius_m: 2.0         # a detection this close to an earlier one is the same crack, m
+  obs_window: 5                # egocentric window of the observation, cells (odd)
+  obs_coarse: 4                # side of the pooled map of unfinished work, blocks
 
 detect:
   detector: canny              # canny | cnn (Table III)
@@ -81,6 +84,16 @@ detect:
     close_px: 3                # morphological closing kernel, pixels
     min_area_px: 30            # smallest component kept, pixels
     score_threshold: 0.6       # Sec. III-B-1: edge evaluation threshold >= 0.6
+    # Edge evaluation (project choices; the paper names only the threshold): a weighted geometric
+    # mean of elongation, length, contrast and continuity, each in [0, 1].
+    blackhat_px: 15            # black-hat window, pixels: dark structures narrower than this are contrast
+    reference_contrast: 20     # mean black-hat grey level (0-255) where the contrast factor saturates
+    reference_length_px: 40    # major-axis extent, pixels, where the length factor saturates
+    continuity_bins: 8         # pieces along the major axis checked for darkness
+    weight_elongation: 0.3     # exponents of the four factors
+    weight_length: 0.2
+    weight_contrast: 0.3
+    weight_continuity: 0.2
   cnn:                         # Sec. III-B-2
     model: ""                  # weights file; empty = the shipped model
     tile_px: 64                # input tile side, pixels

@@ -104,6 +104,10 @@ void read(Reader r, EnvConfig& e) {
   r.number("cell_complete_fraction", e.cell_complete_fraction, 0.0, 1.0, true);
   r.integer("max_steps", e.max_steps, 1, kMaxInt);
   r.boolean("mask_vehicles", e.mask_vehicles);
+  r.number("dedupe_radius_m", e.dedupe_radius_m, 0.0, 1000.0);
+  r.integer("obs_window", e.obs_window, 1, 99);
+  if (e.obs_window % 2 == 0) r.fail("obs_window", "= " + std::to_string(e.obs_window) + " must be odd");
+  r.integer("obs_coarse", e.obs_coarse, 1, 64);
   r.finish();
 }
 
@@ -118,6 +122,14 @@ void read(Reader r, DetectConfig& d) {
   c.integer("close_px", d.canny.close_px, 0, 64);
   c.integer("min_area_px", d.canny.min_area_px, 0, kMaxInt);
   c.number("score_threshold", d.canny.score_threshold, 0.0, 1.0);
+  c.integer("blackhat_px", d.canny.blackhat_px, 3, 101);
+  c.number("reference_contrast", d.canny.reference_contrast, 0.0, 255.0, true);
+  c.number("reference_length_px", d.canny.reference_length_px, 0.0, 100000.0, true);
+  c.integer("continuity_bins", d.canny.continuity_bins, 1, 1000);
+  c.number("weight_elongation", d.canny.weight_elongation, 0.0, 100.0);
+  c.number("weight_length", d.canny.weight_length, 0.0, 100.0);
+  c.number("weight_contrast", d.canny.weight_contrast, 0.0, 100.0);
+  c.number("weight_continuity", d.canny.weight_continuity, 0.0, 100.0);
   c.finish();
   Reader n = r.child("cnn");
   n.string("model", d.cnn.model);

@@ -80,3 +80,10 @@ TEST_CASE("overrides apply over the file and errors name the flag", "[config]") 
 TEST_CASE("a missing config file is named", "[config]") {
   CHECK_THROWS_WITH(loadSettings("/nonexistent/x.yaml"), Contains("cannot read '/nonexistent/x.yaml'"));
 }
+
+TEST_CASE("every key of the shipped configs is known", "[config]") {
+  for (const char* f : {"default.yaml", "highway_bridge.yaml"})
+    CHECK_NOTHROW(loadSettings(std::string(SHM_SOURCE_DIR) + "/configs/" + f));
+  CHECK_THAT(errorOf("env:\n  obs_window: 4\n"), Contains("env.obs_window = 4 must be odd"));
+  CHECK_THAT(errorOf("detect:\n  canny:\n    blackhat_px: 1\n"), Contains("detect.canny.blackhat_px = 1 is out of range [3, 101]"));
+}
