@@ -165,7 +165,7 @@ public:
 
   void advance(double seconds) override {
     run_(stepsFor(seconds, step_));
-    checkFixed("at t = " + num(time()) + " s");
+    if (fixed_ >= 0) checkFixed("at t = " + num(time()) + " s");  // no message to format per step otherwise
   }
   double time() const override { return double(steps_ - warmupSteps_) * step_; }
   const std::vector<Footprint>& footprints() const override { return footprints_; }
