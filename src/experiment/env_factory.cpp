@@ -5,6 +5,8 @@
 #include "env/traffic_feed.hpp"
 #include "traffic/traffic.hpp"
 
+#include <algorithm>
+
 namespace shm::experiment {
 namespace {
 

@@ -77,7 +77,7 @@ struct EnvOptions {
 
 /// The env and what keeps its traffic alive. Destroy the env first (declaration order does).
 struct EnvBundle {
-  std::shared_ptr<void> traffic_owner;   ///< the shared source (Continuing) or the recording (Recorded)
+  std::shared_ptr<const void> traffic_owner;  ///< the shared source (Continuing) or the recording (Recorded)
   std::shared_ptr<const TrafficRecording> recording;  ///< the recording (Recorded only)
   std::unique_ptr<env::InspectionEnv> env;
 };

@@ -1,0 +1,318 @@
+// shm_train: trains the PPO inspection policy (Sec. V, Table II) on a bridge with traffic. Settings
+// come from --config plus flags; rl::train writes learning_curve.csv, eval.csv, checkpoint.shmnn
+// (atomically, every --checkpoint-every steps) and policy.shmnn into --out. The settings of a run are
+// kept in DIR/train_args.txt, so `shm_train --resume DIR` continues it with the same settings and
+// ends with the same files as an uninterrupted run (timing columns aside). Ctrl-C stops after the
+// current update with a checkpoint.
+//
+// Traffic (--traffic): "recorded" (default) runs SUMO once, records --traffic-record simulated
+// seconds after warm-up and replays that loop, each episode from an offset its seed fixes: the env
+// stays deterministic per episode seed (the trainer's resume and its evaluation interleaving replay
+// episodes) and SUMO leaves the training loop. "per-episode" starts a fresh simulation each episode
+// (exact but pays the warm-up every time); "continuing" shares one live simulation between episodes
+// (live, but no longer deterministic, so resume and evaluation replay are not exact).
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "detect/detector.hpp"
+#include "experiment/env_factory.hpp"
+#include "rl/trainer.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <unistd.h>
+
+using namespace shm;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
+const char* kArgsFile = "train_args.txt";
+
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop = true; }
+
+int fail(const std::string& msg) {
+  std::fprintf(stderr, "shm_train: %s\n", msg.c_str());
+  return 2;
+}
+
+/// The options that decide what is trained. They are stored with the run and must match on resume.
+struct RunArgs {
+  std::string config, net, density, cars, cracks, false_cracks, detector, traffic = "recorded";
+  std::string seed, steps, record = "3600";
+  std::vector<std::string> set;  // key=value config overrides
+
+  void addTo(CLI::App& app) {
+    app.add_option("--config", config, "YAML config (default: built-in paper defaults, see configs/default.yaml)");
+    app.add_option("--steps", steps, "environment steps to train (rounded up to whole rollouts of ppo.buffer)");
+    app.add_option("--seed", seed, "master seed (default: config seed); evaluation episodes use their own seeds");
+    app.add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
+    app.add_option("--density", density, "traffic density none|low|medium|high");
+    app.add_option("--cars", cars, "keep exactly N vehicles on the deck (paper: 2)");
+    app.add_option("--cracks", cracks, "real cracks per episode");
+    app.add_option("--false-cracks", false_cracks, "false cracks per episode");
+    app.add_option("--detector", detector, "canny|cnn (canny is the fast one for training)");
+    app.add_option("--traffic", traffic, "recorded (default) | per-episode | continuing, see --help text above");
+    app.add_option("--traffic-record", record, "simulated seconds of traffic recorded for --traffic recorded (default 3600)");
+    app.add_option("--set", set, "config override KEY=VALUE, e.g. --set ppo.epochs=10 (repeatable)");
+  }
+
+  /// Canonical flag/value tokens (paths absolute), as stored in train_args.txt.
+  std::vector<std::string> tokens() const {
+    std::vector<std::string> t;
+    auto put = [&](const char* flag, const std::string& v) {
+      if (!v.empty()) t.insert(t.end(), {flag, v});
+    };
+    auto absPath = [](const std::string& p) { return p.empty() ? p : fs::absolute(p).lexically_normal().string(); };
+    put("--config", absPath(config));
+    put("--steps", steps);
+    put("--seed", seed);
+    put("--net", absPath(net));
+    put("--density", density);
+    put("--cars", cars);
+    put("--cracks", cracks);
+    put("--false-cracks", false_cracks);
+    put("--detector", detector);
+    put("--traffic", traffic);
+    put("--traffic-record", record);
+    for (const std::string& s : set) put("--set", s);
+    return t;
+  }
+};
+
+std::string joined(const std::vector<std::string>& t) {
+  std::string s;
+  for (const std::string& x : t) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
+std::vector<std::string> readArgsFile(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw core::Error("--resume", "no run to resume: cannot read '" + path.string() + "'");
+  std::vector<std::string> t;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) t.push_back(line);
+  return t;
+}
+
+void writeArgsFile(const fs::path& path, const std::vector<std::string>& t) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    for (const std::string& x : t) out << x << "\n";
+    if (!out) throw core::Error("--out", "cannot write '" + tmp.string() + "'");
+  }
+  fs::rename(tmp, path);
+}
+
+long long parseCount(const std::string& v, const std::string& flag, long long min) {
+  char* end = nullptr;
+  errno = 0;
+  const long long n = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno != 0 || n < min)
+    throw core::Error(flag, "'" + v + "' must be an integer >= " + std::to_string(min));
+  return n;
+}
+
+std::string fmt(double v, int digits = 1) {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shm_train: PPO training of the UAV inspection policy on a bridge with SUMO traffic (SHM-Traffic)"};
+  app.set_version_flag("--version", "shm_train " SHM_VERSION);
+  RunArgs run;
+  run.addTo(app);
+  std::string out, resume, checkpointEvery, evalEvery, evalEpisodes = "5", stopAfter;
+  bool quiet = false;
+  app.add_option("--out", out, "output directory (learning_curve.csv, eval.csv, checkpoint.shmnn, policy.shmnn)");
+  app.add_option("--resume", resume, "continue the run in DIR from its checkpoint, with its stored settings");
+  app.add_option("--checkpoint-every", checkpointEvery, "steps between checkpoints (default: 10 rollouts)");
+  app.add_option("--eval-every", evalEvery, "steps between greedy evaluations (default: a tenth of --steps)");
+  app.add_option("--eval-episodes", evalEpisodes, "episodes per evaluation, 0 = none (default 5)");
+  app.add_option("--stop-after", stopAfter,
+                 "stop with a checkpoint once this invocation has trained this many steps (continue with --resume)");
+  app.add_flag("--quiet", quiet, "no progress lines");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
+  }
+
+  try {
+    // Where the run lives, and which settings it has.
+    if (!resume.empty() && !out.empty() &&
+        fs::absolute(resume).lexically_normal() != fs::absolute(out).lexically_normal())
+      return fail("--out: '" + out + "' differs from --resume '" + resume + "' (a resumed run stays in its directory)");
+    const fs::path dir = resume.empty() ? fs::path(out) : fs::path(resume);
+    if (dir.empty()) return fail("--out: an output directory is required");
+    std::vector<std::string> tokens = run.tokens();
+    if (!resume.empty()) {
+      if (!fs::is_directory(dir)) return fail("--resume: '" + resume + "' is not a directory");
+      const std::vector<std::string> stored = readArgsFile(dir / kArgsFile);
+      // Flags given with --resume must repeat the stored ones (the defaults of --traffic and
+      // --traffic-record aside, which a bare `--resume DIR` also carries).
+      RunArgs defaults;
+      const bool bare = tokens == defaults.tokens();
+      if (!bare && tokens != stored)
+        return fail("--resume: '" + resume + "' was trained with: " + joined(stored) + " (given: " + joined(tokens) + ")");
+      RunArgs again;
+      CLI::App re;
+      again.addTo(re);
+      std::vector<std::string> rev(stored.rbegin(), stored.rend());
+      try {
+        re.parse(rev);
+      } catch (const CLI::ParseError& e) {
+        return fail("--resume: bad '" + (dir / kArgsFile).string() + "': " + e.what());
+      }
+      run = again;
+      tokens = run.tokens();
+    } else if (fs::exists(dir / "checkpoint.shmnn")) {
+      return fail("--out: '" + out + "' already holds a training run; continue it with --resume " + out +
+                  " or choose another directory");
+    }
+
+    if (run.steps.empty()) return fail("--steps: required (environment steps to train)");
+    const long long steps = parseCount(run.steps, "--steps", 1);
+    std::vector<config::Override> o;
+    if (!run.seed.empty()) o.push_back({"seed", std::to_string(parseCount(run.seed, "--seed", 0)), "--seed"});
+    if (!run.density.empty()) o.push_back({"traffic.density", run.density, "--density"});
+    if (!run.cars.empty()) o.push_back({"traffic.fixed_count", run.cars, "--cars"});
+    if (!run.cracks.empty()) o.push_back({"cracks.count", run.cracks, "--cracks"});
+    if (!run.false_cracks.empty()) o.push_back({"cracks.false_count", run.false_cracks, "--false-cracks"});
+    if (!run.detector.empty()) o.push_back({"detect.detector", run.detector, "--detector"});
+    for (const std::string& kv : run.set) {
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) return fail("--set: '" + kv + "' must be KEY=VALUE");
+      o.push_back({kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq)});
+    }
+    if (!run.config.empty() && !fs::is_regular_file(run.config))
+      return fail("--config: cannot read '" + run.config + "'");
+    const config::Settings settings = config::loadSettings(run.config, o);
+    std::string net = run.net.empty() ? (settings.net.empty() ? kDefaultNet : settings.net) : run.net;
+    if (!fs::is_regular_file(net)) return fail("--net: cannot read '" + net + "'");
+    experiment::EnvOptions envOpts;
+    try {
+      envOpts.traffic = experiment::parseTrafficMode(run.traffic);
+    } catch (const core::Error& e) {
+      return fail("--traffic: '" + run.traffic + "' must be one of recorded, per-episode, continuing");
+    }
+    {
+      char* end = nullptr;
+      envOpts.record_s = std::strtod(run.record.c_str(), &end);
+      if (run.record.empty() || *end != '\0' || !(envOpts.record_s > 0))
+        return fail("--traffic-record: '" + run.record + "' must be a positive number of seconds");
+    }
+    envOpts.traffic_seed = settings.seed;
+
+    const long long buffer = settings.ppo.buffer;
+    const long long rounded = (steps + buffer - 1) / buffer * buffer;
+    rl::TrainOptions topts;
+    topts.steps = steps;
+    topts.seed = settings.seed;
+    topts.out_dir = dir.string();
+    topts.resume = !resume.empty();
+    topts.checkpoint_every = checkpointEvery.empty() ? 10 * buffer : parseCount(checkpointEvery, "--checkpoint-every", 0);
+    topts.eval_every = evalEvery.empty() ? std::max(buffer, rounded / 10) : parseCount(evalEvery, "--eval-every", 0);
+    topts.eval_episodes = int(parseCount(evalEpisodes, "--eval-episodes", 0));
+    topts.info_columns = {"completion_time_s"};
+    topts.eval_max_steps = long(settings.env.max_steps) + 1;  // the env truncates at max_steps
+    const long long stopAfterSteps = stopAfter.empty() ? 0 : parseCount(stopAfter, "--stop-after", 1);
+    if (topts.resume && !fs::exists(dir / "checkpoint.shmnn"))
+      return fail("--resume: no checkpoint in '" + resume + "'");
+
+    // Flags checked: build the env (this reads the net and starts SUMO, which may still reject
+    // them), and only then write into the output directory.
+    detect::setImageThreads(1);  // one core: the machine is shared, and the speed figures assume it
+    const auto t0 = std::chrono::steady_clock::now();
+    experiment::EnvBundle bundle = experiment::makeEnv(settings, net, envOpts);
+    env::InspectionEnv& env = *bundle.env;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return fail("--out: cannot create '" + dir.string() + "': " + ec.message());
+    if (!topts.resume) writeArgsFile(dir / kArgsFile, tokens);
+    if (!quiet) {
+      const deck::Grid& g = env.deck().grid;
+      std::fprintf(stderr, "shm_train: %s, grid %dx%d of %.0f m, %d surveyable cells, observation %d, detector %s, "
+                           "density %s, traffic %s",
+                   net.c_str(), g.cols, g.rows, g.cell_m, env.deck().surveyableCount(), env.observationSize(),
+                   config::toString(settings.detect.kind), config::toString(settings.traffic.density),
+                   experiment::toString(envOpts.traffic));
+      if (bundle.recording)
+        std::fprintf(stderr, " (%.0f s recorded, %.1f vehicles on the deck on average, in %.1f s)",
+                     double(bundle.recording->frames()) * bundle.recording->stepLength(),
+                     bundle.recording->meanVehicles(),
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::fprintf(stderr, "\nshm_train: %lld steps in rollouts of %lld -> %s%s\n", rounded, buffer, dir.string().c_str(),
+                   topts.resume ? " (resuming)" : "");
+    }
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::optional<core::Progress> progress;
+    std::int64_t firstSteps = -1;
+    double lastEval = NAN;
+    bool planned = false;  // --stop-after reached
+    auto callback = [&](const rl::UpdateLog& log) {
+      if (!progress) {
+        // On resume the bar covers the remaining work, so its ETA is right from the first update.
+        firstSteps = log.steps - buffer;
+        progress.emplace("train", double(rounded - firstSteps), quiet);
+      }
+      if (log.evaluated) {
+        lastEval = log.eval.mean_reward;
+        if (!quiet)
+          std::fprintf(stderr, "%seval at step %lld: mean reward %s, mean length %s over %zu episodes\n",
+                       isatty(2) ? "\n" : "", (long long)log.steps, fmt(log.eval.mean_reward).c_str(),
+                       fmt(log.eval.mean_length).c_str(), log.eval.episodes.size());
+      }
+      const auto it = log.info.find("completion_time_s");
+      progress->update(double(log.steps - firstSteps),
+                       "step " + std::to_string(log.steps) + "/" + std::to_string(rounded) + "  reward " +
+                           fmt(log.mean_reward) + "  time " + fmt(it == log.info.end() ? NAN : it->second, 0) +
+                           " s  eval " + fmt(lastEval) + "  " + fmt(log.steps_per_second, 0) + " steps/s");
+      if (stopAfterSteps > 0 && log.steps - firstSteps >= stopAfterSteps) planned = true;
+      return !g_stop.load() && !planned;
+    };
+    const rl::TrainResult res = rl::train(env, settings.ppo, topts, callback);
+    if (progress) progress->finish();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (res.stopped) {
+      std::fprintf(stderr, "shm_train: stopped at step %lld after %s; continue with: shm_train --resume %s\n",
+                   (long long)res.steps, core::formatDuration(wall).c_str(), dir.string().c_str());
+      return planned ? 0 : 130;
+    }
+    if (!quiet)
+      std::fprintf(stderr, "shm_train: %lld steps, %lld updates in %s; final eval mean reward %s; wrote %s\n",
+                   (long long)res.steps, (long long)res.updates, core::formatDuration(wall).c_str(),
+                   res.last_eval.episodes.empty() ? "-" : fmt(res.last_eval.mean_reward).c_str(),
+                   res.policy_path.c_str());
+    return 0;
+  } catch (const core::Error& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shm_train: %s\n", e.what());
+    return 1;
+  }
+}
