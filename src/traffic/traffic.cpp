@@ -4,13 +4,24 @@
 #include "traffic/fcd_replay.hpp"
 #include "traffic/sumo/sumo_source.hpp"
 
+#include <cstdlib>
+
 namespace shm::traffic {
+namespace {
+
+/// SUMO looks up its XML schemas under SUMO_HOME and otherwise tries the web, which this tool
+/// must never need: default it to the data directory of the SUMO it was built against.
+void ensureSumoHome() { setenv("SUMO_HOME", SHM_SUMO_HOME, 0); }
+
+}  // namespace
 
 core::BridgeGeometry readDeck(const config::TrafficConfig& cfg, const std::string& net) {
+  ensureSumoHome();
   return sumo::readBridgeNet(net, cfg.bridge_edges, cfg.shoulder_m).geometry;
 }
 
 Traffic makeTraffic(const config::TrafficConfig& cfg, const TrafficRun& run) {
+  ensureSumoHome();
   Traffic t;
   const sumo::SumoRun sr{run.net, run.seed, run.route_files};
   switch (cfg.backend) {
