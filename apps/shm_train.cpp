@@ -2,8 +2,9 @@
 // come from --config plus flags; rl::train writes learning_curve.csv, eval.csv, checkpoint.shmnn
 // (atomically, every --checkpoint-every steps) and policy.shmnn into --out. The settings of a run are
 // kept in DIR/train_args.txt, so `shm_train --resume DIR` continues it with the same settings and
-// ends with the same files as an uninterrupted run (timing columns aside). Ctrl-C stops after the
-// current update with a checkpoint.
+// ends with the same files as an uninterrupted run (timing columns aside); the stored settings include
+// the checkpoint and evaluation schedule. Ctrl-C (or --stop-after) stops after the current update
+// with a checkpoint.
 //
 // Traffic (--traffic): "recorded" (default) runs SUMO once, records --traffic-record simulated
 // seconds after warm-up and replays that loop, each episode from an offset its seed fixes: the env
@@ -52,6 +53,7 @@ int fail(const std::string& msg) {
 struct RunArgs {
   std::string config, net, density, cars, cracks, false_cracks, detector, traffic = "recorded";
   std::string seed, steps, record = "3600";
+  std::string checkpoint_every, eval_every, eval_episodes = "5";  // the schedule: stored, so a resume keeps it
   std::vector<std::string> set;  // key=value config overrides
 
   void addTo(CLI::App& app) {
@@ -67,6 +69,9 @@ struct RunArgs {
     app.add_option("--traffic", traffic, "recorded (default) | per-episode | continuing, see --help text above");
     app.add_option("--traffic-record", record, "simulated seconds of traffic recorded for --traffic recorded (default 3600)");
     app.add_option("--set", set, "config override KEY=VALUE, e.g. --set ppo.epochs=10 (repeatable)");
+    app.add_option("--checkpoint-every", checkpoint_every, "steps between checkpoints (default: 10 rollouts)");
+    app.add_option("--eval-every", eval_every, "steps between greedy evaluations (default: a tenth of --steps)");
+    app.add_option("--eval-episodes", eval_episodes, "episodes per evaluation, 0 = none (default 5)");
   }
 
   /// Canonical flag/value tokens (paths absolute), as stored in train_args.txt.
@@ -88,6 +93,9 @@ struct RunArgs {
     put("--traffic", traffic);
     put("--traffic-record", record);
     for (const std::string& s : set) put("--set", s);
+    put("--checkpoint-every", checkpoint_every);
+    put("--eval-every", eval_every);
+    put("--eval-episodes", eval_episodes);
     return t;
   }
 };
@@ -140,13 +148,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "shm_train " SHM_VERSION);
   RunArgs run;
   run.addTo(app);
-  std::string out, resume, checkpointEvery, evalEvery, evalEpisodes = "5", stopAfter;
+  std::string out, resume, stopAfter;
   bool quiet = false;
   app.add_option("--out", out, "output directory (learning_curve.csv, eval.csv, checkpoint.shmnn, policy.shmnn)");
   app.add_option("--resume", resume, "continue the run in DIR from its checkpoint, with its stored settings");
-  app.add_option("--checkpoint-every", checkpointEvery, "steps between checkpoints (default: 10 rollouts)");
-  app.add_option("--eval-every", evalEvery, "steps between greedy evaluations (default: a tenth of --steps)");
-  app.add_option("--eval-episodes", evalEpisodes, "episodes per evaluation, 0 = none (default 5)");
   app.add_option("--stop-after", stopAfter,
                  "stop with a checkpoint once this invocation has trained this many steps (continue with --resume)");
   app.add_flag("--quiet", quiet, "no progress lines");
@@ -233,9 +238,9 @@ int main(int argc, char** argv) {
     topts.seed = settings.seed;
     topts.out_dir = dir.string();
     topts.resume = !resume.empty();
-    topts.checkpoint_every = checkpointEvery.empty() ? 10 * buffer : parseCount(checkpointEvery, "--checkpoint-every", 0);
-    topts.eval_every = evalEvery.empty() ? std::max(buffer, rounded / 10) : parseCount(evalEvery, "--eval-every", 0);
-    topts.eval_episodes = int(parseCount(evalEpisodes, "--eval-episodes", 0));
+    topts.checkpoint_every = run.checkpoint_every.empty() ? 10 * buffer : parseCount(run.checkpoint_every, "--checkpoint-every", 0);
+    topts.eval_every = run.eval_every.empty() ? std::max(buffer, rounded / 10) : parseCount(run.eval_every, "--eval-every", 0);
+    topts.eval_episodes = int(parseCount(run.eval_episodes, "--eval-episodes", 0));
     topts.info_columns = {"completion_time_s"};
     topts.eval_max_steps = long(settings.env.max_steps) + 1;  // the env truncates at max_steps
     const long long stopAfterSteps = stopAfter.empty() ? 0 : parseCount(stopAfter, "--stop-after", 1);
