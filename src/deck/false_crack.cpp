@@ -38,6 +38,18 @@ std::string toString(FalseKind kind) {
 
 FalseKind drawFalseKind(core::Rng& rng) { return FalseKind(rng.index(kFalseKindCount)); }
 
+FalseCrack makeExpansionJoint(double length) {
+  // Across the deck (local y), the gap edges 0.12 m either side of a bright steel strip.
+  FalseCrack f;
+  f.kind = FalseKind::ExpansionJoint;
+  const Vec2 a(0, -0.5 * length), b(0, 0.5 * length);
+  f.marking.fills.push_back({{a + Vec2(-0.12, 0), a + Vec2(0.12, 0), b + Vec2(0.12, 0), b + Vec2(-0.12, 0)}, 205.0, 0.8});
+  for (double x : {-0.16, 0.16}) f.marking.strokes.push_back(uniformStroke(straight(a + Vec2(x, 0), b + Vec2(x, 0), 1), 0.08, 30.0, 0.9));
+  f.lines = {straight(a, b, 1)};
+  f.along_deck = true;
+  return f;
+}
+
 FalseCrack makeFalseCrack(FalseKind kind, const config::CrackConfig& cfg, core::Rng& rng) {
   FalseCrack f;
   f.kind = kind;
@@ -51,15 +63,7 @@ FalseCrack makeFalseCrack(FalseKind kind, const config::CrackConfig& cfg, core::
       f.lines = shape.spine;
       break;
     }
-    case FalseKind::ExpansionJoint: {
-      // Across the deck (local y), the gap edges 0.12 m either side of a bright steel strip.
-      const Vec2 a(0, -0.5 * len), b(0, 0.5 * len);
-      f.marking.fills.push_back({{a + Vec2(-0.12, 0), a + Vec2(0.12, 0), b + Vec2(0.12, 0), b + Vec2(-0.12, 0)}, 205.0, 0.8});
-      for (double x : {-0.16, 0.16}) f.marking.strokes.push_back(uniformStroke(straight(a + Vec2(x, 0), b + Vec2(x, 0), 1), 0.08, 30.0, 0.9));
-      f.lines = {straight(a, b, 1)};
-      f.along_deck = true;
-      break;
-    }
+    case FalseKind::ExpansionJoint: return makeExpansionJoint(len);
     case FalseKind::SkidMark: {
       // Two tyre tracks 1.6 m apart (a car's track width) along local x, with a slight swerve.
       const double bend = rng.uniform(-0.08, 0.08) * len;

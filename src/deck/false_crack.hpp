@@ -40,6 +40,9 @@ struct FalseCrack {
 /// A false crack of `kind` in a local frame; its size follows the crack limits in `cfg`.
 FalseCrack makeFalseCrack(FalseKind kind, const config::CrackConfig& cfg, core::Rng& rng);
 
+/// An expansion joint `length` m long across the deck (along local y), centred on the origin.
+FalseCrack makeExpansionJoint(double length);
+
 /// The feature rotated by `angle` about the local origin, then moved by `offset`.
 FalseCrack placed(const FalseCrack& f, const core::Vec2& offset, double angle);
 

@@ -26,7 +26,15 @@ inline constexpr std::uint8_t kMaskFalse = 2;
 /// through all seven from a random start, so N of them show min(N, 7) different kinds) at
 /// random positions and angles, each wholly on the deck area and at least
 /// cfg.min_separation_m from every other. Joints, skid marks and worn markings keep to the deck
-/// axes. Throws core::Error("deck", ...) when a feature finds no room after many tries.
+/// axes. Narrow decks (e.g. separate carriageway strips):
+/// - a feature is centred on a random deck point, so a long one fits a strip along its length;
+/// - a feature that finds no room at its drawn size is drawn again from shorter length ranges,
+///   down to cracks.min_length_m (lengths always stay within the configured range);
+/// - an expansion joint runs across the deck (deck y) and is cut to the deck's width where it
+///   lies, less 0.3 m at each edge: on a strip deck it spans (part of) one strip;
+/// - a false-crack kind with no room even at its shortest gives way to the next kind of the
+///   cycle (so the count is kept, the mix of kinds may differ).
+/// Throws core::Error("deck", ...) when a feature (any kind, for false cracks) finds no room.
 GroundTruth placeFeatures(const DeckModel& model, const config::CrackConfig& cfg, core::Rng& rng);
 
 /// The ground truth rasterised over the deck frame (w x h at `resolution`): kMaskCrack where a

@@ -4,6 +4,7 @@
 #include "deck/ground_truth.hpp"
 #include "fixture.hpp"
 
+#include <cmath>
 #include <set>
 
 using namespace shm;
@@ -15,6 +16,31 @@ DeckModel smallDeck(double length, double breadth) {
   config::DeckConfig cfg;
   cfg.cell_size_m = 20.0;
   return buildDeckModel(test::rectangleDeck(length, breadth), cfg, 20.0);
+}
+
+// The shipped bridge's layout: six two-way carriageways of 16 m (four 3.5 m lanes and a 1 m
+// shoulder each side) spread over a 600 m breadth, 800 m long; the area is the lanes' pieces,
+// overlapping, as traffic/ builds it from the net.
+DeckModel stripDeck() {
+  core::BridgeGeometry g;
+  g.length = 800;
+  g.breadth = 600;
+  for (int s = 0; s < 6; ++s)
+    for (int k = 0; k < 4; ++k) {
+      const double y = 116.8 * s + 2.75 + 3.5 * k;
+      g.lanes.push_back({"e" + std::to_string(s) + "_" + std::to_string(k), "e" + std::to_string(s),
+                         {core::Vec2(0, y), core::Vec2(800, y)}, 3.5});
+      g.area.push_back({core::Vec2(0, y - 2.75), core::Vec2(800, y - 2.75), core::Vec2(800, y + 2.75), core::Vec2(0, y + 2.75)});
+    }
+  config::DeckConfig cfg;
+  cfg.coverage_resolution_m = 1.0;
+  return buildDeckModel(g, cfg, 100.0);
+}
+
+// Which strip a deck y lies in, -1 between strips.
+int stripOf(double y) {
+  const int s = int(std::floor(y / 116.8));
+  return y - 116.8 * s <= 16.0 ? s : -1;
 }
 
 }  // namespace
@@ -85,4 +111,65 @@ TEST_CASE("ground-truth mask marks cracks and false cracks apart", "[deck]") {
   CHECK(m.at(8, 10) == 0);            // (5.25, 4.25): outside the 0.6 m crack
   CHECK(m.at(8, 28) == kMaskFalse);   // (14.25, 4.25)
   CHECK(core::countSet(m) == 12 * 2 + 8 * 8);
+}
+
+TEST_CASE("10 cracks and 5 false cracks fit the shipped strip deck for every seed", "[deck]") {
+  const DeckModel m = stripDeck();
+  config::CrackConfig cfg;  // paper limits: up to 20 m long, 5 m apart
+  cfg.count = 10;
+  cfg.false_count = 5;
+  int joints = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    INFO("seed " << seed);
+    core::Rng rng(seed);
+    GroundTruth t;
+    REQUIRE_NOTHROW(t = placeFeatures(m, cfg, rng));
+    REQUIRE(t.cracks.size() == 10);
+    REQUIRE(t.false_cracks.size() == 5);
+    std::vector<const Marking*> all;
+    for (const Crack& c : t.cracks) {
+      CHECK(c.length_m <= cfg.max_length_m + 1e-6);
+      all.push_back(&c.marking);
+    }
+    for (const FalseCrack& f : t.false_cracks) {
+      all.push_back(&f.marking);
+      if (f.kind != FalseKind::ExpansionJoint) continue;
+      // Across one strip, no longer than it is wide.
+      ++joints;
+      const core::Polyline& l = f.lines.at(0);
+      CHECK(std::abs(l.back().y() - l.front().y()) <= 16.0);
+      CHECK(stripOf(l.front().y()) == stripOf(l.back().y()));
+      CHECK(core::length(l) >= cfg.min_length_m - 1e-6);
+    }
+    for (const Marking* a : all)
+      for (const core::Vec2& p : outlinePoints(*a)) {
+        CHECK(m.onDeck(p));
+        CHECK(stripOf(p.y()) >= 0);
+      }
+    for (size_t i = 0; i < all.size(); ++i)
+      for (size_t j = i + 1; j < all.size(); ++j) CHECK(clearance(*all[i], *all[j]) >= cfg.min_separation_m);
+  }
+  CHECK(joints >= 50);  // five false cracks cycling through seven kinds include a joint most times
+}
+
+TEST_CASE("a false-crack kind with no room gives way to one that fits", "[deck]") {
+  // A 2.4 m wide strip: an expansion joint (at least 2 m, 0.3 m short of each edge) cannot lie
+  // across it, so the joint's turn goes to the next kind.
+  core::BridgeGeometry g = test::rectangleDeck(100, 60);
+  g.area = {{core::Vec2(0, 30), core::Vec2(100, 30), core::Vec2(100, 32.4), core::Vec2(0, 32.4)}};
+  config::DeckConfig dc;
+  dc.cell_size_m = 20;
+  const DeckModel m = buildDeckModel(g, dc, 20);
+  config::CrackConfig cfg;
+  cfg.count = 0;
+  cfg.false_count = 7;
+  cfg.max_length_m = 6;
+  cfg.min_separation_m = 1;
+  core::Rng rng(3);
+  const GroundTruth t = placeFeatures(m, cfg, rng);
+  REQUIRE(t.false_cracks.size() == 7);
+  for (const FalseCrack& f : t.false_cracks) {
+    CHECK(f.kind != FalseKind::ExpansionJoint);
+    for (const core::Vec2& p : outlinePoints(f.marking)) CHECK(m.onDeck(p));
+  }
 }
