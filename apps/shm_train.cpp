@@ -244,6 +244,9 @@ int main(int argc, char** argv) {
     topts.info_columns = {"completion_time_s"};
     topts.eval_max_steps = long(settings.env.max_steps) + 1;  // the env truncates at max_steps
     const long long stopAfterSteps = stopAfter.empty() ? 0 : parseCount(stopAfter, "--stop-after", 1);
+    if (envOpts.traffic == experiment::TrafficMode::Continuing && topts.eval_episodes > 0)
+      return fail("--traffic: 'continuing' traffic cannot replay the training episode after an evaluation; "
+                  "add --eval-episodes 0 or use --traffic recorded");
     if (topts.resume && !fs::exists(dir / "checkpoint.shmnn"))
       return fail("--resume: no checkpoint in '" + resume + "'");
 

@@ -152,6 +152,7 @@ TEST_CASE("bad input fails with one line naming it, exit 2", "[apps][train]") {
       {tiny + " --steps 64 --cars -3 --out " + out.string(), "--cars"},
       {tiny + " --steps 64 --traffic live --out " + out.string(), "--traffic: 'live'"},
       {tiny + " --steps 64 --traffic-record 0 --out " + out.string(), "--traffic-record"},
+      {tiny + " --steps 64 --traffic continuing --out " + out.string(), "--eval-episodes 0"},
       {tiny + " --steps 64 --set ppo.epochs --out " + out.string(), "--set: 'ppo.epochs' must be KEY=VALUE"},
       {tiny + " --steps 64 --set ppo.clip=-1 --out " + out.string(), "ppo.clip"},
       {tiny + " --steps 64 --eval-episodes -1 --out " + out.string(), "--eval-episodes"},
