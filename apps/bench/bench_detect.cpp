@@ -1,12 +1,15 @@
 // Detector benchmarks (issue 4): per 512 x 512 simulator frame on one core (targets: Canny
 // <= 2 ms, paper 22 ms; CNN <= 10 ms, paper 60 ms), and both detectors as classifiers on a
 // held-out synthetic close-up set with false cracks among the negatives (paper Table III:
-// Canny 87 %, CNN 99.6 % accuracy), plus frame-level crack recall and false detections.
+// Canny 87 %, CNN 99.6 % accuracy), plus frame-level crack recall and false detections. The CNN's
+// forward pass is timed both ways the issue allows, OpenCV's dnn module built from the trained
+// weights and the nn module's own Eigen code; the detector keeps the faster (config::CnnBackend).
 
 #include "bench.hpp"
 
 #include "detect/canny.hpp"
 #include "detect/cnn.hpp"
+#include "detect/dnn_forward.hpp"
 #include "detect/evaluate.hpp"
 #include "detect/matching.hpp"
 #include "detect/sim_frames.hpp"
@@ -108,13 +111,29 @@ static bench::Register cnn("detect_cnn", [](bench::Report& rep) {
   }
   detect::setImageThreads(1);
   const detect::CnnDetector det{config::CnnConfig{}};
+  config::CnnConfig eigenCfg;
+  eigenCfg.backend = config::CnnBackend::Eigen;
+  const detect::CnnDetector eigenDet{eigenCfg};
   const auto fs = frames(8);
-  size_t k = 0;
-  const double ms = bestMs(5, 10, [&] {
-    const auto& f = fs[k++ % fs.size()];
-    (void)det.detect(f.frame.image, &f.frame.occlusion, detect::FrameGeometry::of(f.frame));
-  });
-  rep.figure("cnn_frame_ms", ms, "ms", "\"frame_px\":512,\"tiles\":64,\"threads\":1,\"target_ms\":10,\"paper_ms\":60");
+  auto frameMs = [&](const detect::CnnDetector& d) {
+    size_t k = 0;
+    return bestMs(5, 10, [&] {
+      const auto& f = fs[k++ % fs.size()];
+      (void)d.detect(f.frame.image, &f.frame.occlusion, detect::FrameGeometry::of(f.frame));
+    });
+  };
+  const std::string frame = "\"frame_px\":512,\"tiles\":64,\"threads\":1";
+  rep.figure("cnn_frame_ms", frameMs(det), "ms", frame + ",\"backend\":\"opencv_dnn\",\"target_ms\":10,\"paper_ms\":60");
+  rep.figure("cnn_frame_ms_eigen", frameMs(eigenDet), "ms", frame + ",\"backend\":\"eigen\"");
+  // The forward pass alone on one frame's 64 tiles: dnn against the own Eigen code, same weights.
+  const nn::Mat<float> tiles = nn::Mat<float>::Random(64 * 64, 64);
+  const detect::DnnForward dnn(det.net());
+  nn::Mat<float> out;
+  const double dnnMs = bestMs(5, 20, [&] { out = dnn.predict(tiles); });
+  const double eigenMs = bestMs(5, 20, [&] { out = det.net().predict(tiles); });
+  const float diff = (dnn.predict(tiles) - det.net().predict(tiles)).cwiseAbs().maxCoeff();
+  rep.figure("cnn_forward_ms_opencv_dnn", dnnMs, "ms", "\"tiles\":64,\"threads\":1,\"max_logit_difference\":" + std::to_string(diff));
+  rep.figure("cnn_forward_ms_eigen", eigenMs, "ms", "\"tiles\":64,\"threads\":1,\"dnn_speedup\":" + std::to_string(eigenMs / dnnMs));
   reportFrames(rep, "cnn", det, frames(40));
   // Close-ups are what the pre-trained net was made for; the shipped net's head was re-trained
   // on simulator tiles, so both are reported.

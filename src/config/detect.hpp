@@ -27,10 +27,15 @@ struct CannyConfig {
   double weight_continuity = 0.2;   ///< exponent of the continuity factor (share of dark pieces)
 };
 
+/// How the crack net's forward pass runs: OpenCV's dnn module with the trained weights (measured
+/// faster on one core, the default) or the nn module's own Eigen forward pass.
+enum class CnnBackend { OpenCvDnn, Eigen };
+
 struct CnnConfig {
   std::string model;                ///< weights file; empty = the shipped model
   int tile_px = 64;                 ///< input tile side, pixels
   double threshold = 0.5;           ///< crack probability to report a tile
+  CnnBackend backend = CnnBackend::OpenCvDnn;  ///< inference path (both give the same probabilities)
 };
 
 struct DetectConfig {

@@ -59,13 +59,16 @@ void tileInput(const deck::Image& tile, float* column, const std::uint8_t* hidde
 
 std::string shippedModelPath() { return std::string(SHM_SOURCE_DIR) + "/models/crack_cnn.shmnn"; }
 
-CnnDetector::CnnDetector(const config::CnnConfig& cfg) : cfg_(cfg), net_(loadNet(cfg)) {}
+CnnDetector::CnnDetector(const config::CnnConfig& cfg) : CnnDetector(cfg, loadNet(cfg)) {}
 
 CnnDetector::CnnDetector(const config::CnnConfig& cfg, nn::Sequential<float> net) : cfg_(cfg), net_(std::move(net)) {
   if (!(net_.inputShape() == nn::Shape{1, cfg.tile_px, cfg.tile_px}))
     throw core::Error("model", "the crack net takes " + net_.inputShape().str() + " tiles, the config asks for 1x" +
                                    std::to_string(cfg.tile_px) + "x" + std::to_string(cfg.tile_px));
+  if (cfg.backend == config::CnnBackend::OpenCvDnn) dnn_ = std::make_shared<const DnnForward>(net_);
 }
+
+nn::Mat<float> CnnDetector::logits(const nn::Mat<float>& x) const { return dnn_ ? dnn_->predict(x) : net_.predict(x); }
 
 std::vector<float> CnnDetector::tileProbabilities(const deck::Image& frame, const core::Mask* occlusion) const {
   const int t = cfg_.tile_px;
@@ -89,9 +92,9 @@ std::vector<float> CnnDetector::tileProbabilities(const deck::Image& frame, cons
       usable[size_t(i) * across + j] = nHidden <= t * t / 2;
       tileInput(tile, x.col(i * across + j).data(), occlusion ? hidden.data() : nullptr);
     }
-  const nn::Mat<float> logits = net_.predict(x);
+  const nn::Mat<float> y = logits(x);
   std::vector<float> p(usable.size());
-  for (size_t k = 0; k < p.size(); ++k) p[k] = usable[k] ? crackProbability(logits(0, Eigen::Index(k)), logits(1, Eigen::Index(k))) : 0.0f;
+  for (size_t k = 0; k < p.size(); ++k) p[k] = usable[k] ? crackProbability(y(0, Eigen::Index(k)), y(1, Eigen::Index(k))) : 0.0f;
   return p;
 }
 
@@ -151,8 +154,8 @@ Verdict CnnDetector::classify(const deck::Image& image) const {
   }
   nn::Mat<float> x(t * t, 1);
   tileInput(tile, x.col(0).data());
-  const nn::Mat<float> logits = net_.predict(x);
-  const float p = crackProbability(logits(0, 0), logits(1, 0));
+  const nn::Mat<float> y = logits(x);
+  const float p = crackProbability(y(0, 0), y(1, 0));
   return {p >= cfg_.threshold, p};
 }
 

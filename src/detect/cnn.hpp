@@ -7,12 +7,17 @@
 //
 // Tiles enter the net as (grey - tile mean) / 64: removing the mean makes the net blind to the
 // slow illumination changes across a deck while keeping the contrast a crack makes.
+//
+// The forward pass runs through OpenCV's dnn module built from the same weights (cfg.backend,
+// measured faster on one core; see dnn_forward.hpp) or through the nn module's own Eigen code.
 
 #include "config/detect.hpp"
 #include "detect/detector.hpp"
+#include "detect/dnn_forward.hpp"
 #include "nn/models.hpp"
 #include "nn/sequential.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,9 +55,15 @@ public:
   /// Tiles per row (and per column) for a frame `side` pixels wide.
   int tilesAcross(int side) const { return (side + cfg_.tile_px - 1) / cfg_.tile_px; }
 
+  /// The net's logits (2 x batch) for tile inputs laid out as tileInput writes them, through the
+  /// configured backend.
+  nn::Mat<float> logits(const nn::Mat<float>& x) const;
+  const nn::Sequential<float>& net() const { return net_; }
+
 private:
   config::CnnConfig cfg_;
   nn::Sequential<float> net_;
+  std::shared_ptr<const DnnForward> dnn_;  // null with the Eigen backend
 };
 
 }  // namespace shm::detect

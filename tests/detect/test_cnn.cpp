@@ -1,6 +1,7 @@
 #include "core/error.hpp"
 #include "detect/canny.hpp"
 #include "detect/cnn.hpp"
+#include "detect/dnn_forward.hpp"
 #include "detect/matching.hpp"
 #include "detect/sim_frames.hpp"
 #include "detect/train_cnn.hpp"
@@ -104,4 +105,24 @@ TEST_CASE("the shipped model loads and beats Canny on rendered frames", "[detect
   const double fc = f1(cnn), fk = f1(canny);
   INFO("cnn f1 " << fc << ", canny f1 " << fk);
   CHECK(fc > fk);
+}
+
+TEST_CASE("the OpenCV dnn forward pass gives the nn module's logits", "[detect]") {
+  core::Rng rng(5);
+  const nn::Sequential<float> net = nn::makeCrackNet(detect::crackNetConfig(64), rng);
+  const detect::DnnForward dnn(net);
+  const nn::Mat<float> x = nn::Mat<float>::Random(64 * 64, 7);
+  const nn::Mat<float> want = net.predict(x), got = dnn.predict(x);
+  REQUIRE(got.rows() == 2);
+  REQUIRE(got.cols() == 7);
+  CHECK((got - want).cwiseAbs().maxCoeff() < 1e-4f * (1.0f + want.cwiseAbs().maxCoeff()));
+  // Both detector backends see the same tile probabilities on a frame.
+  config::CnnConfig own;
+  own.backend = config::CnnBackend::Eigen;
+  const detect::CnnDetector a(config::CnnConfig{}, net), b(own, net);
+  deck::Image frame(128, 96, 1, 120);
+  for (int c = 0; c < 128; ++c) frame.at(40 + c / 8, c) = 30;
+  const auto pa = a.tileProbabilities(frame, nullptr), pb = b.tileProbabilities(frame, nullptr);
+  REQUIRE(pa.size() == pb.size());
+  for (size_t k = 0; k < pa.size(); ++k) CHECK(pa[k] == Approx(pb[k]).margin(1e-5));
 }
