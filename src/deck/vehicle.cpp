@@ -47,6 +47,34 @@ std::vector<Part> partsOf(VehicleKind k, double L) {
   return {};
 }
 
+OrientedBox shadowOf(const VehicleView& v) {
+  OrientedBox s = v.box;
+  s.center += kShadowPerMetre * heightOf(v.kind);
+  return s;
+}
+
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Convex hull, counter-clockwise (Andrew's monotone chain).
+core::Polygon convexHull(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  if (pts.size() < 3) return core::Polygon(pts.begin(), pts.end());
+  core::Polygon h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
 core::Polygon shifted(const OrientedBox& b, const Vec2& origin) {
   const auto c = b.corners();
   core::Polygon p;
@@ -79,13 +107,38 @@ std::vector<OrientedBox> footprints(const std::vector<VehicleView>& vehicles) {
   return out;
 }
 
+core::Polygon drawnExtent(const VehicleView& v, double margin_m) {
+  // Both boxes grown by the margin on every side: their hull is the extent pushed out by at
+  // least the margin everywhere (a little more at the corners).
+  const double m = std::max(0.0, margin_m);
+  std::vector<Vec2> pts;
+  for (OrientedBox b : {v.box, shadowOf(v)}) {
+    b.length += 2.0 * m;
+    b.width += 2.0 * m;
+    for (const Vec2& c : b.corners()) pts.push_back(c);
+  }
+  return convexHull(std::move(pts));
+}
+
+size_t markDrawnExtents(core::Mask& mask, const std::vector<VehicleView>& vehicles, const Vec2& origin, double gsd,
+                        double margin_m) {
+  size_t n = 0;
+  for (const VehicleView& v : vehicles) {
+    core::Polygon p = drawnExtent(v, margin_m);
+    for (Vec2& q : p) q -= origin;
+    core::forEachPixelIn(p, mask.width, mask.height, gsd, [&](int r, int c) {
+      n += mask.at(r, c) == 0;
+      mask.at(r, c) = 1;
+    });
+  }
+  return n;
+}
+
 void drawVehicles(Image& frame, core::Mask& occlusion, const std::vector<VehicleView>& vehicles, const Vec2& origin,
                   double gsd) {
   const int w = frame.width, h = frame.height;
   for (const VehicleView& v : vehicles) {
-    OrientedBox s = v.box;
-    s.center += kShadowPerMetre * heightOf(v.kind);
-    core::forEachPixelIn(shifted(s, origin), w, h, gsd, [&](int r, int c) {
+    core::forEachPixelIn(shifted(shadowOf(v), origin), w, h, gsd, [&](int r, int c) {
       frame.at(r, c) = std::uint8_t(frame.at(r, c) * kShadowFactor);
     });
   }

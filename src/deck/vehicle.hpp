@@ -31,6 +31,18 @@ std::uint8_t bodyGreyFor(const std::string& id);
 /// The footprints alone, e.g. for coverage.
 std::vector<core::OrientedBox> footprints(const std::vector<VehicleView>& vehicles);
 
+/// Where drawVehicles paints a vehicle: the convex hull of its body and its shadow (deck
+/// coordinates), every side pushed out by `margin_m` (>= 0). The shadow darkens the deck just
+/// beside the body and windows make edges inside it, so a detector that must not report vehicles
+/// has to be blind over all of this, and a little beyond, where the smoothed edges still reach.
+core::Polygon drawnExtent(const VehicleView& v, double margin_m = 0.0);
+
+/// Sets `mask` (pixel (0, 0) corner at `origin`, deck coordinates, `gsd` m per pixel) to 1 on
+/// every pixel whose centre lies in a vehicle's drawnExtent(v, margin_m); other pixels are kept.
+/// Returns how many pixels were set.
+size_t markDrawnExtents(core::Mask& mask, const std::vector<VehicleView>& vehicles, const core::Vec2& origin,
+                        double gsd, double margin_m);
+
 /// Draws the vehicles into `frame` (grey), whose pixel (0, 0) corner sits at `origin` (deck
 /// coordinates) with `gsd` m per pixel: all shadows first, then bodies with windows. Sets
 /// `occlusion` (same size) to 1 on every pixel whose centre a vehicle body covers; shadows do not
