@@ -1,9 +1,10 @@
 // shm_train_cnn: the CNN detector's data and training.
 //   --make-dataset DIR --images N --seed S   synthetic close-ups in the public crack set layout
 //   --make-tiles DIR --frames N --seed S     tiles cut from simulator frames (for fine-tuning)
-//   --dataset DIR [--init MODEL] [--freeze-conv] --epochs N --out MODEL
-// Training holds out every 5th image of each class (20 %, as the paper's 32,000 / 8,000 split)
-// and prints one JSON line per epoch and a final line with the held-out accuracy.
+//   --dataset DIR [--dataset DIR2 ...] [--init MODEL] [--freeze-conv [--train-last-conv]] --epochs N --out MODEL
+// Training holds out every 5th image of each class of each data set (20 %, as the paper's
+// 32,000 / 8,000 split), trains on the rest of all of them mixed, and prints one JSON line per
+// epoch and a final line with the held-out accuracy, overall and per data set.
 
 #include "core/error.hpp"
 #include "detect/cnn.hpp"
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <vector>
 
 using namespace shm;
 
@@ -36,7 +38,8 @@ constexpr int kHoldoutStride = 5;  // every 5th image per class is held out: a 8
 int main(int argc, char** argv) {
   CLI::App app{"shm_train_cnn: data sets and training for the CNN crack detector"};
   app.set_version_flag("--version", "shm_train_cnn " SHM_VERSION);
-  std::string makeDataset, makeTiles, dataset, out;
+  std::string makeDataset, makeTiles, out;
+  std::vector<std::string> datasets;
   detect::CnnTrainOptions o;
   int images = 2000, frames = 100;
   std::uint64_t seed = 1;
@@ -45,9 +48,10 @@ int main(int argc, char** argv) {
   app.add_option("--images", images, "close-ups to write, half of them with cracks")->check(CLI::Range(2, 10000000));
   app.add_option("--make-tiles", makeTiles, "write tiles cut from simulator frames to DIR/Positive and DIR/Negative");
   app.add_option("--frames", frames, "simulator frames to cut tiles from")->check(CLI::Range(1, 1000000));
-  app.add_option("--dataset", dataset, "train on DIR/Positive and DIR/Negative (any size, png or jpg)");
+  app.add_option("--dataset", datasets, "train on DIR/Positive and DIR/Negative (any size, png or jpg); repeat to mix sets");
   app.add_option("--init", o.init, "start from these weights (fine-tuning)");
   app.add_flag("--freeze-conv", o.freeze_conv, "with --init: keep its convolutions frozen, train a new head");
+  app.add_flag("--train-last-conv", o.train_last_conv, "with --freeze-conv: the last convolution block trains too");
   app.add_option("--epochs", o.epochs, "training epochs")->check(CLI::Range(1, 10000));
   app.add_option("--lr", o.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
   app.add_option("--tile", o.tile_px, "net input side, pixels")->check(CLI::Range(32, 512));
@@ -63,9 +67,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(e.what());
   }
-  const int modes = !makeDataset.empty() + !makeTiles.empty() + !dataset.empty();
+  const int modes = !makeDataset.empty() + !makeTiles.empty() + !datasets.empty();
   if (modes != 1) return fail("give exactly one of --make-dataset DIR, --make-tiles DIR or --dataset DIR");
   if (o.freeze_conv && o.init.empty()) return fail("--freeze-conv needs --init MODEL");
+  if (o.train_last_conv && !o.freeze_conv) return fail("--train-last-conv needs --freeze-conv");
   o.seed = seed;
 
   try {
@@ -81,22 +86,38 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (out.empty()) return fail("--dataset needs --out MODEL");
-    const auto all = detect::listDataset(dataset);
     const auto t0 = std::chrono::steady_clock::now();
-    const detect::TileSet train = detect::loadTiles(detect::splitRest(all, kHoldoutStride, 0), o.tile_px, quiet);
-    const detect::TileSet held = detect::loadTiles(detect::splitEvery(all, kHoldoutStride, 0), o.tile_px, quiet);
+    detect::TileSet train, held;
+    std::vector<detect::TileSet> helds;
+    for (const std::string& dir : datasets) {
+      const auto all = detect::listDataset(dir);
+      train = detect::concat(train, detect::loadTiles(detect::splitRest(all, kHoldoutStride, 0), o.tile_px, quiet));
+      helds.push_back(detect::loadTiles(detect::splitEvery(all, kHoldoutStride, 0), o.tile_px, quiet));
+      held = detect::concat(held, helds.back());
+    }
     const nn::Sequential<float> net = detect::trainCrackNet(train, o, [&](const nn::EpochStats& e) {
       std::cout << nlohmann::json{{"epoch", e.epoch}, {"loss", e.loss}, {"train_accuracy", e.accuracy}, {"seconds", e.seconds}}.dump()
                 << std::endl;
     });
     const double acc = detect::tileAccuracy(net, held);
+    nlohmann::json perSet = nlohmann::json::object();
+    for (size_t i = 0; i < datasets.size(); ++i)
+      perSet[datasets[i]] = {{"images", helds[i].size()}, {"accuracy", detect::tileAccuracy(net, helds[i])}};
     nn::saveParams(out, net);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << nlohmann::json{{"model", out},          {"dataset", dataset},     {"train_images", train.size()},
-                                {"heldout_images", held.size()}, {"heldout_accuracy", acc}, {"epochs", o.epochs},
-                                {"init", o.init},        {"freeze_conv", o.freeze_conv}, {"seconds", secs}}
-                     .dump()
-              << std::endl;
+    nlohmann::json line{{"model", out},
+                        {"dataset", datasets.size() == 1 ? nlohmann::json(datasets[0]) : nlohmann::json(datasets)},
+                        {"train_images", train.size()},
+                        {"heldout_images", held.size()},
+                        {"heldout_accuracy", acc},
+                        {"epochs", o.epochs},
+                        {"learning_rate", o.learning_rate},
+                        {"init", o.init},
+                        {"freeze_conv", o.freeze_conv},
+                        {"train_last_conv", o.train_last_conv},
+                        {"seconds", secs}};
+    if (datasets.size() > 1) line["heldout_by_dataset"] = perSet;
+    std::cout << line.dump() << std::endl;
     return 0;
   } catch (const core::Error& e) {
     return fail(e.what());

@@ -1,5 +1,6 @@
 #include "detect/train_cnn.hpp"
 
+#include "core/error.hpp"
 #include "core/progress.hpp"
 #include "detect/cnn.hpp"
 #include "nn/adam.hpp"
@@ -64,7 +65,11 @@ nn::Sequential<float> trainCrackNet(const TileSet& train, const CnnTrainOptions&
     const int trunk = nn::crackNetConvLayers(cfg);
     if (o.freeze_conv) {
       net.copyLayersFrom(pre, 0, trunk);  // pre-trained convolutions under the fresh head
-      net.freeze(0, trunk);
+      int frozen = trunk;
+      if (o.train_last_conv)
+        for (int i = 0; i < trunk; ++i)
+          if (net.layer(i).kind() == "conv2d") frozen = i;  // the last block: its conv, ReLU and pool
+      net.freeze(0, frozen);
     } else {
       net = std::move(pre);
     }
@@ -89,6 +94,16 @@ nn::Sequential<float> trainCrackNet(const TileSet& train, const CnnTrainOptions&
     });
   }
   return net;
+}
+
+TileSet concat(const TileSet& a, const TileSet& b) {
+  if (a.size() > 0 && b.size() > 0 && a.tile_px != b.tile_px)
+    throw core::Error("dataset", "cannot mix tiles of " + std::to_string(a.tile_px) + " and " + std::to_string(b.tile_px) + " px");
+  TileSet t = a;
+  if (t.size() == 0) t.tile_px = b.tile_px;
+  t.pixels.insert(t.pixels.end(), b.pixels.begin(), b.pixels.end());
+  t.labels.insert(t.labels.end(), b.labels.begin(), b.labels.end());
+  return t;
 }
 
 double tileAccuracy(const nn::Sequential<float>& net, const TileSet& tiles) {

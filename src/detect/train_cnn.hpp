@@ -23,6 +23,7 @@ struct CnnTrainOptions {
   double learning_rate = 3e-3;///< Adam, peak of a cosine decay over the epochs (project choice; the paper gives none)
   std::string init;           ///< weights to start from; empty = He-initialised from the seed
   bool freeze_conv = false;   ///< with init: keep its convolutions, train a fresh head only
+  bool train_last_conv = false;///< with freeze_conv: the last convolution block trains too (the issue's option)
   std::uint64_t seed = 1;
 };
 
@@ -43,9 +44,13 @@ nn::Dataset<float> tileDataset(const TileSet& tiles, core::Rng* augment);
 
 /// Trains the crack net on `train` and returns it; `on_epoch` sees each epoch's statistics.
 /// With options.init the file's net is loaded (core::Error("model") naming it when bad); with
-/// freeze_conv its trunk is copied under a new head and frozen.
+/// freeze_conv its trunk is copied under a new head and frozen (all but the last convolution block
+/// with train_last_conv).
 nn::Sequential<float> trainCrackNet(const TileSet& train, const CnnTrainOptions& options,
                                     const std::function<void(const nn::EpochStats&)>& on_epoch = {});
+
+/// The samples of both sets, `a`'s first (a mixed training set: close-ups and simulator tiles).
+TileSet concat(const TileSet& a, const TileSet& b);
 
 /// Accuracy of the net on tiles (no augmentation), in [0, 1].
 double tileAccuracy(const nn::Sequential<float>& net, const TileSet& tiles);

@@ -1,8 +1,11 @@
 #include "core/error.hpp"
 #include "detect/cnn.hpp"
 #include "detect/train_cnn.hpp"
+#include "nn/param_file.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <filesystem>
 
 using namespace shm;
 
@@ -66,4 +69,31 @@ TEST_CASE("a bad --init model fails naming the file", "[detect]") {
   } catch (const core::Error& e) {
     CHECK(std::string(e.what()).find("/nonexistent/model.shmnn") != std::string::npos);
   }
+}
+
+TEST_CASE("fine-tuning keeps the frozen convolutions and trains the last block only when asked", "[detect]") {
+  const detect::TileSet tiles = tinySet(6);
+  detect::CnnTrainOptions o;
+  o.tile_px = 32;
+  o.epochs = 2;
+  o.batch_size = 8;
+  const auto pre = detect::trainCrackNet(tiles, o);
+  const std::string path = (std::filesystem::temp_directory_path() / "shm_detect_pre32.shmnn").string();
+  nn::saveParams(path, pre);
+  o.init = path;
+  o.freeze_conv = true;
+  o.seed = 3;
+  const auto frozen = detect::trainCrackNet(detect::concat(tiles, tinySet(7)), o);
+  o.train_last_conv = true;
+  const auto last = detect::trainCrackNet(tiles, o);
+  int convs = 0;
+  for (int i = 0; i < pre.size(); ++i) {
+    if (pre.layer(i).kind() != "conv2d") continue;
+    const bool isLast = ++convs == 6;
+    const auto& w0 = pre.layer(i).params()[0]->value;
+    CHECK(frozen.layer(i).params()[0]->value == w0);
+    CHECK((last.layer(i).params()[0]->value == w0) == !isLast);
+  }
+  CHECK(convs == 6);
+  CHECK(detect::concat(tiles, tinySet(7)).size() == 2 * tiles.size());
 }
