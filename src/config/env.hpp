@@ -17,7 +17,11 @@ struct EnvConfig {
   int pause_limit = 200;             ///< delta: pauses before a cell is skipped (Alg. 1)
   double cell_complete_fraction = 0.98; ///< share of a cell's deck pixels seen unoccluded to complete it
   int max_steps = 5000;              ///< truncation limit per episode, steps
-  bool mask_vehicles = true;         ///< drop detections inside vehicle footprints
+  bool mask_vehicles = true;         ///< vehicles are not cracks: the detector is blind over each vehicle's
+                                     ///< drawn extent (body, windows, shadow) grown by vehicle_mask_margin_m, and
+                                     ///< detections lying on that extent are dropped; false = vehicles reach the detector
+  double vehicle_mask_margin_m = 0.5;///< growth of the vehicle extent for mask_vehicles, m (project choice:
+                                     ///< ~2.5 px at the 0.195 m GSD, where the smoothed outline edges still reach)
   double dedupe_radius_m = 2.0;      ///< a detection within this gap of an earlier one is the same crack, m
                                      ///< (project choice: the match tolerance, so one crack earns r_c once)
   int obs_window = 5;                ///< side of the egocentric cell window in the observation, cells, odd

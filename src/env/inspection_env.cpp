@@ -24,6 +24,7 @@ void validate(const config::Settings& s) {
   if (e.max_steps <= 0) throw core::Error("env", "env.max_steps " + std::to_string(e.max_steps) + " must be > 0");
   if (!(e.cell_complete_fraction > 0.0 && e.cell_complete_fraction <= 1.0))
     throw core::Error("env", "env.cell_complete_fraction " + std::to_string(e.cell_complete_fraction) + " must be in (0, 1]");
+  if (!(e.vehicle_mask_margin_m >= 0.0)) throw core::Error("env", "env.vehicle_mask_margin_m must be >= 0");
   if (!(e.dedupe_radius_m >= 0.0)) throw core::Error("env", "env.dedupe_radius_m must be >= 0");
   if (!(s.uav.max_speed_mps > 0.0)) throw core::Error("env", "uav.max_speed_mps must be > 0");
 }
@@ -117,8 +118,20 @@ int InspectionEnv::observe(const core::Vec2& motion) {
   renderer_->render(centre, views_, motion, state_.noise, frame_);
   const auto t2 = Clock::now();
 
-  std::vector<detect::Detection> found = detector_->detect(
-      frame_.image, settings_.env.mask_vehicles ? &frame_.occlusion : nullptr, detect::FrameGeometry::of(frame_));
+  // Vehicles are not cracks (env.mask_vehicles): the detector is blind over each vehicle's body,
+  // windows and shadow and a margin round them, and what it still reports on them is dropped.
+  const bool mask = settings_.env.mask_vehicles;
+  if (mask) {
+    if (hidden_.width != frame_.image.width || hidden_.height != frame_.image.height)
+      hidden_ = core::Mask(frame_.image.width, frame_.image.height, frame_.gsd_m);
+    hidden_.resolution = frame_.gsd_m;
+    std::fill(hidden_.data.begin(), hidden_.data.end(), 0);
+    deck::markDrawnExtents(hidden_, views_, frame_.origin, frame_.gsd_m, settings_.env.vehicle_mask_margin_m);
+  }
+  std::vector<detect::Detection> found =
+      detector_->detect(frame_.image, mask ? &hidden_ : nullptr, detect::FrameGeometry::of(frame_));
+  if (mask && !views_.empty())
+    std::erase_if(found, [&](const detect::Detection& d) { return onVehicle(d, hidden_, frame_.origin, frame_.gsd_m); });
   last_.detections = int(found.size());
   const auto t3 = Clock::now();
 

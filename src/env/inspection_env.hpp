@@ -78,6 +78,10 @@ public:
   /// The last frame (at the UAV's cell) and the vehicles drawn into it.
   const deck::Frame& frame() const { return frame_; }
   const std::vector<deck::VehicleView>& vehiclesInFrame() const { return views_; }
+  /// The mask the detector got with the last frame (env.mask_vehicles): non-zero on every
+  /// vehicle's drawn extent (body, windows, shadow) grown by env.vehicle_mask_margin_m; empty
+  /// (0 x 0) when vehicles are not masked.
+  const core::Mask& detectorMask() const { return hidden_; }
   const traffic::TrafficSource& traffic() const { return *traffic_; }
   const detect::Detector& detector() const { return *detector_; }
   const PhaseTimes& phaseTimes() const { return times_; }
@@ -109,6 +113,7 @@ private:
   deck::Frame frame_;
   std::vector<deck::VehicleView> views_;
   std::vector<core::OrientedBox> occluders_;
+  core::Mask hidden_;  ///< per frame: vehicles' drawn extents, grown (env.mask_vehicles), for the detector
   PhaseTimes times_;
 };
 

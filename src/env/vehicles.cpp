@@ -1,5 +1,6 @@
 #include "env/vehicles.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace shm::env {
@@ -17,6 +18,29 @@ void vehiclesInView(const std::vector<traffic::Footprint>& footprints, const cor
   out.clear();
   for (const traffic::Footprint& f : footprints)
     if (mayOverlap(f.box, view)) out.push_back({f.box, deck::vehicleKind(f.type), deck::bodyGreyFor(f.id)});
+}
+
+bool onVehicle(const detect::Detection& d, const core::Mask& hidden, const core::Vec2& origin, double gsd) {
+  const auto marked = [&](const core::Vec2& p) {
+    const int c = int(std::floor((p.x() - origin.x()) / gsd)), r = int(std::floor((p.y() - origin.y()) / gsd));
+    return hidden.inside(r, c) && hidden.at(r, c) != 0;
+  };
+  if (marked(d.region.center)) return true;
+  if (d.axis.size() < 2) return false;
+  // Points evenly spaced along the axis polyline, both ends included.
+  constexpr int kSamples = 9;
+  const double total = core::length(d.axis);
+  int on = 0;
+  size_t seg = 1;
+  double done = 0.0;
+  for (int k = 0; k < kSamples; ++k) {
+    const double s = total * k / (kSamples - 1);
+    while (seg + 1 < d.axis.size() && done + (d.axis[seg] - d.axis[seg - 1]).norm() < s) done += (d.axis[seg] - d.axis[seg - 1]).norm(), ++seg;
+    const double len = (d.axis[seg] - d.axis[seg - 1]).norm();
+    const double t = len > 0.0 ? std::clamp((s - done) / len, 0.0, 1.0) : 0.0;
+    on += marked(d.axis[seg - 1] + t * (d.axis[seg] - d.axis[seg - 1]));
+  }
+  return 2 * on >= kSamples;
 }
 
 }  // namespace shm::env

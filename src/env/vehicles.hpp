@@ -4,6 +4,8 @@
 // a handful, and every kept one costs rasterisation.
 
 #include "core/geometry.hpp"
+#include "core/raster.hpp"
+#include "detect/detection.hpp"
 #include "deck/vehicle.hpp"
 #include "traffic/traffic_source.hpp"
 
@@ -18,5 +20,11 @@ bool mayOverlap(const core::OrientedBox& box, const core::OrientedBox& view);
 /// paint grey from the id). `out` is reused.
 void vehiclesInView(const std::vector<traffic::Footprint>& footprints, const core::OrientedBox& view,
                     std::vector<deck::VehicleView>& out);
+
+/// True when a detection lies on the vehicles marked in `hidden` (a frame's mask: pixel (0, 0)
+/// corner at `origin`, `gsd` m per pixel, non-zero on a vehicle's drawn extent): its region's
+/// centre, or at least half of the points along its axis, fall on marked pixels. A crack running
+/// under a vehicle keeps its visible pieces, whose axes lie off the vehicle.
+bool onVehicle(const detect::Detection& d, const core::Mask& hidden, const core::Vec2& origin, double gsd);
 
 }  // namespace shm::env

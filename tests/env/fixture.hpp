@@ -4,6 +4,7 @@
 
 #include "config/settings.hpp"
 #include "core/bridge.hpp"
+#include "deck/vehicle.hpp"
 #include "detect/canny.hpp"
 #include "env/inspection_env.hpp"
 #include "traffic/traffic_source.hpp"
@@ -46,10 +47,13 @@ inline config::Settings smallSettings() {
 
 /// Vehicles driving along x at a constant speed, evenly spaced over the lanes, entering again at
 /// x = 0 when they leave at x = length: `count` vehicles on the deck at any time, all moving.
+/// Vehicle i is of SUMO type types[i % size] (cars by default), sized as the type's kind.
 class LaneTraffic final : public traffic::TrafficSource {
 public:
-  LaneTraffic(const core::BridgeGeometry& deck, int count, double speed_mps = 12.0, double step_s = 0.5)
-      : length_(deck.length), breadth_(deck.breadth), count_(count), speed_(speed_mps), step_(step_s) {
+  LaneTraffic(const core::BridgeGeometry& deck, int count, double speed_mps = 12.0, double step_s = 0.5,
+              std::vector<std::string> types = {"passenger"})
+      : length_(deck.length), breadth_(deck.breadth), count_(count), speed_(speed_mps), step_(step_s),
+        types_(std::move(types)) {
     place();
   }
   void advance(double seconds) override {
@@ -69,12 +73,17 @@ private:
       const double x = std::fmod(length_ * double(i) / count_ * 0.61803 * lanes + speed_ * time(), length_);
       std::string id = "v";
       id += std::to_string(i);  // not "v" + ..., which trips GCC 12's -Wrestrict false positive
-      now_.push_back({id, "passenger", core::OrientedBox{core::Vec2(x, lane_y), 4.6, 1.9, 0.0}, speed_});
+      const std::string& type = types_[size_t(i) % types_.size()];
+      const deck::VehicleKind kind = deck::vehicleKind(type);
+      const double len = kind == deck::VehicleKind::Car ? 4.6 : kind == deck::VehicleKind::Van ? 5.5 : 12.0;
+      const double wid = kind == deck::VehicleKind::Car ? 1.9 : kind == deck::VehicleKind::Van ? 2.1 : 2.5;
+      now_.push_back({id, type, core::OrientedBox{core::Vec2(x, lane_y), len, wid, 0.0}, speed_});
     }
   }
   double length_, breadth_;
   int count_;
   double speed_, step_;
+  std::vector<std::string> types_;
   long steps_ = 0;
   std::vector<traffic::Footprint> now_;
 };
@@ -113,6 +122,13 @@ inline TrafficFactory noTraffic() {
 /// A factory of LaneTraffic with `count` vehicles on `deck`.
 inline TrafficFactory laneTraffic(const core::BridgeGeometry& deck, int count) {
   return [deck, count](std::uint64_t) { return std::make_unique<LaneTraffic>(deck, count); };
+}
+
+/// A factory of LaneTraffic with `count` vehicles of the four kinds in turn (car, van, truck, bus).
+inline TrafficFactory mixedTraffic(const core::BridgeGeometry& deck, int count) {
+  return [deck, count](std::uint64_t) {
+    return std::make_unique<LaneTraffic>(deck, count, 12.0, 0.5, std::vector<std::string>{"passenger", "van", "truck", "bus"});
+  };
 }
 
 /// Canny with the project's defaults.

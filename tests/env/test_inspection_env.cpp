@@ -1,5 +1,7 @@
 #include "core/error.hpp"
 #include "env/inspection_env.hpp"
+#include "env/lawnmower.hpp"
+#include "env/run_episode.hpp"
 #include "fixture.hpp"
 #include "rl/conformance.hpp"
 
@@ -174,4 +176,80 @@ TEST_CASE("flyable cells are the surveyable ones when connected - else the whole
   const deck::DeckModel d = deck::buildDeckModel(g, {}, 20.0);
   const std::vector<char> all = flyableCells(d);
   CHECK(std::count(all.begin(), all.end(), 1) == 4);
+}
+
+namespace {
+
+// Logged detections of one lawnmower episode over a crack-free deck under mixed traffic, by label.
+struct VehicleRun {
+  int vehicle = 0, other = 0, crack_reward_steps = 0;
+  double reward = 0.0;
+  long steps = 0;
+};
+
+VehicleRun crackFreeUnderTraffic(bool mask, std::uint64_t seed) {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  s.cracks.count = 0;
+  s.env.mask_vehicles = mask;
+  s.env.pause_limit = 4;
+  InspectionEnv env(s, deck, test::mixedTraffic(deck, 16), test::canny());
+  LawnmowerPolicy mower(env);
+  VehicleRun out;
+  const EpisodeResult r = runEpisode(env, mower, seed, [&](const InspectionEnv& e) {
+    out.crack_reward_steps += e.lastStep().events.new_cracks > 0;
+  });
+  for (const LoggedDetection& d : r.detections) {
+    if (d.match.kind == detect::MatchKind::Vehicle) ++out.vehicle;
+    if (d.match.kind == detect::MatchKind::Other) ++out.other;
+  }
+  out.reward = r.metrics.total_reward;
+  out.steps = r.metrics.steps;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("with mask_vehicles, vehicles (body, windows, shadow) are not reported as cracks; without, they are", "[env]") {
+  int masked = 0, unmasked = 0;
+  for (std::uint64_t seed : {3u, 8u}) {
+    const VehicleRun on = crackFreeUnderTraffic(true, seed), off = crackFreeUnderTraffic(false, seed);
+    masked += on.vehicle;
+    unmasked += off.vehicle;
+    CHECK(on.vehicle == 0);
+    CHECK(on.vehicle + on.other <= 1);  // the rare texture edge at most
+    CHECK(on.crack_reward_steps <= 1);  // so r_c is (nearly) never paid on a crack-free deck
+    CHECK(off.crack_reward_steps > on.crack_reward_steps);
+  }
+  CHECK(masked == 0);
+  CHECK(unmasked >= 5);  // the switch's point: vehicles fool an unmasked detector
+}
+
+TEST_CASE("the detector's mask covers each vehicle's body, shadow and margin in the frame", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  InspectionEnv env(s, deck, [](std::uint64_t) { return std::make_unique<test::ParkedTraffic>(core::Vec2(10, 10), 1e9); },
+                    test::canny());
+  env.reset(1);
+  const deck::Frame& f = env.frame();
+  const core::Mask& m = env.detectorMask();
+  REQUIRE(m.width == f.image.width);
+  REQUIRE(env.vehiclesInFrame().size() == 1);
+  const deck::VehicleView& v = env.vehiclesInFrame()[0];
+  size_t body = 0, uncovered = 0, outside = 0;
+  for (int r = 0; r < m.height; ++r)
+    for (int c = 0; c < m.width; ++c) {
+      if (f.occlusion.at(r, c)) body += 1, uncovered += m.at(r, c) == 0;
+      const core::Vec2 p = f.toDeck(r, c);
+      if (!core::contains(deck::drawnExtent(v, s.env.vehicle_mask_margin_m + f.gsd_m), p)) outside += m.at(r, c) != 0;
+    }
+  CHECK(body > 0);
+  CHECK(uncovered == 0);
+  CHECK(outside == 0);
+  CHECK(core::countSet(m) > body);  // the shadow and the margin too
+  s.env.mask_vehicles = false;
+  InspectionEnv open(s, deck, [](std::uint64_t) { return std::make_unique<test::ParkedTraffic>(core::Vec2(10, 10), 1e9); },
+                     test::canny());
+  open.reset(1);
+  CHECK(core::countSet(open.detectorMask()) == 0);
 }

@@ -22,3 +22,26 @@ TEST_CASE("only vehicles that can touch the camera footprint are kept", "[env]")
   CHECK(out[0].body_grey == deck::bodyGreyFor("in"));
   CHECK_FALSE(mayOverlap(fp[2].box, view));
 }
+
+TEST_CASE("a detection on a marked vehicle is one; a crack's piece beside it is not", "[env]") {
+  // A 20 x 20 m frame at 0.1 m/px with its corner at (100, 200); a vehicle marked over
+  // x in [105, 110], y in [205, 207].
+  const core::Vec2 origin(100, 200);
+  core::Mask hidden(200, 200, 0.1);
+  for (int r = 50; r < 70; ++r)
+    for (int c = 50; c < 100; ++c) hidden.at(r, c) = 1;
+  const auto det = [](core::Vec2 a, core::Vec2 b) {
+    detect::Detection d;
+    d.region = {0.5 * (a + b), (b - a).norm(), 0.3, std::atan2(b.y() - a.y(), b.x() - a.x())};
+    d.axis = {a, b};
+    return d;
+  };
+  CHECK(onVehicle(det({106, 206}, {109, 206}), hidden, origin, 0.1));   // inside
+  CHECK(onVehicle(det({104, 206}, {109.5, 206}), hidden, origin, 0.1)); // mostly inside
+  CHECK_FALSE(onVehicle(det({101, 210}, {115, 210}), hidden, origin, 0.1));  // beside it
+  CHECK_FALSE(onVehicle(det({100, 206}, {104.8, 206}), hidden, origin, 0.1)); // a crack running under it
+  CHECK_FALSE(onVehicle(det({130, 206}, {140, 206}), hidden, origin, 0.1));  // off the frame
+  detect::Detection blob;  // no axis: the centre decides
+  blob.region = {core::Vec2(107, 206), 1.0, 1.0, 0.0};
+  CHECK(onVehicle(blob, hidden, origin, 0.1));
+}
