@@ -69,7 +69,8 @@ env:
   pause_limit: 200             # Alg. 1 delta: pauses before a cell is skipped and queued for a revisit
   cell_complete_fraction: 0.98 # share of a cell's deck pixels seen unoccluded to complete it
   max_steps: 5000              # episode truncation, steps
-  mask_vehicles: true          # drop detections inside vehicle footprints
+  mask_vehicles: true          # drop detections on vehicles (body and shadow)
+  vehicle_mask_margin_m: 0.5   # margin around a vehicle's drawn body and shadow when masking, m
   dedupe_radius_m: 2.0         # a detection this close to an earlier one is the same crack, m
   obs_window: 5                # egocentric window of the observation, cells (odd)
   obs_coarse: 4                # side of the pooled map of unfinished work, blocks

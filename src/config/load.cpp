@@ -104,6 +104,7 @@ void read(Reader r, EnvConfig& e) {
   r.number("cell_complete_fraction", e.cell_complete_fraction, 0.0, 1.0, true);
   r.integer("max_steps", e.max_steps, 1, kMaxInt);
   r.boolean("mask_vehicles", e.mask_vehicles);
+  r.number("vehicle_mask_margin_m", e.vehicle_mask_margin_m, 0.0, 10.0);
   r.number("dedupe_radius_m", e.dedupe_radius_m, 0.0, 1000.0);
   r.integer("obs_window", e.obs_window, 1, 99);
   if (e.obs_window % 2 == 0) r.fail("obs_window", "= " + std::to_string(e.obs_window) + " must be odd");
