@@ -7,7 +7,8 @@
 #   BUILD=build-train scripts/train_ppo.sh
 #   RESUME=1 BUILD=build-train scripts/train_ppo.sh   # continue an interrupted run from its checkpoint
 #
-# Budget: at most 60 minutes on a 2-core machine (about 35 minutes measured while other builds ran).
+# Budget: at most 60 minutes on a 2-core machine (17.5 minutes measured while other builds ran: ~1 min
+# recording traffic, then 150-370 env steps/s).
 #
 # Settings, and why they differ from configs/default.yaml (the paper's Table II) where they do:
 # - Environment, reward, camera, detector: the defaults (Table I, Sec. IV-C, Canny), density high, so
