@@ -1,10 +1,9 @@
 #include "experiment/inspection_run.hpp"
 
 #include "core/error.hpp"
-#include "detect/detector.hpp"
 #include "env/lawnmower.hpp"
+#include "experiment/env_factory.hpp"
 #include "rl/trainer.hpp"
-#include "traffic/traffic.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -88,12 +87,8 @@ MeanCi meanCi(const std::vector<double>& xs) {
 CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const EnvCallback& onEnv,
                    const env::FrameCallback& onFrame) {
   const config::Settings& s = spec.settings;
-  const core::BridgeGeometry geometry = traffic::readDeck(s.traffic, spec.net);
-  env::TrafficFactory factory = [&s, &spec](std::uint64_t seed) {
-    return traffic::makeTraffic(s.traffic, {spec.net, seed, {}}).source;
-  };
-  std::shared_ptr<const detect::Detector> detector = detect::makeDetector(s.detect);
-  env::InspectionEnv env(s, geometry, factory, detector);
+  EnvBundle bundle = makeEnv(s, spec.net);
+  env::InspectionEnv& env = *bundle.env;
   std::unique_ptr<rl::Policy> policy = makePolicy(spec, env);
 
   CellResult result{spec, {}};
