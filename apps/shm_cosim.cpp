@@ -10,6 +10,8 @@
 #include "experiment/sweep.hpp"
 #include "experiment/traffic_run.hpp"
 
+#include "cli.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -21,10 +23,7 @@ namespace {
 
 const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
 
-int fail(const std::string& msg) {
-  std::fprintf(stderr, "shm_cosim: %s\n", msg.c_str());
-  return 2;
-}
+int fail(const std::string& msg) { return apps::fail("shm_cosim", msg); }
 
 /// A positive number of seconds, for CLI11's check().
 std::string positiveSeconds(const std::string& v) {
@@ -73,15 +72,7 @@ int main(int argc, char** argv) {
   app.add_flag("--traci", traci, "run SUMO as a separate process over TraCI");
   app.add_flag("--gui", gui, "run sumo-gui over TraCI");
   app.add_flag("--quiet", quiet, "no progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(e.what());
-  }
+  if (auto code = apps::parse(app, argc, argv, "shm_cosim")) return *code;
 
   try {
     std::vector<config::Override> base;

@@ -8,6 +8,8 @@
 #include "detect/dataset.hpp"
 #include "detect/evaluate.hpp"
 
+#include "cli.hpp"
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -19,10 +21,7 @@ using namespace shm;
 
 namespace {
 
-int fail(const std::string& msg) {
-  std::fprintf(stderr, "shm_detect: %s\n", msg.c_str());
-  return 2;
-}
+int fail(const std::string& msg) { return apps::fail("shm_detect", msg); }
 
 }  // namespace
 
@@ -38,15 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--config", configPath, "YAML config for the detector settings (default: paper defaults)");
   app.add_flag("--quiet", quiet, "no progress line");
   app.add_option("images", images, "images to classify, one verdict line each");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(e.what());
-  }
+  if (auto code = apps::parse(app, argc, argv, "shm_detect")) return *code;
   if (dataset.empty() == images.empty()) return fail("give either --dataset DIR or one or more IMAGE paths");
 
   try {

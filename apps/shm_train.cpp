@@ -19,6 +19,8 @@
 #include "experiment/env_factory.hpp"
 #include "rl/trainer.hpp"
 
+#include "cli.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -44,10 +46,7 @@ const char* kArgsFile = "train_args.txt";
 std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) { g_stop = true; }
 
-int fail(const std::string& msg) {
-  std::fprintf(stderr, "shm_train: %s\n", msg.c_str());
-  return 2;
-}
+int fail(const std::string& msg) { return apps::fail("shm_train", msg); }
 
 /// The options that decide what is trained. They are stored with the run and must match on resume.
 struct RunArgs {
@@ -155,15 +154,7 @@ int main(int argc, char** argv) {
   app.add_option("--stop-after", stopAfter,
                  "stop with a checkpoint once this invocation has trained this many steps (continue with --resume)");
   app.add_flag("--quiet", quiet, "no progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(e.what());
-  }
+  if (auto code = apps::parse(app, argc, argv, "shm_train")) return *code;
 
   try {
     // Where the run lives, and which settings it has.

@@ -14,6 +14,8 @@
 #include "detect/train_cnn.hpp"
 #include "nn/param_file.hpp"
 
+#include "cli.hpp"
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -26,10 +28,7 @@ using namespace shm;
 
 namespace {
 
-int fail(const std::string& msg) {
-  std::fprintf(stderr, "shm_train_cnn: %s\n", msg.c_str());
-  return 2;
-}
+int fail(const std::string& msg) { return apps::fail("shm_train_cnn", msg); }
 
 constexpr int kHoldoutStride = 5;  // every 5th image per class is held out: a 80 / 20 split
 
@@ -58,15 +57,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "where to write the trained weights");
   app.add_option("--seed", seed, "seed: data sets and training are reproducible from it");
   app.add_flag("--quiet", quiet, "no progress line");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(e.what());
-  }
+  if (auto code = apps::parse(app, argc, argv, "shm_train_cnn")) return *code;
   const int modes = !makeDataset.empty() + !makeTiles.empty() + !datasets.empty();
   if (modes != 1) return fail("give exactly one of --make-dataset DIR, --make-tiles DIR or --dataset DIR");
   if (o.freeze_conv && o.init.empty()) return fail("--freeze-conv needs --init MODEL");

@@ -3,6 +3,7 @@
 #include "bench/bench.hpp"
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -13,6 +14,15 @@ namespace shm::bench {
 std::map<std::string, BenchFn>& registry() {
   static std::map<std::string, BenchFn> r;
   return r;
+}
+
+double gemmGflops() {
+  Eigen::setNbThreads(1);
+  const int n = 512;
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(n, n), b = Eigen::MatrixXf::Random(n, n);
+  Eigen::MatrixXf c(n, n);
+  const double t = bestOf(20, [&] { c.noalias() = a * b; });
+  return 2.0 * n * n * n / t / 1e9;
 }
 
 void Report::figure(const std::string& name, double value, const std::string& unit, const std::string& extra) {

@@ -21,29 +21,9 @@
 namespace {
 
 using namespace shm;
+using bench::bestOf;
+using bench::gemmGflops;
 using Clock = std::chrono::steady_clock;
-
-// Best wall time in seconds of `fn` over `reps` runs after one warm-up.
-template <class F>
-double bestOf(int reps, F fn) {
-  fn();
-  double best = 1e30;
-  for (int i = 0; i < reps; ++i) {
-    const auto t0 = Clock::now();
-    fn();
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  return best;
-}
-
-double gemmGflops() {
-  Eigen::setNbThreads(1);
-  const int n = 512;
-  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(n, n), b = Eigen::MatrixXf::Random(n, n);
-  Eigen::MatrixXf c(n, n);
-  const double t = bestOf(20, [&] { c.noalias() = a * b; });
-  return 2.0 * n * n * n / t / 1e9;
-}
 
 // Multiply-adds x 2 of every convolution and dense layer for one sample.
 double flopsPerSample(const nn::Sequential<float>& net) {

@@ -22,29 +22,9 @@
 namespace {
 
 using namespace shm;
+using bench::bestOf;
+using bench::gemmGflops;
 using Clock = std::chrono::steady_clock;
-
-template <class F>
-double bestOf(int reps, F fn) {
-  fn();
-  double best = 1e30;
-  for (int i = 0; i < reps; ++i) {
-    const auto t0 = Clock::now();
-    fn();
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  return best;
-}
-
-// The same yardstick as bench_nn's nn_gemm: a 512^3 float product on one thread.
-double gemmGflops() {
-  Eigen::setNbThreads(1);
-  const int n = 512;
-  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(n, n), b = Eigen::MatrixXf::Random(n, n);
-  Eigen::MatrixXf c(n, n);
-  const double t = bestOf(20, [&] { c.noalias() = a * b; });
-  return 2.0 * n * n * n / t / 1e9;
-}
 
 // FLOPs of forward + backward of one MLP for one sample: one product per layer forward, two backward
 // (weights and inputs) except the first layer's input gradient, which the network skips.

@@ -2,10 +2,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "run_tool.hpp"
+
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,28 +14,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string err;  ///< stderr
-};
+using shm::test::Result;
 
-/// Runs shm_cosim with `args` (shell words), capturing stderr.
-Result run(const std::string& args) {
-  const std::string cmd = std::string(SHM_COSIM) + " --quiet " + args + " 2>&1 >/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path scratch(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("shm_cosim_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+Result run(const std::string& args) { return shm::test::runTool(SHM_COSIM, args); }
+fs::path scratch(const std::string& name) { return shm::test::scratch("shm_cosim", name); }
 
 size_t lines(const std::string& s) {
   size_t n = 0;

@@ -4,44 +4,23 @@
 
 #include <catch2/catch.hpp>
 
+#include "run_tool.hpp"
+
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string err;  ///< stderr
-};
+using shm::test::Result;
 
-/// Runs shm_train with `args` (shell words), capturing stderr.
-Result run(const std::string& args) {
-  const std::string cmd = std::string(SHM_TRAIN) + " --quiet " + args + " 2>&1 >/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path scratch(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("shm_train_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+Result run(const std::string& args) { return shm::test::runTool(SHM_TRAIN, args); }
+fs::path scratch(const std::string& name) { return shm::test::scratch("shm_train", name); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
