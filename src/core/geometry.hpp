@@ -49,6 +49,15 @@ double length(const Polyline& line);
 /// wedges at bends so the union has no gaps). Used to turn a lane shape into deck area.
 std::vector<Polygon> thickenPolyline(const Polyline& line, double width);
 
+/// z component of the 2-D cross product a x b.
+double cross(const Vec2& a, const Vec2& b);
+
+/// Distance from `p` to the segment [a, b].
+double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
+
+/// Distance between the segments [a, b] and [c, d]; 0 when they cross.
+double segmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
 /// Axis-aligned bounding box of points: {min, max}.
 std::array<Vec2, 2> bounds(const std::vector<Vec2>& pts);
 

@@ -63,21 +63,6 @@ private:
   std::vector<float> alpha_;
 };
 
-double pointSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double l2 = d.squaredNorm();
-  const double t = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
-}
-
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double segmentSegment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return 0.0;  // proper crossing
-  return std::min({pointSegment(a, c, d), pointSegment(b, c, d), pointSegment(c, a, b), pointSegment(d, a, b)});
-}
 
 // A marking as segments with a half width each (fill edges have none), for clearance.
 struct Piece {
@@ -187,14 +172,14 @@ double clearance(const Marking& a, const Marking& b) {
     if (insideAnyFill(a, p.a)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (const Piece& p : pa)
-    for (const Piece& q : pb) best = std::min(best, segmentSegment(p.a, p.b, q.a, q.b) - p.half - q.half);
+    for (const Piece& q : pb) best = std::min(best, core::segmentDistance(p.a, p.b, q.a, q.b) - p.half - q.half);
   return std::max(0.0, best);
 }
 
 double distanceTo(const core::Polyline& line, const Vec2& p) {
   if (line.size() == 1) return (line[0] - p).norm();
   double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 1; i < line.size(); ++i) best = std::min(best, pointSegment(p, line[i - 1], line[i]));
+  for (size_t i = 1; i < line.size(); ++i) best = std::min(best, core::pointSegmentDistance(p, line[i - 1], line[i]));
   return best;
 }
 

@@ -10,22 +10,6 @@ using core::Vec2;
 
 namespace {
 
-double pointSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double l2 = d.squaredNorm();
-  const double t = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
-}
-
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double segmentSegment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return 0.0;
-  return std::min({pointSegment(a, c, d), pointSegment(b, c, d), pointSegment(c, a, b), pointSegment(d, a, b)});
-}
-
 // Nearest of several polylines to the detection: {index, gap}; index -1 when none is within tol.
 template <typename Lines>
 std::pair<int, double> nearest(const Detection& d, const std::vector<Lines>& features, double tol) {
@@ -56,8 +40,8 @@ double distanceToRegion(const Detection& d, const core::Polyline& line) {
   const Vec2 a = d.axis.empty() ? d.region.center : d.axis.front();
   const Vec2 b = d.axis.empty() ? d.region.center : d.axis.back();
   double best = std::numeric_limits<double>::infinity();
-  if (line.size() == 1) best = pointSegment(line[0], a, b);
-  for (size_t i = 1; i < line.size(); ++i) best = std::min(best, segmentSegment(a, b, line[i - 1], line[i]));
+  if (line.size() == 1) best = core::pointSegmentDistance(line[0], a, b);
+  for (size_t i = 1; i < line.size(); ++i) best = std::min(best, core::segmentDistance(a, b, line[i - 1], line[i]));
   return std::max(0.0, best - 0.5 * d.region.width);
 }
 
@@ -80,7 +64,7 @@ MatchResult matchDetections(const std::vector<Detection>& detections, const deck
       for (size_t v = 0; v < vehicles.size(); ++v) {
         const core::OrientedBox& box = vehicles[v];
         const Vec2 rel = d.region.center - box.center, u = core::direction(box.heading);
-        const double along = std::abs(rel.dot(u)), across = std::abs(cross(u, rel));
+        const double along = std::abs(rel.dot(u)), across = std::abs(core::cross(u, rel));
         if (along <= 0.5 * box.length + tolerance_m && across <= 0.5 * box.width + tolerance_m) {
           m = {MatchKind::Vehicle, int(v), 0.0};
           break;

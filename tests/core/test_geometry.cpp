@@ -38,3 +38,10 @@ TEST_CASE("thickened polyline covers a bend without gaps", "[core]") {
   CHECK(contains(parts[0], Vec2(5, 0.5)));
   CHECK(length(l) == Approx(20.0));
 }
+
+TEST_CASE("point-segment and segment-segment distances", "[core]") {
+  CHECK(pointSegmentDistance(Vec2(5, 3), Vec2(0, 0), Vec2(10, 0)) == Approx(3.0));
+  CHECK(pointSegmentDistance(Vec2(13, 4), Vec2(0, 0), Vec2(10, 0)) == Approx(5.0));
+  CHECK(segmentDistance(Vec2(0, 0), Vec2(10, 0), Vec2(5, -1), Vec2(5, 1)) == 0.0);
+  CHECK(segmentDistance(Vec2(0, 0), Vec2(10, 0), Vec2(0, 2), Vec2(10, 2)) == Approx(2.0));
+}
