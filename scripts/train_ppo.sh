@@ -7,8 +7,8 @@
 #   BUILD=build-train scripts/train_ppo.sh
 #   RESUME=1 BUILD=build-train scripts/train_ppo.sh   # continue an interrupted run from its checkpoint
 #
-# Budget: at most 60 minutes on a 2-core machine (17.5 minutes measured while other builds ran: ~1 min
-# recording traffic, then 150-370 env steps/s).
+# Budget: at most 60 minutes on a 2-core machine (the wall time of the shipped run ends train.log:
+# ~1 min recording traffic, then 150-370 env steps/s depending on the machine's other load).
 #
 # Settings, and why they differ from configs/default.yaml (the paper's Table II) where they do:
 # - Environment, reward, camera, detector: the defaults (Table I, Sec. IV-C, Canny), density high, so
@@ -24,7 +24,7 @@
 #   initial policy (approx_kl ~1e-4, clip fraction 0 over 28 updates). At 0.01 the value loss is ~1
 #   and the actor moves (approx_kl ~5e-3, clip fraction ~5 %). SB3 users get the same from
 #   VecNormalize's reward scaling. shm_cosim reports the policy under the unscaled rewards.
-# - steps 250,000 (82 rollouts of 3072): what fits the budget at ~150-200 env steps/s (the paper
+# - steps 300,000 (98 rollouts of 3072): what fits the budget at ~150-200 env steps/s (the paper
 #   trains 5e5 episodes; we can afford a few hundred).
 # - epochs 10 instead of 20: with so few rollouts, half the passes halve the update time while the
 #   clipped objective and approx_kl (logged) show each update still moving the policy.
@@ -60,7 +60,7 @@ else
     echo "# $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
   } > "$OUT/train.log"
   "$BIN" --net "$ROOT/sumo_scenarios/bridge/bridge.net.xml" --density high --detector canny \
-    --steps 250000 --seed 1 --traffic recorded --traffic-record 3600 \
+    --steps 300000 --seed 1 --traffic recorded --traffic-record 3600 \
     --set ppo.epochs=10 --set ppo.learning_rate=3e-4 --set ppo.anneal_lr=true --set ppo.entropy_coef=0.01 \
     --set env.max_steps=2000 \
     --set env.reward.move=-0.01 --set env.reward.pause=0 --set env.reward.revisit=-0.01 \

@@ -180,13 +180,21 @@ bool InspectionEnv::allComplete() const {
   return true;
 }
 
+CellStatus InspectionEnv::cellStatus() const {
+  const size_t i = size_t(deck_.grid.index(state_.uav));
+  return {state_.traffic[i] != 0, state_.complete[i] != 0, state_.pauses};
+}
+
 rl::ActionMask InspectionEnv::actionMask() const {
   rl::ActionMask mask(kNumActions, false);
-  mask[size_t(Action::Pause)] = true;
+  bool can_move = false;
   for (Action a : kMoves) {
     const deck::Cell t = target(state_.uav, a);
     mask[size_t(a)] = deck_.grid.inside(t) && flyable_[size_t(deck_.grid.index(t))];
+    can_move = can_move || mask[size_t(a)];
   }
+  // A one-cell deck has no move: pausing is then the only action left.
+  mask[size_t(Action::Pause)] = !can_move || mustPause(cellStatus(), settings_.env.pause_limit);
   return mask;
 }
 
@@ -195,14 +203,15 @@ rl::StepResult InspectionEnv::step(int action) {
   if (done()) throw core::Error("env", "step after the episode ended; call reset()");
   const Action requested = actionOf(action);
   if (!actionMask()[size_t(action)])
-    throw core::Error("env", std::string("action ") + toString(requested) + " leaves the flyable grid at cell (" +
-                                 std::to_string(state_.uav.col) + ", " + std::to_string(state_.uav.row) + ")");
+    throw core::Error("env", std::string("action ") + toString(requested) +
+                                 (requested == Action::Pause ? " is allowed only while traffic holds an unfinished cell"
+                                                             : " leaves the flyable grid") +
+                                 " at cell (" + std::to_string(state_.uav.col) + ", " + std::to_string(state_.uav.row) + ")");
   const auto t0 = Clock::now();
   const deck::Grid& g = deck_.grid;
   const config::EnvConfig& cfg = settings_.env;
   const size_t here = size_t(g.index(state_.uav));
-  const Control ctl = applyPauseRule(requested, {state_.traffic[here] != 0, state_.complete[here] != 0, state_.pauses},
-                                     cfg.pause_limit);
+  const Control ctl = applyPauseRule(requested, cellStatus(), cfg.pause_limit);
   if (ctl.skip && !state_.queued[here]) {
     state_.queued[here] = 1;
     state_.revisit_queue.push_back(int(here));

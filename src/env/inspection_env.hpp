@@ -57,7 +57,7 @@ public:
   rl::Observation reset(std::uint64_t seed) override;
   /// One control step; throws core::Error("env", ...) for an invalid action or a finished episode.
   rl::StepResult step(int action) override;
-  /// Pause always; a move only onto a flyable cell of the grid.
+  /// A move onto a flyable cell of the grid; a pause only when Alg. 1 calls for one (mustPause).
   rl::ActionMask actionMask() const override;
   int observationSize() const override { return layout_.size(); }
   int numActions() const override { return kNumActions; }
@@ -93,6 +93,7 @@ private:
   // Returns the number of new (deduplicated) detections.
   int observe(const core::Vec2& motion);
   bool allComplete() const;
+  CellStatus cellStatus() const;  // of the UAV's cell, as the pause rule sees it
   rl::StepResult result(double reward) const;
 
   config::Settings settings_;

@@ -75,12 +75,15 @@ deck::Cell LawnmowerPolicy::goal() const {
   return best;
 }
 
-int LawnmowerPolicy::act(const rl::Observation&, const rl::ActionMask&, core::Rng&) {
+int LawnmowerPolicy::act(const rl::Observation&, const rl::ActionMask& mask, core::Rng&) {
   const deck::Cell here = env_.state().uav;
   const deck::Cell to = goal();
-  if (to == here) return int(Action::Pause);
-  const std::vector<deck::Cell> path = shortestPath(env_.deck().grid, env_.flyable(), here, to);
-  return path.size() >= 2 ? int(moveBetween(here, path[1])) : int(Action::Pause);
+  const std::vector<deck::Cell> path =
+      to == here ? std::vector<deck::Cell>{} : shortestPath(env_.deck().grid, env_.flyable(), here, to);
+  if (path.size() >= 2) return int(moveBetween(here, path[1]));
+  // Nowhere to go: wait if the rule allows it, else take any move (the mask always has one).
+  if (mask[size_t(Action::Pause)]) return int(Action::Pause);
+  return int(std::find(mask.begin(), mask.end(), true) - mask.begin());
 }
 
 }  // namespace shm::env

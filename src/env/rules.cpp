@@ -2,8 +2,12 @@
 
 namespace shm::env {
 
+bool mustPause(const CellStatus& cell, int pause_limit) {
+  return cell.traffic && !cell.complete && cell.pauses < pause_limit;
+}
+
 Control applyPauseRule(Action requested, const CellStatus& cell, int pause_limit) {
-  if (cell.traffic && !cell.complete && cell.pauses < pause_limit)
+  if (mustPause(cell, pause_limit))
     return {Action::Pause, requested != Action::Pause, false};
   return {requested, false, requested != Action::Pause && !cell.complete};
 }

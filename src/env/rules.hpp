@@ -21,8 +21,13 @@ struct Control {
   bool skip = false;    ///< the UAV leaves the cell incomplete; it is queued for a revisit
 };
 
-/// Algorithm 1: while the cell has traffic, is not complete and fewer than `pause_limit` (delta)
-/// pauses were taken here, the UAV pauses whatever was requested; otherwise the requested
+/// Algorithm 1's pause condition: the cell has traffic, is not complete and fewer than
+/// `pause_limit` (delta) pauses were taken here. Otherwise Alg. 1 takes a move (a_d), so the env
+/// offers the pause action only while this holds: a pause elsewhere would gain nothing and would
+/// let a policy wait out an episode at r_p = 0.
+bool mustPause(const CellStatus& cell, int pause_limit);
+
+/// Algorithm 1: while mustPause(), the UAV pauses whatever was requested; otherwise the requested
 /// action is taken. A move away from an incomplete cell (after delta pauses, or when no traffic
 /// hides what is left) is a skip.
 Control applyPauseRule(Action requested, const CellStatus& cell, int pause_limit);

@@ -46,15 +46,16 @@ TEST_CASE("grid and observation size and mask on a 5 x 3 deck", "[env]") {
   const rl::Observation o = env.reset(3);
   CHECK(o.size() == env.observationSize());
   CHECK(env.state().uav == deck::Cell{0, 0});
-  // At the base corner only up, right and pause are allowed.
-  CHECK(env.actionMask() == rl::ActionMask{true, false, false, true, true});
+  // At the base corner only up and right are allowed; no traffic, so no pause (Alg. 1).
+  CHECK(env.actionMask() == rl::ActionMask{true, false, false, true, false});
+  CHECK_THROWS_WITH(act(env, Action::Pause), Catch::Contains("only while traffic"));
   CHECK_THROWS_AS(act(env, Action::Left), core::Error);
   // The base is inspected by the reset frame: with no traffic, complete.
   CHECK(env.state().complete[0]);
   CHECK(env.state().visited[0]);
 }
 
-TEST_CASE("a move takes cell / speed and advances traffic by it; a pause one step", "[env]") {
+TEST_CASE("a move takes cell / speed and advances traffic by it", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
   env.reset(1);
@@ -62,13 +63,11 @@ TEST_CASE("a move takes cell / speed and advances traffic by it; a pause one ste
   CHECK(r.info.at("time_s") == Approx(1.0));  // 20 m at 20 m/s: two traffic steps of 0.5 s
   CHECK(env.traffic().time() == Approx(1.0));
   CHECK(env.lastStep().duration_s == Approx(1.0));
-  act(env, Action::Pause);
-  CHECK(env.traffic().time() == Approx(1.5));
-  CHECK(env.metrics().completion_time_s == Approx(1.5));
+  CHECK(env.metrics().completion_time_s == Approx(1.0));
   CHECK(env.state().uav == deck::Cell{1, 0});
 }
 
-TEST_CASE("rewards: new location and revisit of a surveyed cell and a neutral pause", "[env]") {
+TEST_CASE("rewards: new location and revisit of a surveyed cell", "[env]") {
   config::Settings s = test::smallSettings();
   s.cracks.count = 0;  // no crack rewards in the way
   const auto deck = test::rectangleDeck(100, 60);
@@ -76,9 +75,8 @@ TEST_CASE("rewards: new location and revisit of a surveyed cell and a neutral pa
   env.reset(5);
   CHECK(act(env, Action::Right).reward == Approx(-1 + 5));
   CHECK(act(env, Action::Left).reward == Approx(-1 - 1));
-  CHECK(act(env, Action::Pause).reward == Approx(0.0));
   const EpisodeMetrics m = env.metrics();
-  CHECK(m.steps == 3);
+  CHECK(m.steps == 2);
   CHECK(m.revisits == 1);
   CHECK(m.total_reward == Approx(2.0));
 }
@@ -94,13 +92,16 @@ TEST_CASE("traffic over an unfinished cell overrides a move with a pause and say
   env.reset(2);
   CHECK_FALSE(env.state().complete[0]);
   CHECK(env.state().traffic[0]);
+  CHECK(env.actionMask()[size_t(Action::Pause)]);
   for (int i = 0; i < 3; ++i) {
-    const rl::StepResult r = act(env, Action::Right);
-    CHECK(r.info.at("forced_pause") == 1.0);
+    const rl::StepResult r = act(env, i == 0 ? Action::Pause : Action::Right);
+    CHECK(r.info.at("forced_pause") == (i == 0 ? 0.0 : 1.0));  // a requested pause is not forced
     CHECK(env.state().uav == deck::Cell{0, 0});
     CHECK(r.reward == Approx(10.0 * r.info.at("new_cracks")));  // r_p = 0, plus any crack the reset frame found
+    CHECK(env.traffic().time() == Approx(0.5 * (i + 1)));       // a pause waits one traffic step
   }
   CHECK(env.state().pauses == 3);
+  CHECK_FALSE(env.actionMask()[size_t(Action::Pause)]);  // delta reached: Alg. 1 moves on
   // delta pauses reached: the move goes through and the base is queued.
   const rl::StepResult r = act(env, Action::Right);
   CHECK(r.info.at("skip") == 1.0);
@@ -109,13 +110,13 @@ TEST_CASE("traffic over an unfinished cell overrides a move with a pause and say
   CHECK(env.state().queued[0]);
   CHECK(env.state().revisit_queue == std::vector<int>{0});
   CHECK(env.metrics().skips == 1);
-  CHECK(env.metrics().forced_pauses == 3);
+  CHECK(env.metrics().forced_pauses == 2);
 }
 
 TEST_CASE("same seed - same actions: the same trajectory; another seed: another deck", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::laneTraffic(deck, 8), test::canny());
-  const std::vector<Action> plan = {Action::Right, Action::Up, Action::Pause, Action::Right, Action::Down, Action::Right};
+  const std::vector<Action> plan = {Action::Right, Action::Up, Action::Right, Action::Up, Action::Right};
   auto run = [&](std::uint64_t seed) {
     std::vector<rl::Observation> obs{env.reset(seed)};
     std::vector<double> rewards;
@@ -141,12 +142,12 @@ TEST_CASE("stepping a finished episode is refused", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(s, deck, test::noTraffic(), test::canny());
   env.reset(1);
-  CHECK_FALSE(act(env, Action::Pause).truncated);
-  const rl::StepResult r = act(env, Action::Pause);
+  CHECK_FALSE(act(env, Action::Right).truncated);
+  const rl::StepResult r = act(env, Action::Left);
   CHECK(r.truncated);
   CHECK_FALSE(r.terminated);
   CHECK(env.metrics().truncated);
-  CHECK_THROWS_AS(act(env, Action::Pause), core::Error);
+  CHECK_THROWS_AS(act(env, Action::Right), core::Error);
 }
 
 TEST_CASE("invalid settings are refused with the setting's name", "[env]") {

@@ -18,6 +18,14 @@ TEST_CASE("pause rule: traffic over an unfinished cell forces a pause until delt
   CHECK_FALSE(asked.forced);
 }
 
+TEST_CASE("mustPause: Alg. 1's condition for a pause, the only state that offers one", "[env]") {
+  CHECK(mustPause({true, false, 0}, 200));
+  CHECK(mustPause({true, false, 199}, 200));
+  CHECK_FALSE(mustPause({true, false, 200}, 200));  // delta reached
+  CHECK_FALSE(mustPause({false, false, 0}, 200));   // no traffic
+  CHECK_FALSE(mustPause({true, true, 0}, 200));     // nothing left to see
+}
+
 TEST_CASE("pause rule: after delta pauses the move is a skip of the unfinished cell", "[env]") {
   const Control c = applyPauseRule(Action::Up, {true, false, 200}, 200);
   CHECK(c.action == Action::Up);
