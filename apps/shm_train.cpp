@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
     topts.checkpoint_every = run.checkpoint_every.empty() ? 10 * buffer : parseCount(run.checkpoint_every, "--checkpoint-every", 0);
     topts.eval_every = run.eval_every.empty() ? std::max(buffer, rounded / 10) : parseCount(run.eval_every, "--eval-every", 0);
     topts.eval_episodes = int(parseCount(run.eval_episodes, "--eval-episodes", 0));
-    topts.info_columns = {"completion_time_s"};
+    topts.info_columns = {"completion_time_s", "episode_reward"};
     topts.eval_max_steps = long(settings.env.max_steps) + 1;  // the env truncates at max_steps
     const long long stopAfterSteps = stopAfter.empty() ? 0 : parseCount(stopAfter, "--stop-after", 1);
     if (envOpts.traffic == experiment::TrafficMode::Continuing && topts.eval_episodes > 0)

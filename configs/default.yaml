@@ -66,6 +66,7 @@ env:
     crack: 10                  # r_c, per newly detected crack
     new_location: 5            # r_nl, entering a new cell
     end: 20                    # r_e, survey complete
+    scale: 1                   # > 0, multiplies the reward the learner receives; metrics stay unscaled
   pause_limit: 200             # Alg. 1 delta: pauses before a cell is skipped and queued for a revisit
   cell_complete_fraction: 0.98 # share of a cell's deck pixels seen unoccluded to complete it
   max_steps: 5000              # episode truncation, steps

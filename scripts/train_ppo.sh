@@ -17,23 +17,10 @@
 # - Traffic "recorded": SUMO runs once (one 300 s warm-up, then 3600 s recorded, ~1 minute) and every
 #   episode replays that loop from an offset its seed fixes. SUMO leaves the training loop, and the
 #   env stays deterministic per seed, which the trainer's resume and evaluation interleaving rely on.
-# - Rewards scaled by 0.01 (every Sec. IV-C term, so the optimal policy is the same): with Canny
-#   reporting ~9 detections per cell at +10 each, returns are in the thousands and the value loss in
-#   the tens of thousands. The global gradient-norm clip (0.5) is shared by actor and critic, so the
-#   critic's huge gradient scaled the actor's below Adam's eps: a first run at full scale kept its
-#   initial policy (approx_kl ~1e-4, clip fraction 0 over 28 updates). At 0.01 the value loss is ~1
-#   and the actor moves (approx_kl ~5e-3, clip fraction ~5 %). SB3 users get the same from
-#   VecNormalize's reward scaling. shm_cosim reports the policy under the unscaled rewards.
 # - steps 300,000 (98 rollouts of 3072): what fits the budget at ~150-200 env steps/s (the paper
 #   trains 5e5 episodes; we can afford a few hundred).
-# - epochs 10 instead of 20: with so few rollouts, half the passes halve the update time while the
-#   clipped objective and approx_kl (logged) show each update still moving the policy.
-# - learning rate 3e-4 (CleanRL / SB3 default) annealed to 0 instead of a fixed 1e-4: 80 updates at
-#   1e-4 barely leave the initial policy; annealing keeps the late updates small.
-# - entropy coefficient 0.01 instead of 0: keeps the policy exploring the grid in so short a run.
-# - env.max_steps 2000 instead of 5000 (training only; truncation is bootstrapped, not terminal, and
-#   the observation holds no step counter, so the policy is the same MDP's): more, shorter episodes
-#   early on, and greedy evaluations that loop cost at most 2000 steps each.
+# - configs/ppo_train.yaml: the reward scale, epochs, learning rate, entropy and episode limit, each
+#   with its reason.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -59,12 +46,9 @@ else
     echo "# scripts/train_ppo.sh on $(hostname) at $(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')"
     echo "# $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
   } > "$OUT/train.log"
-  "$BIN" --net "$ROOT/sumo_scenarios/bridge/bridge.net.xml" --density high --detector canny \
+  "$BIN" --config "$ROOT/configs/ppo_train.yaml" --net "$ROOT/sumo_scenarios/bridge/bridge.net.xml" \
+    --density high --detector canny \
     --steps 300000 --seed 1 --traffic recorded --traffic-record 3600 \
-    --set ppo.epochs=10 --set ppo.learning_rate=3e-4 --set ppo.anneal_lr=true --set ppo.entropy_coef=0.01 \
-    --set env.max_steps=2000 \
-    --set env.reward.move=-0.01 --set env.reward.pause=0 --set env.reward.revisit=-0.01 \
-    --set env.reward.crack=0.1 --set env.reward.new_location=0.05 --set env.reward.end=0.2 \
     --checkpoint-every 30720 --eval-every 50000 --eval-episodes 3 \
     --out "$RUN" 2>&1 | tee -a "$OUT/train.log"
 fi

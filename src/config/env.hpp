@@ -10,6 +10,9 @@ struct RewardConfig {
   double crack = 10.0;         ///< r_c, per newly detected crack (Sec. IV-C)
   double new_location = 5.0;   ///< r_nl, entering an unsurveyed cell (Sec. IV-C)
   double end = 20.0;           ///< r_e, survey complete (Sec. IV-C)
+  double scale = 1.0;          ///< > 0, multiplies the reward the learner receives; metrics and reports keep
+                               ///< the unscaled Sec. IV-C units (project choice, for training: see
+                               ///< configs/ppo_train.yaml)
 };
 
 struct EnvConfig {

@@ -99,6 +99,7 @@ void read(Reader r, EnvConfig& e) {
   w.number("crack", e.reward.crack, -kInf, kInf);
   w.number("new_location", e.reward.new_location, -kInf, kInf);
   w.number("end", e.reward.end, -kInf, kInf);
+  w.number("scale", e.reward.scale, 0.0, kInf, true);
   w.finish();
   r.integer("pause_limit", e.pause_limit, 0, kMaxInt);
   r.number("cell_complete_fraction", e.cell_complete_fraction, 0.0, 1.0, true);

@@ -257,7 +257,7 @@ rl::StepResult InspectionEnv::step(int action) {
   last_.events = ev;
   last_.reward = reward;
   last_.duration_s = dt;
-  rl::StepResult out = result(reward);
+  rl::StepResult out = result(reward * cfg.reward.scale);
 
   times_.traffic += seconds(t1, t2);
   times_.bookkeeping += seconds(t0, Clock::now()) - seconds(t1, t2) - observed;
@@ -278,7 +278,10 @@ rl::StepResult InspectionEnv::result(double reward) const {
             {"time_s", state_.time_s},
             {"coverage", state_.coverage->fraction()},
             {"queued", double(state_.revisit_queue.size())}};
-  if (done()) r.info["completion_time_s"] = state_.time_s;
+  if (done()) {
+    r.info["completion_time_s"] = state_.time_s;
+    r.info["episode_reward"] = metrics().total_reward;  // Sec. IV-C units, whatever the scale
+  }
   return r;
 }
 

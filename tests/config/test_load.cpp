@@ -60,6 +60,7 @@ TEST_CASE("out-of-range and mistyped values name key, value and range", "[config
   CHECK_THAT(errorOf("traffic:\n  density: rush\n"), Contains("must be one of none, low, medium, high"));
   CHECK_THAT(errorOf("ppo:\n  minibatch: 4000\n"), Contains("must not exceed ppo.buffer"));
   CHECK_THAT(errorOf("traffic: 3\n"), Contains("traffic must be a mapping"));
+  CHECK_THAT(errorOf("env:\n  reward:\n    scale: 0\n"), Contains("env.reward.scale = 0 is out of range"));
 }
 
 TEST_CASE("a YAML syntax error names the line", "[config]") {
@@ -82,7 +83,7 @@ TEST_CASE("a missing config file is named", "[config]") {
 }
 
 TEST_CASE("every key of the shipped configs is known", "[config]") {
-  for (const char* f : {"default.yaml", "highway_bridge.yaml"})
+  for (const char* f : {"default.yaml", "highway_bridge.yaml", "ppo_train.yaml"})
     CHECK_NOTHROW(loadSettings(std::string(SHM_SOURCE_DIR) + "/configs/" + f));
   CHECK_THAT(errorOf("env:\n  obs_window: 4\n"), Contains("env.obs_window = 4 must be odd"));
   CHECK_THAT(errorOf("detect:\n  canny:\n    blackhat_px: 1\n"), Contains("detect.canny.blackhat_px = 1 is out of range [3, 101]"));

@@ -81,6 +81,21 @@ TEST_CASE("rewards: new location and revisit of a surveyed cell", "[env]") {
   CHECK(m.total_reward == Approx(2.0));
 }
 
+TEST_CASE("env.reward.scale scales what the learner receives, not the metrics", "[env]") {
+  config::Settings s = test::smallSettings();
+  s.cracks.count = 0;
+  s.env.reward.scale = 0.01;
+  s.env.max_steps = 2;
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(s, deck, test::noTraffic(), test::canny());
+  env.reset(5);
+  CHECK(act(env, Action::Right).reward == Approx(0.01 * (-1 + 5)));
+  const rl::StepResult last = act(env, Action::Left);
+  CHECK(last.reward == Approx(0.01 * (-1 - 1)));
+  CHECK(env.metrics().total_reward == Approx(2.0));
+  CHECK(last.info.at("episode_reward") == Approx(2.0));  // the episode ended (truncated) in Sec. IV-C units
+}
+
 TEST_CASE("traffic over an unfinished cell overrides a move with a pause and says so", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   config::Settings s = test::smallSettings();
