@@ -1,11 +1,12 @@
 // shm_cosim: the main job. Parses the command line into config overrides and sweep axes, runs
 // every sweep cell (inspection episodes, or with --duration traffic only) and writes the results
-// into --out: summary.json, episodes.csv, tables.md, a crack map per cell, optionally a video.
+// into --out: summary.json, episodes.csv, tables.md, plots/*.png, a crack map per cell, optionally a video.
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "experiment/inspection_run.hpp"
 #include "experiment/output_dir.hpp"
+#include "experiment/plot.hpp"
 #include "experiment/recorder.hpp"
 #include "experiment/sweep.hpp"
 #include "experiment/traffic_run.hpp"
@@ -143,6 +144,7 @@ int main(int argc, char** argv) {
       progress.finish();
       dir.writeText("episodes.csv", csv);
       dir.writeText("tables.md", experiment::tablesMarkdown(results));
+      experiment::writePlots(dir, results);
       if (recorder) recorder->commit();
     }
     nlohmann::json summary = {{"tool", "shm_cosim " SHM_VERSION}, {"runs", runs}};
