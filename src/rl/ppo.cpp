@@ -6,6 +6,8 @@
 #include "rl/seeds.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numeric>
 
 namespace shm::rl {
@@ -27,6 +29,20 @@ const config::PpoConfig& checked(const config::PpoConfig& cfg) {
 ActorCritic<float> initialModel(int obs_size, int num_actions, const config::PpoConfig& cfg, std::uint64_t seed) {
   core::Rng rng(deriveSeed(seed, Stream::Init, 0));
   return ActorCritic<float>(obs_size, num_actions, cfg.hidden, rng);
+}
+
+// Mean and unbiased sd of the advantages of every rank's minibatch together.
+AdvantageStats groupAdvantageStats(const Collective& group, const nn::Vec<float>& adv) {
+  std::array<double, 3> s{double(adv.size()), 0, 0};
+  for (float a : adv) {
+    s[1] += a;
+    s[2] += double(a) * a;
+  }
+  group.allreduceSum(s);
+  AdvantageStats st;
+  st.mean = s[1] / s[0];
+  st.sd = s[0] > 1 ? std::sqrt(std::max(0.0, (s[2] - s[1] * st.mean) / (s[0] - 1))) : 0.0;
+  return st;
 }
 
 }  // namespace
@@ -52,6 +68,7 @@ UpdateStats Ppo::update(const RolloutBuffer& buf, std::int64_t index, double lr)
   std::vector<nn::ParamRef<float>> params = model_.params();
   double kl_sum = 0;
   int kl_count = 0;
+  const bool shared = group_ && group_->size() > 1;
   for (int epoch = 0; epoch < cfg_.epochs && !st.early_stopped; ++epoch) {
     std::iota(order.begin(), order.end(), 0);
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[std::size_t(rng.index(i))]);
@@ -59,7 +76,13 @@ UpdateStats Ppo::update(const RolloutBuffer& buf, std::int64_t index, double lr)
       const std::size_t end = std::min(order.size(), start + std::size_t(cfg_.minibatch));
       const Minibatch<float> mb = gatherMinibatch<float>(buf, {order.begin() + long(start), order.begin() + long(end)});
       model_.zeroGrads();
-      const LossParts l = ppoLoss(model_, mb, cfg_, true);
+      LossParts l = ppoLoss(model_, mb, cfg_, true, shared ? std::optional(groupAdvantageStats(*group_, mb.advantages))
+                                                          : std::nullopt);
+      if (shared) {
+        std::array<double, 1> kl{l.approx_kl};
+        group_->allreduceSum(kl);
+        l.approx_kl = kl[0] / group_->size();
+      }
       kl_sum += l.approx_kl;
       ++kl_count;
       if (cfg_.target_kl > 0 && l.approx_kl > 1.5 * cfg_.target_kl) {

@@ -4,12 +4,16 @@
 // gradient, an optional gradient hook (the place for a data-parallel all-reduce of the flat gradient,
 // as in OpenAI baselines' MpiAdam / DD-PPO), global grad-norm clipping and one Adam step. Optional
 // target-KL early stop ends the update when approx KL exceeds 1.5 x target_kl (SB3's rule). The class
-// holds no I/O and no clock: everything it does follows from its inputs and seeds.
+// holds no I/O and no clock: everything it does follows from its inputs and seeds. In data-parallel
+// training (setCollective with more than one rank) the advantage statistics of each minibatch and the
+// approx KL that decides the early stop are taken over every rank's minibatch, so all ranks normalise
+// alike and stop at the same minibatch.
 
 #include "config/ppo.hpp"
 #include "nn/adam.hpp"
 #include "rl/actor_critic.hpp"
 #include "rl/buffer.hpp"
+#include "rl/collective.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -46,6 +50,8 @@ public:
 
   /// Installs (or with an empty function removes) the gradient hook.
   void setGradientHook(GradientHook hook) { hook_ = std::move(hook); }
+  /// Shares minibatch statistics with the other ranks of `group` (null or one rank: none shared).
+  void setCollective(const Collective* group) { group_ = group; }
 
   ActorCritic<float>& model() { return model_; }
   const ActorCritic<float>& model() const { return model_; }
@@ -59,6 +65,7 @@ private:
   ActorCritic<float> model_;
   nn::Adam<float> adam_;
   GradientHook hook_;
+  const Collective* group_ = nullptr;
 };
 
 }  // namespace shm::rl

@@ -35,7 +35,8 @@ Minibatch<T> gatherMinibatch(const RolloutBuffer& buf, const std::vector<int>& i
 }
 
 template <class T>
-LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoConfig& cfg, bool gradients) {
+LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoConfig& cfg, bool gradients,
+                  const std::optional<AdvantageStats>& adv_stats) {
   const Eigen::Index n = mb.obs.cols();
   if (n == 0) throw core::Error("rl", "ppo loss: empty minibatch");
   const nn::Mat<T>& logits = ac.actor().forward(mb.obs);
@@ -45,7 +46,9 @@ LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoC
 
   // Per-minibatch advantage normalisation with the unbiased std, as torch's .std() in SB3 / CleanRL.
   nn::Vec<T> adv = mb.advantages;
-  if (n > 1) {
+  if (adv_stats) {
+    adv = (adv.array() - T(adv_stats->mean)) / (T(adv_stats->sd) + T(1e-8));
+  } else if (n > 1) {
     const T mean = adv.mean();
     const T sd = std::sqrt((adv.array() - mean).square().sum() / T(n - 1));
     adv = (adv.array() - mean) / (sd + T(1e-8));
@@ -103,7 +106,9 @@ LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoC
 
 template Minibatch<float> gatherMinibatch<float>(const RolloutBuffer&, const std::vector<int>&);
 template Minibatch<double> gatherMinibatch<double>(const RolloutBuffer&, const std::vector<int>&);
-template LossParts ppoLoss<float>(ActorCritic<float>&, const Minibatch<float>&, const config::PpoConfig&, bool);
-template LossParts ppoLoss<double>(ActorCritic<double>&, const Minibatch<double>&, const config::PpoConfig&, bool);
+template LossParts ppoLoss<float>(ActorCritic<float>&, const Minibatch<float>&, const config::PpoConfig&, bool,
+                                  const std::optional<AdvantageStats>&);
+template LossParts ppoLoss<double>(ActorCritic<double>&, const Minibatch<double>&, const config::PpoConfig&, bool,
+                                   const std::optional<AdvantageStats>&);
 
 }  // namespace shm::rl

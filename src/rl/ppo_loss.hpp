@@ -9,6 +9,7 @@
 #include "rl/actor_critic.hpp"
 #include "rl/buffer.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace shm::rl {
@@ -32,14 +33,21 @@ struct LossParts {
   double clip_fraction = 0;  ///< share of samples with |r - 1| > clip
 };
 
+/// Advantage statistics of a minibatch computed elsewhere (over every rank's minibatch in data-parallel
+/// training): mean and unbiased standard deviation.
+struct AdvantageStats {
+  double mean = 0, sd = 0;
+};
+
 /// Copies the samples `idx` of a finished buffer into a minibatch of scalar T.
 template <class T>
 Minibatch<T> gatherMinibatch(const RolloutBuffer& buf, const std::vector<int>& idx);
 
 /// Evaluates the PPO loss of `mb` under `ac`. With `gradients` it also runs the backward passes and
 /// adds dL/dparams to both networks' gradients (the caller zeroes them first). Advantages are
-/// normalised inside when the minibatch has more than one sample.
+/// normalised by `adv_stats` when given, else by the minibatch's own when it has more than one sample.
 template <class T>
-LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoConfig& cfg, bool gradients);
+LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoConfig& cfg, bool gradients,
+                  const std::optional<AdvantageStats>& adv_stats = std::nullopt);
 
 }  // namespace shm::rl

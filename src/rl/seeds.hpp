@@ -9,7 +9,7 @@
 namespace shm::rl {
 
 /// Named random streams, so two uses of the same index never share numbers.
-enum class Stream : std::uint64_t { Init = 1, Episode = 2, Rollout = 3, Minibatch = 4, Eval = 5 };
+enum class Stream : std::uint64_t { Init = 1, Episode = 2, Rollout = 3, Minibatch = 4, Eval = 5, Rank = 6 };
 
 /// SplitMix64 finaliser: a bijective, well-mixing map of 64-bit words.
 inline std::uint64_t splitmix64(std::uint64_t x) {
@@ -22,6 +22,12 @@ inline std::uint64_t splitmix64(std::uint64_t x) {
 /// The seed of item `index` of `stream` under run seed `base`.
 inline std::uint64_t deriveSeed(std::uint64_t base, Stream stream, std::uint64_t index) {
   return splitmix64(splitmix64(splitmix64(base) ^ std::uint64_t(stream)) ^ index);
+}
+
+/// The run seed of rank `rank` of a data-parallel run: rank 0 keeps `base`, so one rank trains exactly
+/// as the plain single-process run does; the others get their own environments and action draws.
+inline std::uint64_t rankSeed(std::uint64_t base, int rank) {
+  return rank == 0 ? base : deriveSeed(base, Stream::Rank, std::uint64_t(rank));
 }
 
 }  // namespace shm::rl

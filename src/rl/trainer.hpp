@@ -7,9 +7,18 @@
 // checkpoint.shmnn (networks, Adam state and the trainer's counters, written atomically), policy.shmnn
 // (the final actor and critic, the file `--policy ppo --model` loads). A resumed run continues from
 // checkpoint.shmnn and ends with the same files as an uninterrupted run (timing columns aside).
+//
+// Data-parallel training (TrainOptions::group with N ranks, DD-PPO / OpenAI baselines' MpiAdam): every
+// rank collects its own rollouts on its own env with rankSeed(seed, rank); the minibatch gradients are
+// summed over the ranks and divided by N, so every rank takes the same Adam step from the same
+// parameters (broadcast from rank 0 at the start, checked equal every kSyncCheckEvery updates and at
+// the end). opts.steps counts the steps of all ranks together. The logged figures are over all ranks;
+// only rank 0 evaluates, calls the callback, writes files and returns the paths. With one rank (or no
+// group) training is exactly the plain run.
 
 #include "config/ppo.hpp"
 #include "rl/actor_critic.hpp"
+#include "rl/collective.hpp"
 #include "rl/env.hpp"
 #include "rl/evaluate.hpp"
 #include "rl/ppo.hpp"
@@ -33,14 +42,18 @@ struct TrainOptions {
   std::vector<std::string> info_columns;  ///< env info keys averaged over recent episodes into the curve
                                           ///< (e.g. "completion_time_s")
   long eval_max_steps = 1000000;          ///< an evaluation episode longer than this is an error
+  const Collective* group = nullptr;      ///< the ranks of a data-parallel run; null = this process alone
 };
+
+/// Updates between the checks that every rank holds rank 0's parameters.
+inline constexpr std::int64_t kSyncCheckEvery = 10;
 
 /// What the progress callback sees after each update.
 struct UpdateLog {
   std::int64_t update = 0;     ///< updates done (1 after the first)
   std::int64_t total_updates = 0;
-  std::int64_t steps = 0;      ///< environment steps done
-  double mean_reward = 0;      ///< over the last 100 finished training episodes (NaN before the first)
+  std::int64_t steps = 0;      ///< environment steps done (by all ranks)
+  double mean_reward = 0;      ///< over the last 100 finished training episodes of each rank (NaN before the first)
   double mean_length = 0;
   std::map<std::string, double> info;  ///< the info_columns' means
   UpdateStats stats;
@@ -57,11 +70,12 @@ struct TrainResult {
   bool stopped = false;        ///< the callback asked to stop before the step budget was reached
   EvalResult last_eval;        ///< the final evaluation (empty when eval_episodes is 0 or stopped early)
   std::string policy_path, checkpoint_path, curve_path;
+  nn::Vec<float> final_params;  ///< flatParams() of the trained networks (the same on every rank)
 };
 
 /// Trains a PPO actor-critic on `env` for opts.steps steps. Throws core::Error on bad options, an
-/// unreadable or mismatched checkpoint on resume (another architecture, a corrupt file, another seed),
-/// or unwritable output.
+/// unreadable or mismatched checkpoint on resume (another architecture, a corrupt file, another seed,
+/// another number of ranks), unwritable output, or ranks whose parameters diverged.
 TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& opts, const TrainCallback& callback = {});
 
 /// Writes the actor and critic to `path` atomically (SHMNN format, no optimiser state).

@@ -15,3 +15,10 @@ TEST_CASE("derived seeds are deterministic and distinct across streams and indic
   CHECK(seen.size() == 3 * 5 * 50);
   CHECK(splitmix64(0) == 0xE220A8397B1DCDAFULL);  // the reference SplitMix64 output for state 0
 }
+
+TEST_CASE("rank 0 keeps the run seed; other ranks get their own", "[rl]") {
+  CHECK(rankSeed(42, 0) == 42);
+  CHECK(rankSeed(42, 1) != 42);
+  CHECK(rankSeed(42, 1) != rankSeed(42, 2));
+  CHECK(rankSeed(42, 1) == deriveSeed(42, Stream::Rank, 1));
+}
