@@ -20,6 +20,14 @@ find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# Data-parallel training and distributed sweeps (src/dist); on by default when MPI is installed.
+find_package(MPI COMPONENTS CXX QUIET)
+option(SHM_WITH_MPI "Build the MPI support of src/dist (mpirun -np N shm_train / shm_cosim)" ${MPI_CXX_FOUND})
+if(SHM_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "SHM_WITH_MPI is ON but no MPI was found (Debian: apt-get install libopenmpi-dev openmpi-bin)")
+endif()
+message(STATUS "SHM_WITH_MPI: ${SHM_WITH_MPI}")
+
 # Where the shipped scenarios and configs live; tests and apps find them through this.
 set(SHM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 

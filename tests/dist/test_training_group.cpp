@@ -1,0 +1,94 @@
+// The rl::Collective view of the communicator: forwarding, and that a one-rank group trains exactly
+// as the plain trainer does.
+
+#include <catch2/catch.hpp>
+
+#include "../rl/gridworld.hpp"
+#include "dist/communicator.hpp"
+#include "dist/training_group.hpp"
+#include "rl/trainer.hpp"
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <unistd.h>
+
+using namespace shm;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Args {
+  std::string name = "test_dist";
+  std::array<char*, 2> argv{name.data(), nullptr};
+  int argc = 1;
+  char** ptr = argv.data();
+};
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("shm_dist_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+config::PpoConfig smallConfig() {
+  config::PpoConfig cfg;
+  cfg.hidden = {16, 16};
+  cfg.buffer = 96;
+  cfg.minibatch = 32;
+  cfg.epochs = 2;
+  cfg.learning_rate = 1e-3;
+  cfg.target_kl = 0.05;
+  return cfg;
+}
+
+}  // namespace
+
+TEST_CASE("the training group forwards to the communicator", "[dist]") {
+  Args a;
+  dist::Communicator comm(a.argc, a.ptr);
+  const dist::TrainingGroup group(comm);
+  const rl::Collective& c = group;
+  CHECK(c.rank() == comm.rank());
+  CHECK(c.size() == comm.size());
+  std::vector<float> f{2.0f, 4.0f};
+  c.allreduceSum(f);
+  c.broadcast(f);
+  CHECK(f == std::vector<float>{2.0f, 4.0f});
+  std::vector<double> d{0.5};
+  c.allreduceSum(d);
+  CHECK(d[0] == 0.5);
+  CHECK(c.gather("state") == std::vector<std::string>{"state"});
+}
+
+TEST_CASE("training with a one-rank group gives the plain trainer's bytes", "[dist]") {
+  Args a;
+  dist::Communicator comm(a.argc, a.ptr);
+  const dist::TrainingGroup group(comm);
+  const fs::path plain = freshDir("plain"), grouped = freshDir("grouped");
+  rl::TrainOptions o;
+  o.steps = 400;
+  o.seed = 5;
+  o.eval_episodes = 1;
+  o.out_dir = plain.string();
+  rl::test::Gridworld env;
+  const rl::TrainResult p = rl::train(env, smallConfig(), o);
+  o.out_dir = grouped.string();
+  o.group = &group;
+  rl::test::Gridworld env2;
+  const rl::TrainResult g = rl::train(env2, smallConfig(), o);
+  CHECK(g.steps == p.steps);
+  CHECK(g.updates == p.updates);
+  CHECK(g.final_params == p.final_params);
+  CHECK(slurp(grouped / "policy.shmnn") == slurp(plain / "policy.shmnn"));
+  CHECK(slurp(grouped / "checkpoint.shmnn") == slurp(plain / "checkpoint.shmnn"));
+  fs::remove_all(plain);
+  fs::remove_all(grouped);
+}
