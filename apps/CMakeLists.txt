@@ -1,6 +1,6 @@
 # Thin mains: command line into the experiment module.
 add_executable(shm_cosim shm_cosim.cpp)
-target_link_libraries(shm_cosim PRIVATE shm::experiment CLI11::CLI11)
+target_link_libraries(shm_cosim PRIVATE shm::experiment shm::dist CLI11::CLI11)
 target_compile_definitions(shm_cosim PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shm_set_warnings(shm_cosim)
 
@@ -32,7 +32,7 @@ endforeach()
 # PPO training (Table II learner on the inspection env).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/shm_train.cpp)
   add_executable(shm_train shm_train.cpp)
-  target_link_libraries(shm_train PRIVATE shm::experiment shm::rl shm::env shm::traffic shm::detect CLI11::CLI11)
+  target_link_libraries(shm_train PRIVATE shm::experiment shm::rl shm::dist shm::env shm::traffic shm::detect CLI11::CLI11)
   target_compile_definitions(shm_train PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   shm_set_warnings(shm_train)
 endif()

@@ -1,9 +1,12 @@
 // shm_cosim: the main job. Parses the command line into config overrides and sweep axes, runs
 // every sweep cell (inspection episodes, or with --duration traffic only) and writes the results
 // into --out: summary.json, episodes.csv, tables.md, a crack map per cell, optionally a video.
+// `mpirun -np N shm_cosim <sweep>` deals the cells round-robin over the ranks; rank 0 gathers their
+// results and writes the same files as one process does.
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "dist/communicator.hpp"
 #include "experiment/inspection_run.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/recorder.hpp"
@@ -45,6 +48,9 @@ std::string cellName(const experiment::CellSpec& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dist::Communicator comm(argc, argv);
+  const bool root = comm.rank() == 0;
+  auto mine = [&](size_t cell) { return int(cell % size_t(comm.size())) == comm.rank(); };
   CLI::App app{"shm_cosim: UAV bridge-deck inspection under live SUMO traffic (SHM-Traffic)"};
   app.set_version_flag("--version", "shm_cosim " SHM_VERSION);
   std::string net, density, cars, cracks, falseCracks, detector, policy = "lawnmower", model, configPath,
@@ -109,40 +115,87 @@ int main(int argc, char** argv) {
       return fail("--record: '" + record + "' must end in .mp4");
 
     experiment::OutputDir dir(out);
-    nlohmann::json runs = nlohmann::json::array();
-    if (duration > 0) {
-      for (size_t i = 0; i < settings.size(); ++i)
-        runs.push_back(experiment::toJson(experiment::runTraffic(settings[i], net, duration, !quiet)));
-    } else {
-      std::vector<experiment::CellSpec> specs;
-      for (const auto& s : settings)
-        for (auto p : policies) specs.push_back({s, net, p, model, episodes});
-      std::vector<experiment::CellResult> results;
-      std::string csv = experiment::episodesCsvHeader();
-      core::Progress progress("episodes", double(specs.size() * size_t(episodes)), quiet);
-      std::unique_ptr<experiment::Recorder> recorder;
-      for (size_t i = 0; i < specs.size(); ++i) {
-        const std::string name = cellName(specs[i]);
-        env::FrameCallback onFrame;
-        if (i == 0 && !record.empty()) {
-          recorder = std::make_unique<experiment::Recorder>(record);
-          onFrame = [&](const env::InspectionEnv& e) { recorder->frame(e); };
+    // This rank's cells as {"cell", "summary", "csv", "table"}; a failure is kept so that every rank
+    // still reaches the gather below instead of leaving the others waiting.
+    nlohmann::json local = nlohmann::json::array();
+    std::string error;
+    std::unique_ptr<experiment::Recorder> recorder;
+    size_t cells = settings.size();
+    try {
+      if (duration > 0) {
+        for (size_t i = 0; i < settings.size(); ++i)
+          if (mine(i))
+            local.push_back({{"cell", i},
+                             {"summary", experiment::toJson(experiment::runTraffic(settings[i], net, duration, !quiet && root))}});
+      } else {
+        std::vector<experiment::CellSpec> specs;
+        for (const auto& s : settings)
+          for (auto p : policies) specs.push_back({s, net, p, model, episodes});
+        cells = specs.size();
+        size_t localCells = 0;
+        for (size_t i = 0; i < specs.size(); ++i) localCells += mine(i);
+        core::Progress progress("episodes", double(localCells * size_t(episodes)), quiet || !root);
+        size_t done = 0;  // this rank's cells finished
+        for (size_t i = 0; i < specs.size(); ++i) {
+          if (!mine(i)) continue;
+          const std::string name = cellName(specs[i]);
+          env::FrameCallback onFrame;
+          if (i == 0 && !record.empty()) {
+            recorder = std::make_unique<experiment::Recorder>(record);
+            onFrame = [&](const env::InspectionEnv& e) { recorder->frame(e); };
+          }
+          auto onEpisode = [&](int n, const env::EpisodeResult& e) {
+            progress.update(double(done * size_t(episodes) + size_t(n)),
+                            name + "  reward " + std::to_string(int(e.metrics.total_reward)));
+          };
+          // The crack map of each cell's first episode, as the UAV reports it to the base.
+          auto onEnv = [&](const env::InspectionEnv& e, const env::EpisodeResult& r, int index) {
+            if (index == 0) experiment::writeCrackMap(dir, name + "/crack_map", e, r);
+          };
+          const experiment::CellResult r = experiment::runCell(specs[i], onEpisode, onEnv, onFrame);
+          local.push_back({{"cell", i},
+                           {"summary", experiment::summaryJson(r)},
+                           {"csv", experiment::episodesCsvRows(r)},
+                           {"table", experiment::tablesMarkdownRow(r)}});
+          ++done;
         }
-        auto onEpisode = [&](int done, const env::EpisodeResult& e) {
-          progress.update(double(i * size_t(episodes) + size_t(done)),
-                          name + "  reward " + std::to_string(int(e.metrics.total_reward)));
-        };
-        // The crack map of each cell's first episode, as the UAV reports it to the base.
-        auto onEnv = [&](const env::InspectionEnv& e, const env::EpisodeResult& r, int index) {
-          if (index == 0) experiment::writeCrackMap(dir, name + "/crack_map", e, r);
-        };
-        results.push_back(experiment::runCell(specs[i], onEpisode, onEnv, onFrame));
-        runs.push_back(experiment::summaryJson(results.back()));
-        csv += experiment::episodesCsvRows(results.back());
+        progress.finish();
       }
-      progress.finish();
+    } catch (const core::Error& e) {
+      error = e.what();
+    }
+
+    // Rank 0 puts the cells back in sweep order; the first failure (in rank order) fails every rank.
+    const std::vector<std::string> parts = comm.gather(error.empty() ? local.dump() : "!" + error);
+    std::vector<nlohmann::json> byCell(cells);
+    for (const std::string& part : parts) {
+      if (part.starts_with("!")) {
+        if (error.empty()) error = part.substr(1);
+        continue;
+      }
+      for (nlohmann::json& c : nlohmann::json::parse(part)) {
+        const size_t cell = c["cell"].get<size_t>();
+        byCell[cell] = std::move(c);
+      }
+    }
+    comm.broadcast(error);
+    if (!error.empty()) return root ? fail(error) : 2;
+    if (!root) dir.commit();  // this rank's crack maps, before rank 0 writes the summary
+    comm.barrier();
+    if (!root) return 0;
+
+    nlohmann::json runs = nlohmann::json::array();
+    std::string csv = experiment::episodesCsvHeader(), tables = experiment::tablesMarkdownHeader();
+    for (const nlohmann::json& c : byCell) {
+      runs.push_back(c["summary"]);
+      if (c.contains("csv")) {
+        csv += c["csv"].get<std::string>();
+        tables += c["table"].get<std::string>();
+      }
+    }
+    if (duration <= 0) {
       dir.writeText("episodes.csv", csv);
-      dir.writeText("tables.md", experiment::tablesMarkdown(results));
+      dir.writeText("tables.md", tables);
       if (recorder) recorder->commit();
     }
     nlohmann::json summary = {{"tool", "shm_cosim " SHM_VERSION}, {"runs", runs}};

@@ -12,11 +12,17 @@
 // episodes) and SUMO leaves the training loop. "per-episode" starts a fresh simulation each episode
 // (exact but pays the warm-up every time); "continuing" shares one live simulation between episodes
 // (live, but no longer deterministic, so resume and evaluation replay are not exact).
+//
+// `mpirun -np N shm_train ...` trains data-parallel (rl/trainer.hpp): each rank runs its own env and
+// SUMO with its own seed, --steps counts all ranks' steps, and only rank 0 prints and writes files.
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "detect/detector.hpp"
+#include "dist/communicator.hpp"
+#include "dist/training_group.hpp"
 #include "experiment/env_factory.hpp"
+#include "rl/seeds.hpp"
 #include "rl/trainer.hpp"
 
 #include "cli.hpp"
@@ -143,6 +149,8 @@ std::string fmt(double v, int digits = 1) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dist::Communicator comm(argc, argv);
+  const bool root = comm.rank() == 0;
   CLI::App app{"shm_train: PPO training of the UAV inspection policy on a bridge with SUMO traffic (SHM-Traffic)"};
   app.set_version_flag("--version", "shm_train " SHM_VERSION);
   RunArgs run;
@@ -155,6 +163,8 @@ int main(int argc, char** argv) {
                  "stop with a checkpoint once this invocation has trained this many steps (continue with --resume)");
   app.add_flag("--quiet", quiet, "no progress lines");
   if (auto code = apps::parse(app, argc, argv, "shm_train")) return *code;
+  quiet = quiet || !root;
+  bool running = false;  // past the checks every rank makes alike: a failure now is one rank's alone
 
   try {
     // Where the run lives, and which settings it has.
@@ -220,9 +230,9 @@ int main(int argc, char** argv) {
       if (run.record.empty() || *end != '\0' || !(envOpts.record_s > 0))
         return fail("--traffic-record: '" + run.record + "' must be a positive number of seconds");
     }
-    envOpts.traffic_seed = settings.seed;
+    envOpts.traffic_seed = rl::rankSeed(settings.seed, comm.rank());
 
-    const long long buffer = settings.ppo.buffer;
+    const long long buffer = (long long)settings.ppo.buffer * comm.size();  // steps of one update, all ranks
     const long long rounded = (steps + buffer - 1) / buffer * buffer;
     rl::TrainOptions topts;
     topts.steps = steps;
@@ -234,6 +244,8 @@ int main(int argc, char** argv) {
     topts.eval_episodes = int(parseCount(run.eval_episodes, "--eval-episodes", 0));
     topts.info_columns = {"completion_time_s"};
     topts.eval_max_steps = long(settings.env.max_steps) + 1;  // the env truncates at max_steps
+    const dist::TrainingGroup group(comm);
+    topts.group = &group;
     const long long stopAfterSteps = stopAfter.empty() ? 0 : parseCount(stopAfter, "--stop-after", 1);
     if (envOpts.traffic == experiment::TrafficMode::Continuing && topts.eval_episodes > 0)
       return fail("--traffic: 'continuing' traffic cannot replay the training episode after an evaluation; "
@@ -244,13 +256,16 @@ int main(int argc, char** argv) {
     // Flags checked: build the env (this reads the net and starts SUMO, which may still reject
     // them), and only then write into the output directory.
     detect::setImageThreads(1);  // one core: the machine is shared, and the speed figures assume it
+    running = true;
     const auto t0 = std::chrono::steady_clock::now();
     experiment::EnvBundle bundle = experiment::makeEnv(settings, net, envOpts);
     env::InspectionEnv& env = *bundle.env;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) return fail("--out: cannot create '" + dir.string() + "': " + ec.message());
-    if (!topts.resume) writeArgsFile(dir / kArgsFile, tokens);
+    if (root) {
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      if (ec) throw core::Error("--out", "cannot create '" + dir.string() + "': " + ec.message());
+      if (!topts.resume) writeArgsFile(dir / kArgsFile, tokens);
+    }
     if (!quiet) {
       const deck::Grid& g = env.deck().grid;
       std::fprintf(stderr, "shm_train: %s, grid %dx%d of %.0f m, %d surveyable cells, observation %d, detector %s, "
@@ -265,6 +280,7 @@ int main(int argc, char** argv) {
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       std::fprintf(stderr, "\nshm_train: %lld steps in rollouts of %lld -> %s%s\n", rounded, buffer, dir.string().c_str(),
                    topts.resume ? " (resuming)" : "");
+      if (comm.size() > 1) std::fprintf(stderr, "shm_train: data-parallel over %d ranks\n", comm.size());
     }
 
     std::signal(SIGINT, onSignal);
@@ -309,9 +325,12 @@ int main(int argc, char** argv) {
                    res.policy_path.c_str());
     return 0;
   } catch (const core::Error& e) {
-    return fail(e.what());
+    const int code = fail(e.what());
+    if (running && comm.size() > 1) comm.abort(code);
+    return code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shm_train: %s\n", e.what());
+    if (running && comm.size() > 1) comm.abort(1);
     return 1;
   }
 }

@@ -164,24 +164,31 @@ std::string episodesCsvRows(const CellResult& r) {
   return o.str();
 }
 
-std::string tablesMarkdown(const std::vector<CellResult>& cells) {
+std::string tablesMarkdownHeader() {
+  return "| density | cars | false cracks | detector | policy | episodes | reward (95 % CI) | completion time s (95 % CI) "
+         "| cracks detected / total | false detections | coverage | pauses | skips | vehicles on deck |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+std::string tablesMarkdownRow(const CellResult& c) {
   std::ostringstream o;
-  o << "| density | cars | false cracks | detector | policy | episodes | reward (95 % CI) | completion time s (95 % CI) "
-       "| cracks detected / total | false detections | coverage | pauses | skips | vehicles on deck |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const CellResult& c : cells) {
-    const nlohmann::json j = summaryJson(c);
-    o << "| " << j["density"].get<std::string>() << " | "
-      << (c.spec.settings.traffic.fixed_count < 0 ? std::string("-") : std::to_string(c.spec.settings.traffic.fixed_count))
-      << " | " << j["false_cracks"] << " | " << j["detector"].get<std::string>() << " | "
-      << j["policy"].get<std::string>() << " | " << j["episodes"] << " | " << fmt(j["mean_reward"]) << " ± "
-      << fmt(j["mean_reward_ci95"]) << " | " << fmt(j["mean_completion_time_s"], 1) << " ± "
-      << fmt(j["mean_completion_time_s_ci95"], 1) << " | " << j["cracks_detected"].get<double>() << " / "
-      << j["cracks_total"].get<double>() << " | " << j["false_detections"].get<double>() << " | "
-      << fmt(j["coverage"], 3) << " | " << fmt(j["pauses"], 1) << " | " << fmt(j["skips"], 1) << " | "
-      << fmt(j["mean_vehicles_on_deck"], 1) << " |\n";
-  }
+  const nlohmann::json j = summaryJson(c);
+  o << "| " << j["density"].get<std::string>() << " | "
+    << (c.spec.settings.traffic.fixed_count < 0 ? std::string("-") : std::to_string(c.spec.settings.traffic.fixed_count))
+    << " | " << j["false_cracks"] << " | " << j["detector"].get<std::string>() << " | "
+    << j["policy"].get<std::string>() << " | " << j["episodes"] << " | " << fmt(j["mean_reward"]) << " ± "
+    << fmt(j["mean_reward_ci95"]) << " | " << fmt(j["mean_completion_time_s"], 1) << " ± "
+    << fmt(j["mean_completion_time_s_ci95"], 1) << " | " << j["cracks_detected"].get<double>() << " / "
+    << j["cracks_total"].get<double>() << " | " << j["false_detections"].get<double>() << " | "
+    << fmt(j["coverage"], 3) << " | " << fmt(j["pauses"], 1) << " | " << fmt(j["skips"], 1) << " | "
+    << fmt(j["mean_vehicles_on_deck"], 1) << " |\n";
   return o.str();
+}
+
+std::string tablesMarkdown(const std::vector<CellResult>& cells) {
+  std::string out = tablesMarkdownHeader();
+  for (const CellResult& c : cells) out += tablesMarkdownRow(c);
+  return out;
 }
 
 }  // namespace shm::experiment

@@ -54,6 +54,9 @@ std::string episodesCsvRows(const CellResult& r);
 
 /// tables.md: one row per cell with the headline figures.
 std::string tablesMarkdown(const std::vector<CellResult>& cells);
+/// The header lines of tables.md and one cell's row, for cells run by other processes.
+std::string tablesMarkdownHeader();
+std::string tablesMarkdownRow(const CellResult& cell);
 
 /// Mean and the half-width of its 95 % confidence interval (Student t) over `xs`.
 struct MeanCi {
