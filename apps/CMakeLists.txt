@@ -16,6 +16,9 @@ foreach(module ${SHM_BENCH_MODULES})
 endforeach()
 target_link_libraries(shm_bench PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(shm_bench PRIVATE SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(SHM_WITH_MPI)  # bench_scale.cpp starts shm_train on 1 and 2 ranks through the launcher
+  target_compile_definitions(shm_bench PRIVATE SHM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 shm_set_warnings(shm_bench)
 
 # Detector tools (arrive with src/detect). The library target shm_detect is taken, hence OUTPUT_NAME.
@@ -35,4 +38,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/shm_train.cpp)
   target_link_libraries(shm_train PRIVATE shm::experiment shm::rl shm::dist shm::env shm::traffic shm::detect CLI11::CLI11)
   target_compile_definitions(shm_train PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   shm_set_warnings(shm_train)
+endif()
+
+# shm_bench's scale and memory figures run the tools themselves.
+if(TARGET shm_train)
+  add_dependencies(shm_bench shm_train shm_cosim)
 endif()

@@ -4,6 +4,8 @@
 // Canny 87 %, CNN 99.6 % accuracy), plus frame-level crack recall and false detections. The CNN's
 // forward pass is timed both ways the issue allows, OpenCV's dnn module built from the trained
 // weights and the nn module's own Eigen code; the detector keeps the faster (config::CnnBackend).
+// canny_frame_vs_paper and cnn_frame_vs_paper are the per-frame times over the paper's 22 ms and 60 ms
+// (Table III): below 1 is faster than the paper's detector.
 
 #include "bench.hpp"
 
@@ -99,6 +101,7 @@ static bench::Register canny("detect_canny", [](bench::Report& rep) {
     (void)det.detect(f.frame.image, &f.frame.occlusion, detect::FrameGeometry::of(f.frame));
   });
   rep.figure("canny_frame_ms", ms, "ms", "\"frame_px\":512,\"threads\":1,\"target_ms\":2,\"paper_ms\":22");
+  rep.figure("canny_frame_vs_paper", ms / 22.0, "ratio", "\"what\":\"canny_frame_ms / the paper's 22 ms\"");
   reportFrames(rep, "canny", det, frames(40));
   reportClassifier(rep, "canny", closeUps(det, 1000), 0.87);
   detect::setImageThreads(0);
@@ -123,7 +126,9 @@ static bench::Register cnn("detect_cnn", [](bench::Report& rep) {
     });
   };
   const std::string frame = "\"frame_px\":512,\"tiles\":64,\"threads\":1";
-  rep.figure("cnn_frame_ms", frameMs(det), "ms", frame + ",\"backend\":\"opencv_dnn\",\"target_ms\":10,\"paper_ms\":60");
+  const double cnnMs = frameMs(det);
+  rep.figure("cnn_frame_ms", cnnMs, "ms", frame + ",\"backend\":\"opencv_dnn\",\"target_ms\":10,\"paper_ms\":60");
+  rep.figure("cnn_frame_vs_paper", cnnMs / 60.0, "ratio", "\"what\":\"cnn_frame_ms / the paper's 60 ms\"");
   rep.figure("cnn_frame_ms_eigen", frameMs(eigenDet), "ms", frame + ",\"backend\":\"eigen\"");
   // The forward pass alone on one frame's 64 tiles: dnn against the own Eigen code, same weights.
   const nn::Mat<float> tiles = nn::Mat<float>::Random(64 * 64, 64);
