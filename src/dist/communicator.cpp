@@ -23,14 +23,6 @@ int count(std::size_t n) {
 
 }  // namespace
 
-bool Communicator::available() {
-#ifdef SHM_WITH_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 bool Communicator::launched() {
   for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "PMI_RANK"})
     if (std::getenv(var)) return true;

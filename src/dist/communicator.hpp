@@ -20,8 +20,6 @@ public:
   Communicator(const Communicator&) = delete;
   Communicator& operator=(const Communicator&) = delete;
 
-  /// Whether this build can use MPI at all.
-  static bool available();
   /// Whether the environment says an MPI launcher started this process (OpenMPI, MPICH or PMIx).
   static bool launched();
 
