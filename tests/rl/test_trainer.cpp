@@ -163,3 +163,52 @@ TEST_CASE("resuming from a corrupt, foreign-architecture, other-seed or missing 
   CHECK_THROWS_AS(train(env, smallConfig(), none), core::Error);
   fs::remove_all(d);
 }
+
+namespace {
+
+// Rank 0 of two ranks that hold the same data, in one process. With `drift` the parameters it
+// receives from "rank 0" in the sync checks differ from its own, as if a rank had computed otherwise.
+class TwinGroup final : public Collective {
+public:
+  explicit TwinGroup(bool drift) : drift_(drift) {}
+  int rank() const override { return 0; }
+  int size() const override { return 2; }
+  void allreduceSum(std::span<float> v) const override {
+    for (float& x : v) x *= 2;
+  }
+  void allreduceSum(std::span<double> v) const override {
+    for (double& x : v) x *= 2;
+  }
+  void broadcast(std::span<float> v) const override {
+    if (v.size() > 1 && broadcasts_++ > 0 && drift_) v[0] += 1e-3f;  // the first is the start's
+  }
+  std::vector<std::string> gather(const std::string& b) const override { return {b, b}; }
+
+private:
+  bool drift_;
+  mutable int broadcasts_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE("a group counts every rank's steps, writes a checkpoint per rank and stops when ranks diverge", "[rl]") {
+  test::Gridworld env;
+  const fs::path d = freshDir("group");
+  const TwinGroup twins(false);
+  TrainOptions o = options(d, 96 * 4);
+  o.group = &twins;
+  const TrainResult r = train(env, smallConfig(), o);
+  CHECK(r.updates == 2);  // 96 steps a rank, 2 ranks
+  CHECK(r.steps == 96 * 4);
+  CHECK(fs::exists(r.policy_path));
+  // The checkpoint holds both ranks' collectors: one process cannot resume it.
+  TrainOptions alone = options(d, 96 * 8);
+  alone.resume = true;
+  CHECK_THROWS_WITH(train(env, smallConfig(), alone), Catch::Contains("written by 2 rank(s), this run has 1"));
+  fs::remove_all(d);
+
+  const TwinGroup drifting(true);
+  o.group = &drifting;
+  CHECK_THROWS_WITH(train(env, smallConfig(), o), Catch::Contains("ranks diverged"));
+  fs::remove_all(d);
+}
