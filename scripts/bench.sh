@@ -45,6 +45,7 @@ for r in rows:
     val = f"{v:.4g}" if isinstance(v, float) else str(v)
     print(f"| {r['name']} | {val} | {r['unit']} | {extra.replace('|', '/')} |")
 PY
+chmod 644 "$tmp_jsonl" "$tmp_md"  # mktemp makes them private
 mv "$tmp_jsonl" results/benchmarks.jsonl
 mv "$tmp_md" results/benchmarks.md
 trap - EXIT
