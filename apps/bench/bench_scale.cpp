@@ -3,7 +3,8 @@
 // an MPI build, 2 ranks; training steps per second are all ranks' steps per wall second of each
 // update (learning_curve.csv's sps, mean over the updates), and their 2-rank / 1-rank ratio is the
 // data-parallel speed-up (2 on two free cores; less when the machine is shared), next to the ratio of
-// steps per CPU second, which the machine's other load does not change.
+// steps per CPU second, which the machine's other load does not change, and the summed rate of two
+// unconnected trainings run at once (what a second process gets on this machine at all).
 // peak_memory: the largest resident set (max RSS) of a long shm_cosim run (high density, ten
 // lawnmower surveys on the shipped bridge, one live SUMO) and its ratio to a two-survey run (growth
 // with run length), and of the training runs, from wait4's rusage, which covers the child and every
@@ -107,16 +108,27 @@ struct TrainRun {
   ChildRun child;
 };
 
+std::string trainCommand(const std::string& prefix, int ranks, int seed, const std::string& out) {
+  return prefix + tool("shm_train") + " --quiet --seed " + std::to_string(seed) + " --density medium --detector canny" +
+         " --traffic-record 300 --eval-episodes 0 --set ppo.buffer=" + std::to_string(kBuffer) +
+         " --set ppo.minibatch=256 --steps " + std::to_string(kBuffer * kUpdates * ranks) + " --out " + out +
+         " >/dev/null 2>&1";
+}
+
 TrainRun train(int ranks, const fs::path& dir) {
   const std::string out = (dir / ("ranks" + std::to_string(ranks))).string();
-  const std::string cmd = launcher(ranks) + tool("shm_train") + " --quiet --seed 1 --density medium --detector canny" +
-                          " --traffic-record 300 --eval-episodes 0 --set ppo.buffer=" + std::to_string(kBuffer) +
-                          " --set ppo.minibatch=256 --steps " + std::to_string(kBuffer * kUpdates * ranks) +
-                          " --out " + out + " >/dev/null 2>&1";
   TrainRun r;
-  r.child = runChild(cmd);
+  r.child = runChild(trainCommand(launcher(ranks), ranks, 1, out));
   r.steps_per_s = meanSps(fs::path(out) / "learning_curve.csv");
   return r;
+}
+
+// Two plain one-process trainings at once, not talking to each other: what the machine itself gives
+// a second process, the ceiling of any 2-rank speed-up measured on it.
+double twoIndependent(const fs::path& dir) {
+  const std::string a = (dir / "alone1").string(), b = (dir / "alone2").string();
+  runChild(trainCommand("", 1, 1, a) + " & " + trainCommand("", 1, 2, b) + "; wait");
+  return meanSps(fs::path(a) / "learning_curve.csv") + meanSps(fs::path(b) / "learning_curve.csv");
 }
 
 const std::string kTrainWhat = "\"traffic\":\"recorded medium\",\"detector\":\"canny\",\"buffer_per_rank\":1024,"
@@ -141,6 +153,14 @@ static shm::bench::Register trainRanks("train_ranks", [](shm::bench::Report& rep
              "\"steps_per_cpu_s_1rank\":" + std::to_string(per_cpu1) + ",\"steps_per_cpu_s_2ranks\":" + std::to_string(per_cpu2));
 #else
   rep.figure("train_2ranks_unavailable", 1, "flag", "\"why\":\"built without MPI (SHM_WITH_MPI=OFF)\"");
+#endif
+  const double both = twoIndependent(dir);
+  rep.figure("train_2independent_over_1rank", both / one.steps_per_s, "ratio",
+             "\"what\":\"two unconnected 1-process trainings at once, summed steps/s over 1 rank: the machine's "
+             "own 2-process ceiling\"");
+#ifdef SHM_MPIEXEC
+  rep.figure("train_2ranks_over_2independent", two.steps_per_s / both, "ratio",
+             "\"what\":\"2-rank training over the machine's 2-process ceiling, ideal 1\"");
 #endif
   fs::remove_all(dir);
 });
