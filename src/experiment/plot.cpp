@@ -1,7 +1,5 @@
 #include "experiment/plot.hpp"
 
-#include "config/settings.hpp"
-
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -86,19 +84,18 @@ deck::Image barChart(const std::string& title, const std::string& axis_label, co
   return out;
 }
 
-std::string cellLabel(const CellSpec& spec) {
-  const config::Settings& s = spec.settings;
-  std::string traffic = s.traffic.fixed_count >= 0 ? std::to_string(s.traffic.fixed_count) + " cars"
-                                                   : std::string(config::toString(s.traffic.density));
-  return traffic + " c" + std::to_string(s.cracks.count) + " f" + std::to_string(s.cracks.false_count) + " " +
-         config::toString(s.detect.kind) + " " + toString(spec.policy);
+std::string cellLabel(const nlohmann::json& run) {
+  const int cars = run.at("cars").get<int>();
+  const std::string traffic = cars >= 0 ? std::to_string(cars) + " cars" : run.at("density").get<std::string>();
+  return traffic + " c" + std::to_string(run.at("cracks").get<int>()) + " f" +
+         std::to_string(run.at("false_cracks").get<int>()) + " " + run.at("detector").get<std::string>() + " " +
+         run.at("policy").get<std::string>();
 }
 
-void writePlots(OutputDir& dir, const std::vector<CellResult>& cells) {
+void writePlots(OutputDir& dir, const nlohmann::json& runs) {
   std::vector<Bar> reward, time, found;
-  for (const CellResult& c : cells) {
-    const nlohmann::json j = summaryJson(c);
-    const std::string label = cellLabel(c.spec);
+  for (const nlohmann::json& j : runs) {
+    const std::string label = cellLabel(j);
     reward.push_back({label, j["mean_reward"].get<double>(), j["mean_reward_ci95"].get<double>()});
     time.push_back({label, j["mean_completion_time_s"].get<double>(), j["mean_completion_time_s_ci95"].get<double>()});
     const double total = j["cracks_total"].get<double>();

@@ -3,8 +3,9 @@
 // with its 95 % interval, drawn with OpenCV so the main job needs no plotting package.
 
 #include "deck/image.hpp"
-#include "experiment/inspection_run.hpp"
 #include "experiment/output_dir.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <string>
 #include <vector>
@@ -21,12 +22,12 @@ struct Bar {
 /// written upwards under each bar. Negative values hang below the zero line.
 deck::Image barChart(const std::string& title, const std::string& axis_label, const std::vector<Bar>& bars);
 
-/// A short label of a sweep cell: traffic (density or fixed cars), cracks, false cracks,
-/// detector and policy, e.g. "high c10 f0 canny ppo".
-std::string cellLabel(const CellSpec& spec);
+/// A short label of a sweep cell from its summary (summaryJson): traffic (density or fixed
+/// cars), cracks, false cracks, detector and policy, e.g. "high c10 f0 canny ppo".
+std::string cellLabel(const nlohmann::json& run);
 
 /// Writes plots/reward.png, plots/completion_time.png and plots/cracks_detected.png (the share
-/// of real cracks found) for `cells` into `dir`.
-void writePlots(OutputDir& dir, const std::vector<CellResult>& cells);
+/// of real cracks found) into `dir`, a bar per cell of `runs` (summary.json's array).
+void writePlots(OutputDir& dir, const nlohmann::json& runs);
 
 }  // namespace shm::experiment

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "experiment/inspection_run.hpp"
 #include "experiment/plot.hpp"
 
 #include <filesystem>
@@ -55,14 +56,14 @@ TEST_CASE("bar heights follow the values, negative bars hang below zero", "[expe
 }
 
 TEST_CASE("a cell's label names traffic, cracks, detector and policy", "[experiment]") {
-  experiment::CellSpec s;
-  s.settings.traffic.density = config::Density::High;
-  s.settings.cracks.count = 10;
-  s.settings.cracks.false_count = 2;
-  s.policy = experiment::PolicyKind::Ppo;
-  CHECK(experiment::cellLabel(s) == "high c10 f2 canny ppo");
-  s.settings.traffic.fixed_count = 2;
-  CHECK(experiment::cellLabel(s) == "2 cars c10 f2 canny ppo");
+  experiment::CellResult cell;
+  cell.spec.settings.traffic.density = config::Density::High;
+  cell.spec.settings.cracks.count = 10;
+  cell.spec.settings.cracks.false_count = 2;
+  cell.spec.policy = experiment::PolicyKind::Ppo;
+  CHECK(experiment::cellLabel(experiment::summaryJson(cell)) == "high c10 f2 canny ppo");
+  cell.spec.settings.traffic.fixed_count = 2;
+  CHECK(experiment::cellLabel(experiment::summaryJson(cell)) == "2 cars c10 f2 canny ppo");
 }
 
 TEST_CASE("a sweep's plots land in --out/plots on commit", "[experiment]") {
@@ -79,7 +80,8 @@ TEST_CASE("a sweep's plots land in --out/plots on commit", "[experiment]") {
   }
   {
     experiment::OutputDir dir(out);
-    experiment::writePlots(dir, {cell, cell});
+    const nlohmann::json run = experiment::summaryJson(cell);
+    experiment::writePlots(dir, nlohmann::json::array({run, run}));
     CHECK_FALSE(std::filesystem::exists(out / "plots"));
     dir.commit();
   }
