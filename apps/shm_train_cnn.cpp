@@ -1,7 +1,8 @@
 // shm_train_cnn: the CNN detector's data and training.
 //   --make-dataset DIR --images N --seed S   synthetic close-ups in the public crack set layout
 //   --make-tiles DIR --frames N --seed S     tiles cut from simulator frames (for fine-tuning)
-//   --dataset DIR [--dataset DIR2 ...] [--init MODEL] [--freeze-conv [--train-last-conv]] --epochs N --out MODEL
+//   --dataset DIR [--dataset DIR2 ...] [--init MODEL] [--freeze-conv [--train-last-conv [--last-conv-lr-scale F]]]
+//             --epochs N --out MODEL
 // Training holds out every 5th image of each class of each data set (20 %, as the paper's
 // 32,000 / 8,000 split), trains on the rest of all of them mixed, and prints one JSON line per
 // epoch and a final line with the held-out accuracy, overall and per data set.
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
   app.add_option("--init", o.init, "start from these weights (fine-tuning)");
   app.add_flag("--freeze-conv", o.freeze_conv, "with --init: keep its convolutions frozen, train a new head");
   app.add_flag("--train-last-conv", o.train_last_conv, "with --freeze-conv: the last convolution block trains too");
+  app.add_option("--last-conv-lr-scale", o.last_conv_lr_scale,
+                 "with --train-last-conv: that block's learning rate as a fraction of the head's")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--epochs", o.epochs, "training epochs")->check(CLI::Range(1, 10000));
   app.add_option("--lr", o.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
   app.add_option("--tile", o.tile_px, "net input side, pixels")->check(CLI::Range(32, 512));
@@ -106,6 +110,7 @@ int main(int argc, char** argv) {
                         {"init", o.init},
                         {"freeze_conv", o.freeze_conv},
                         {"train_last_conv", o.train_last_conv},
+                        {"last_conv_lr_scale", o.last_conv_lr_scale},
                         {"seconds", secs}};
     if (datasets.size() > 1) line["heldout_by_dataset"] = perSet;
     std::cout << line.dump() << std::endl;

@@ -70,6 +70,7 @@ nn::Sequential<float> trainCrackNet(const TileSet& train, const CnnTrainOptions&
         for (int i = 0; i < trunk; ++i)
           if (net.layer(i).kind() == "conv2d") frozen = i;  // the last block: its conv, ReLU and pool
       net.freeze(0, frozen);
+      net.setLearningRateScale(frozen, trunk, o.last_conv_lr_scale);
     } else {
       net = std::move(pre);
     }

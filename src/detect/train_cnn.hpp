@@ -24,6 +24,7 @@ struct CnnTrainOptions {
   std::string init;           ///< weights to start from; empty = He-initialised from the seed
   bool freeze_conv = false;   ///< with init: keep its convolutions, train a fresh head only
   bool train_last_conv = false;///< with freeze_conv: the last convolution block trains too (the issue's option)
+  double last_conv_lr_scale = 1.0;///< with train_last_conv: that block's learning rate relative to the head's
   std::uint64_t seed = 1;
 };
 
@@ -45,7 +46,7 @@ nn::Dataset<float> tileDataset(const TileSet& tiles, core::Rng* augment);
 /// Trains the crack net on `train` and returns it; `on_epoch` sees each epoch's statistics.
 /// With options.init the file's net is loaded (core::Error("model") naming it when bad); with
 /// freeze_conv its trunk is copied under a new head and frozen (all but the last convolution block
-/// with train_last_conv).
+/// with train_last_conv, which then learns at last_conv_lr_scale times the head's rate).
 nn::Sequential<float> trainCrackNet(const TileSet& train, const CnnTrainOptions& options,
                                     const std::function<void(const nn::EpochStats&)>& on_epoch = {});
 

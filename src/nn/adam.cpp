@@ -22,7 +22,7 @@ void Adam<T>::step(const std::vector<ParamRef<T>>& params) {
   // Bias correction folded into the step size and epsilon as in PyTorch's implementation.
   const double c1 = cfg_.bias_correction ? 1.0 - std::pow(cfg_.beta1, t) : 1.0;
   const double c2 = cfg_.bias_correction ? 1.0 - std::pow(cfg_.beta2, t) : 1.0;
-  const T b1 = T(cfg_.beta1), b2 = T(cfg_.beta2), step_size = T(cfg_.lr / c1), sqrt_c2 = T(std::sqrt(c2));
+  const T b1 = T(cfg_.beta1), b2 = T(cfg_.beta2), sqrt_c2 = T(std::sqrt(c2));
   const T eps = T(cfg_.eps);
   Eigen::Index o = 0;
   for (const ParamRef<T>& r : params) {
@@ -33,6 +33,7 @@ void Adam<T>::step(const std::vector<ParamRef<T>>& params) {
       auto v = state_.v.segment(o, n).array();
       m = b1 * m + (T(1) - b1) * g;
       v = b2 * v + (T(1) - b2) * g.square();
+      const T step_size = T(cfg_.lr * r.lr_scale / c1);
       r.param->value.reshaped().array() -= step_size * m / (v.sqrt() / sqrt_c2 + eps);
     }
     o += n;

@@ -30,8 +30,8 @@ class Adam {
 public:
   explicit Adam(AdamConfig cfg = {}) : cfg_(cfg) {}
 
-  /// One update of every unfrozen tensor from its accumulated gradient (frozen tensors and their
-  /// moments are left alone). The first call sizes the moments; every call must pass the same tensors
+  /// One update of every unfrozen tensor from its accumulated gradient, its step scaled by the
+  /// tensor's lr_scale (frozen tensors and their moments are left alone). The first call sizes the moments; every call must pass the same tensors
   /// in the same order, else core::Error("nn").
   void step(const std::vector<ParamRef<T>>& params);
 

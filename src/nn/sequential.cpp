@@ -8,7 +8,7 @@
 namespace shm::nn {
 
 template <class T>
-Sequential<T>::Sequential(const Sequential& other) : input_(other.input_), frozen_(other.frozen_) {
+Sequential<T>::Sequential(const Sequential& other) : input_(other.input_), frozen_(other.frozen_), lr_scale_(other.lr_scale_) {
   for (const auto& l : other.layers_) layers_.push_back(l->clone());
 }
 
@@ -25,6 +25,7 @@ void Sequential<T>::push(std::unique_ptr<Layer<T>> layer) {
                                 layer->inShape().str() + " but the network gives " + outputShape().str());
   layers_.push_back(std::move(layer));
   frozen_.push_back(false);
+  lr_scale_.push_back(1.0);
 }
 
 template <class T>
@@ -86,7 +87,7 @@ template <class T>
 std::vector<ParamRef<T>> Sequential<T>::params() {
   std::vector<ParamRef<T>> out;
   for (std::size_t i = 0; i < layers_.size(); ++i)
-    for (Param<T>* p : layers_[i]->params()) out.push_back({p, frozen_[i]});
+    for (Param<T>* p : layers_[i]->params()) out.push_back({p, frozen_[i], lr_scale_[i]});
   return out;
 }
 
@@ -154,6 +155,15 @@ void Sequential<T>::freeze(int first, int last, bool frozen) {
     throw core::Error("nn", "freeze: layer range [" + std::to_string(first) + ", " + std::to_string(last) +
                                 ") outside a network of " + std::to_string(size()) + " layers");
   for (int i = first; i < last; ++i) frozen_[std::size_t(i)] = frozen;
+}
+
+template <class T>
+void Sequential<T>::setLearningRateScale(int first, int last, double scale) {
+  if (first < 0 || last > size() || first > last)
+    throw core::Error("nn", "learning-rate scale: layer range [" + std::to_string(first) + ", " + std::to_string(last) +
+                                ") outside a network of " + std::to_string(size()) + " layers");
+  if (!(scale >= 0.0)) throw core::Error("nn", "learning-rate scale must be >= 0, got " + std::to_string(scale));
+  for (int i = first; i < last; ++i) lr_scale_[std::size_t(i)] = scale;
 }
 
 template <class T>

@@ -64,6 +64,9 @@ public:
   /// optimisers leave them alone.
   void freeze(int first, int last, bool frozen = true);
   bool frozen(int i) const { return frozen_.at(std::size_t(i)); }
+  /// Sets the learning-rate factor of layers [first, last) (default 1), which params() hands to the
+  /// optimiser: discriminative fine-tuning lets a pre-trained block adapt without forgetting.
+  void setLearningRateScale(int first, int last, double scale);
   /// Copies the parameters of layers [first, last) from `other`, whose layers there must have the same
   /// kinds, shapes and configs (transfer learning: pre-trained convs under a fresh head).
   void copyLayersFrom(const Sequential& other, int first, int last);
@@ -75,6 +78,7 @@ private:
   Shape input_;
   std::vector<std::unique_ptr<Layer<T>>> layers_;
   std::vector<bool> frozen_;
+  std::vector<double> lr_scale_;
   std::vector<Mat<T>> acts_;
   Mat<T> grad_, next_;  // backward's gradient buffers, kept to reuse their memory
 };

@@ -40,11 +40,13 @@ struct Param {
   }
 };
 
-/// A parameter as the optimiser sees it: the tensor and whether its layer is frozen.
+/// A parameter as the optimiser sees it: the tensor, whether its layer is frozen, and its layer's
+/// learning-rate factor (fine-tuning moves a pre-trained layer more gently than a fresh head).
 template <class T>
 struct ParamRef {
   Param<T>* param;
   bool frozen;
+  double lr_scale = 1.0;
 };
 
 }  // namespace shm::nn

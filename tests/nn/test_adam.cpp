@@ -98,6 +98,22 @@ TEST_CASE("adam state restores for a bitwise identical resume", "[nn]") {
   CHECK(a.state().v == resumed.state().v);
 }
 
+TEST_CASE("adam scales each tensor's step by its learning-rate factor", "[nn]") {
+  Param<double> a, b, c;
+  for (Param<double>* p : {&a, &b, &c}) {
+    p->resize(1, 1);
+    p->grad << 2.0;
+  }
+  AdamConfig cfg;
+  cfg.lr = 0.1;
+  Adam<double> opt(cfg);
+  opt.step({{&a, false}, {&b, false, 0.25}, {&c, false, 0.0}});
+  ScalarAdam ref{cfg};
+  CHECK(a.value(0, 0) == Approx(ref.step(0.0, 2.0)));
+  CHECK(b.value(0, 0) == Approx(0.25 * a.value(0, 0)));
+  CHECK(c.value(0, 0) == 0.0);  // factor 0: trained moments, no movement
+}
+
 TEST_CASE("global gradient norm clipping scales all unfrozen gradients together", "[nn]") {
   Param<double> a, b, c;
   a.resize(1, 2);

@@ -85,6 +85,12 @@ TEST_CASE("gradients accumulate until zeroGrads and frozen layers get none", "[n
   for (const ParamRef<double>& r : net.params()) frozen += r.frozen;
   CHECK(frozen == 4);
   CHECK_THROWS_AS(net.freeze(3, 9), shm::core::Error);
+
+  net.setLearningRateScale(5, net.size(), 0.1);
+  for (std::size_t i = 0; const ParamRef<double>& r : net.params()) CHECK(r.lr_scale == (i++ < 4 ? 1.0 : 0.1));
+  CHECK(Sequential<double>(net).params().back().lr_scale == 0.1);  // copies keep the factors
+  CHECK_THROWS_AS(net.setLearningRateScale(0, 99, 0.5), shm::core::Error);
+  CHECK_THROWS_AS(net.setLearningRateScale(0, 1, -1.0), shm::core::Error);
 }
 
 TEST_CASE("flat parameter round trip, deep copies and layer transfer", "[nn]") {
