@@ -10,13 +10,16 @@
 namespace shm::nn {
 
 /// The crack CNN's sizes. The defaults were picked by measurement (apps/bench/bench_nn.cpp,
-/// "nn_cracknet_frame"): six 3x3 convolutions 8-8-16-16-32-32, the first with stride 2, max-pool
+/// "nn_cracknet_frame"): six 3x3 convolutions 16-8-16-16-32-32, the first with stride 2, max-pool
 /// after convolutions 1, 3, 5 and 6, so a 512 x 512 frame cut into 64 tiles of 64 x 64 runs in under
-/// 10 ms on one core. The paper's wider 6-conv nets cost 4-8x more for no gain on 64 px tiles.
+/// 10 ms on one core. The first convolution is the widest because it alone sees the tile at full
+/// resolution, where a close-up's hair-line crack is a fraction of a pixel wide: with 8 maps the net
+/// stalled at 99.25 % training accuracy however much data it had. The paper's wider 6-conv nets cost
+/// 4-8x more.
 struct CrackNetConfig {
   int input_px = 64;                            // square tile side; at least 32
   int channels = 3;                             // 1 grey, 3 RGB
-  std::array<int, 6> widths{8, 8, 16, 16, 32, 32};
+  std::array<int, 6> widths{16, 8, 16, 16, 32, 32};
   std::array<bool, 6> pool_after{true, false, true, false, true, true};
   int first_stride = 2;
   int hidden = 64;                              // classifier head: dense(hidden) -> relu -> dense(2)
