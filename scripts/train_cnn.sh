@@ -10,11 +10,13 @@
 #      accuracy on these same 36,000 close-ups (98.8 % on 24,000), missing hair-line cracks that
 #      shrink to a fraction of a pixel in the 64 px input; with 16 it reaches 99.5 % and 99.3 %;
 #   3. 64 px tiles cut from 150 simulator frames with traffic, false cracks and lane markings (seed 2);
-#   4. fine-tuning on a mix of the simulator tiles and both close-up sets (the same 20 % of each
+#   4. fine-tuning on a mix of the simulator tiles and the seed-1 close-ups (the same 20 % of each
 #      held out, so the close-ups held out in step 2 are never trained on): the first five
-#      convolution blocks frozen, the last one and a new head trained, 8 epochs. Training on the
-#      mix keeps the close-up accuracy that fine-tuning on tiles alone loses.
-# About 17-25 minutes on the project's 2-core machine under load (models/crack_cnn.log ends with
+#      convolution blocks frozen, the last one and a new head trained, 10 epochs. Training on the
+#      mix keeps the close-up accuracy that fine-tuning on tiles alone loses; mixing in both
+#      close-up sets instead tipped the net towards close-ups and it lost its edge over Canny on
+#      rendered frames (tests/detect/test_cnn.cpp).
+# About 15-25 minutes on the project's 2-core machine under load (models/crack_cnn.log ends with
 # the wall time). Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -41,8 +43,8 @@ echo "+ shm_train_cnn --make-dataset $WORK/closeups_b --images 18000 --seed 3" |
 tee -a "$LOG" < "$WORK/closeups_b.log"
 run --dataset "$WORK/closeups" --dataset "$WORK/closeups_b" --epochs 25 --seed 1 --out "$WORK/pretrained.shmnn"
 run --make-tiles "$WORK/tiles" --frames 150 --seed 2
-run --dataset "$WORK/tiles" --dataset "$WORK/closeups" --dataset "$WORK/closeups_b" --init "$WORK/pretrained.shmnn" \
-    --freeze-conv --train-last-conv --epochs 8 --lr 1e-3 --seed 2 --out "$WORK/crack_cnn.shmnn"
+run --dataset "$WORK/tiles" --dataset "$WORK/closeups" --init "$WORK/pretrained.shmnn" \
+    --freeze-conv --train-last-conv --epochs 10 --lr 1e-3 --seed 2 --out "$WORK/crack_cnn.shmnn"
 cp "$WORK/pretrained.shmnn" "$ROOT/models/crack_cnn_pretrained.shmnn"
 cp "$WORK/crack_cnn.shmnn" "$ROOT/models/crack_cnn.shmnn"
 echo "{\"total_seconds\":$(( $(date +%s) - start ))}" | tee -a "$LOG"

@@ -86,6 +86,8 @@ TEST_CASE("fine-tuning keeps the frozen convolutions and trains the last block o
   const auto frozen = detect::trainCrackNet(detect::concat(tiles, tinySet(7)), o);
   o.train_last_conv = true;
   const auto last = detect::trainCrackNet(tiles, o);
+  o.last_conv_lr_scale = 0.0;  // the block is unfrozen but its learning rate is zero: it must not move
+  const auto still = detect::trainCrackNet(tiles, o);
   int convs = 0;
   for (int i = 0; i < pre.size(); ++i) {
     if (pre.layer(i).kind() != "conv2d") continue;
@@ -93,6 +95,7 @@ TEST_CASE("fine-tuning keeps the frozen convolutions and trains the last block o
     const auto& w0 = pre.layer(i).params()[0]->value;
     CHECK(frozen.layer(i).params()[0]->value == w0);
     CHECK((last.layer(i).params()[0]->value == w0) == !isLast);
+    CHECK(still.layer(i).params()[0]->value == w0);
   }
   CHECK(convs == 6);
   CHECK(detect::concat(tiles, tinySet(7)).size() == 2 * tiles.size());
