@@ -10,8 +10,8 @@
 #
 # Knobs (environment): BUILD (build dir, default build), OUT (default results), JOBS (parallel
 # processes, default nproc), EPISODES (per PPO/lawnmower cell, default 10), RANDOM_EPISODES (per
-# random cell, default 4: random episodes are ~10x longer), TRAIN_STEPS (per reward-convergence run,
-# default 46080 = 15 rollouts of 3072), HELDOUT_IMAGES (Table III close-ups, default 1000), EVAL_SEED
+# random cell, default 3: random episodes are ~10x longer), TRAIN_STEPS (per reward-convergence run,
+# default 30720 = 10 rollouts of 3072), HELDOUT_IMAGES (Table III close-ups, default 1000), EVAL_SEED
 # (master seed of every evaluation episode, default 1001), TRAIN_SEED (default 11; the shipped policy
 # was trained with seed 1).
 # Training and evaluation seeds differ, so no evaluation deck was seen in training.
@@ -23,8 +23,8 @@ BUILD="${BUILD:-build}"
 OUT="${OUT:-$ROOT/results}"
 JOBS="${JOBS:-$(nproc)}"
 EPISODES="${EPISODES:-10}"
-RANDOM_EPISODES="${RANDOM_EPISODES:-4}"
-TRAIN_STEPS="${TRAIN_STEPS:-46080}"
+RANDOM_EPISODES="${RANDOM_EPISODES:-3}"
+TRAIN_STEPS="${TRAIN_STEPS:-30720}"
 EVAL_SEED="${EVAL_SEED:-1001}"
 TRAIN_SEED="${TRAIN_SEED:-11}"
 HELDOUT_IMAGES="${HELDOUT_IMAGES:-1000}"
