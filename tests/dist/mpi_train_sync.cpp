@@ -4,6 +4,7 @@
 // N = 1, different at N > 1 (the other ranks' rollouts count). Exit 0 when all hold.
 
 #include "../rl/gridworld.hpp"
+#include "../rl/train_fixture.hpp"
 #include "dist/communicator.hpp"
 #include "dist/training_group.hpp"
 #include "rl/trainer.hpp"
@@ -21,12 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 config::PpoConfig smallConfig() {
-  config::PpoConfig cfg;
-  cfg.hidden = {16, 16};
-  cfg.buffer = 96;
-  cfg.minibatch = 32;
-  cfg.epochs = 2;
-  cfg.learning_rate = 1e-3;
+  config::PpoConfig cfg = rl::test::smallPpoConfig();
   cfg.anneal_lr = true;
   cfg.entropy_coef = 0.01;
   cfg.target_kl = 0.05;  // the early stop must be taken on every rank alike
@@ -50,10 +46,7 @@ std::string bytes(const nn::Vec<float>& v) {
   return {reinterpret_cast<const char*>(v.data()), sizeof(float) * std::size_t(v.size())};
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using rl::test::slurp;
 
 // learning_curve.csv without its last column (steps per second, a wall-clock figure).
 std::string curveWithoutTiming(const fs::path& p) {

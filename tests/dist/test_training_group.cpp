@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "../rl/gridworld.hpp"
+#include "../rl/train_fixture.hpp"
 #include "dist/communicator.hpp"
 #include "dist/training_group.hpp"
 #include "rl/trainer.hpp"
@@ -27,24 +28,12 @@ struct Args {
   char** ptr = argv.data();
 };
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("shm_dist_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+using rl::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+fs::path freshDir(const std::string& name) { return rl::test::freshDir("shm_dist_test", name); }
 
 config::PpoConfig smallConfig() {
-  config::PpoConfig cfg;
-  cfg.hidden = {16, 16};
-  cfg.buffer = 96;
-  cfg.minibatch = 32;
-  cfg.epochs = 2;
-  cfg.learning_rate = 1e-3;
+  config::PpoConfig cfg = rl::test::smallPpoConfig();
   cfg.target_kl = 0.05;
   return cfg;
 }

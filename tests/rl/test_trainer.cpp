@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "gridworld.hpp"
 #include "rl/seeds.hpp"
+#include "train_fixture.hpp"
 #include "rl/trainer.hpp"
 
 #include <filesystem>
@@ -18,16 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("shm_rl_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+using test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+fs::path freshDir(const std::string& name) { return test::freshDir("shm_rl_test", name); }
 
 // Every CSV row without its last field (steps per second, a wall-clock figure).
 std::vector<std::string> rowsWithoutTiming(const fs::path& p) {
@@ -38,12 +32,7 @@ std::vector<std::string> rowsWithoutTiming(const fs::path& p) {
 }
 
 config::PpoConfig smallConfig() {
-  config::PpoConfig cfg;
-  cfg.hidden = {16, 16};
-  cfg.buffer = 96;
-  cfg.minibatch = 32;
-  cfg.epochs = 2;
-  cfg.learning_rate = 1e-3;
+  config::PpoConfig cfg = test::smallPpoConfig();
   cfg.anneal_lr = true;
   cfg.entropy_coef = 0.01;
   cfg.value_clip = 0.2;
