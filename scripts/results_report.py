@@ -334,11 +334,13 @@ def claims(cells):
     ps = pairs(cells)
     if ps:
         red = [(1 - c.stat("completion_time_s")[0] / o.stat("completion_time_s")[0], k, c, o) for k, c, o in ps]
-        best = max(red, key=lambda r: r[0])
-        sep = sum(separated(c.stat("completion_time_s"), o.stat("completion_time_s")) for _, _, c, o in red)
+        sep = [r for r in red if separated(r[2].stat("completion_time_s"), r[3].stat("completion_time_s"))]
+        median = sorted(r[0] for r in red)[len(red) // 2]
+        best = max(sep, key=lambda r: r[0]) if sep else None
         rows.append(("Canny up to 40 % lower task completion time than CNN",
-                     f"largest reduction {100 * best[0]:.1f} % ({setting(best[1])}); intervals separate in {sep} of {len(red)} settings",
-                     "holds" if best[0] >= 0.3 and sep else "does not hold",
+                     f"median reduction {100 * median:.1f} % over {len(red)} settings; intervals separate in {len(sep)}"
+                     + (f", the largest of those {100 * best[0]:.1f} % ({setting(best[1])})" if best else ""),
+                     "holds" if best and best[0] >= 0.3 else "does not hold",
                      "Task completion time is simulated flight and pause time: a move takes cell / speed, a pause one SUMO "
                      "step. A detector's compute time does not enter it, so the detectors differ only through what the policy "
                      "does with their reports (the crack channel of the observation)."))
@@ -358,18 +360,26 @@ def claims(cells):
                          "holds" if best[0] >= 1.8 else ("in kind (CNN higher)" if best[0] > 1 else "does not hold"),
                          "The reward pays r_c = +10 for every new report, true or false (a UAV cannot know the truth), so a "
                          "detector's reward follows how much it reports."))
-    beat, total = 0, 0
+    higher, beat, total = 0, 0, 0
     for key, c in cells.items():
         if key[5] != "ppo":
             continue
         r = cells.get(key[:5] + ("random",))
         if r:
             total += 1
+            higher += c.stat("reward")[0] > r.stat("reward")[0]
             beat += c.stat("reward")[0] > r.stat("reward")[0] and separated(c.stat("reward"), r.stat("reward"))
+    ppo_rows = [r for key, c in cells.items() if key[5] == "ppo" for r in c.rows]
+    circled = sum(r["truncated"] == "1" for r in ppo_rows)
     if total:
-        rows.append(("PPO beats a random policy", f"PPO's reward higher with separated intervals in {beat} of {total} settings",
-                     "holds" if beat == total else ("partly" if beat else "does not hold"),
-                     "Random flight revisits cells many times (r_v = -1 and r_m = -1 per step) before the deck is complete."))
+        rows.append(("PPO beats a random policy",
+                     f"PPO's mean reward higher in {higher} of {total} settings, with separated intervals in {beat} "
+                     f"(a random cell has few, widely spread episodes); {circled} of {len(ppo_rows)} PPO episodes ran "
+                     "into env.max_steps",
+                     "holds" if beat == total else ("mostly, in the means" if higher >= 0.75 * total else "does not hold"),
+                     "Random flight revisits cells many times (r_v = -1 and r_m = -1 per step) before the deck is complete. "
+                     "The greedy policy can circle where its observation repeats, which costs a whole episode of moves; "
+                     "it was trained at high density only."))
     worst, n = 0.0, 0
     for dens in DENSITIES:
         for d in DETECTORS:
@@ -449,6 +459,8 @@ def main():
     # Merged data: every episode, every run summary, every learning curve, the detector figures.
     header, rows = None, []
     for path in sorted(glob.glob(os.path.join(a.runs, "*", "episodes.csv"))):
+        if os.path.basename(os.path.dirname(path)) == "video":
+            continue
         with open(path) as f:
             r = list(csv.reader(f))
             header = r[0]
