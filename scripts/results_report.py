@@ -491,7 +491,8 @@ def main():
 
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     md = ["# Results", "",
-          "Everything in this folder is written by one command, `scripts/make_results.sh` (about "
+          "Everything in this folder except `benchmarks.*` (`scripts/bench.sh`) is written by one command, "
+          "`scripts/make_results.sh` (about "
           f"{a.wall_seconds // 60} minutes here, {a.jobs} parallel processes). Do not edit it by hand.", "",
           f"- Machine: {machine()}.",
           f"- Made {now} from commit {git_commit(a.root)}.",
