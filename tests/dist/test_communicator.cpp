@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "dist/communicator.hpp"
+#include "tool_args.hpp"
 
 #include <array>
 #include <string>
@@ -11,17 +12,7 @@
 
 using namespace shm;
 
-namespace {
-
-// A Communicator as a tool's main() makes one, from its own argv.
-struct Args {
-  std::string name = "test_dist";
-  std::array<char*, 2> argv{name.data(), nullptr};
-  int argc = 1;
-  char** ptr = argv.data();
-};
-
-}  // namespace
+using dist::test::Args;
 
 TEST_CASE("without a launcher the communicator is one rank", "[dist]") {
   REQUIRE_FALSE(dist::Communicator::launched());

@@ -6,6 +6,7 @@
 #include "../rl/gridworld.hpp"
 #include "../rl/train_fixture.hpp"
 #include "dist/communicator.hpp"
+#include "tool_args.hpp"
 #include "dist/training_group.hpp"
 #include "rl/trainer.hpp"
 
@@ -21,12 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Args {
-  std::string name = "test_dist";
-  std::array<char*, 2> argv{name.data(), nullptr};
-  int argc = 1;
-  char** ptr = argv.data();
-};
+using dist::test::Args;
 
 using rl::test::slurp;
 

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "gridworld.hpp"
+#include "twin_group.hpp"
 #include "rl/collector.hpp"
 #include "rl/ppo.hpp"
 
@@ -93,26 +94,7 @@ TEST_CASE("target KL stops an update early; the learning rate anneals linearly",
   CHECK_THROWS_AS(ppo.update(RolloutBuffer(4, 25, 5), 0, 1e-3), core::Error);
 }
 
-namespace {
-
-// Two ranks holding the very same data: a sum over the group is twice the local value.
-class TwinGroup final : public Collective {
-public:
-  int rank() const override { return 0; }
-  int size() const override { return 2; }
-  void allreduceSum(std::span<float> v) const override {
-    for (float& x : v) x *= 2;
-  }
-  void allreduceSum(std::span<double> v) const override {
-    for (double& x : v) x *= 2;
-    ++calls;
-  }
-  void broadcast(std::span<float>) const override {}
-  std::vector<std::string> gather(const std::string& b) const override { return {b, b}; }
-  mutable int calls = 0;
-};
-
-}  // namespace
+using test::TwinGroup;
 
 TEST_CASE("over a group the advantage statistics and the KL are the group's; twin ranks update like one", "[rl]") {
   test::Gridworld env;
@@ -128,7 +110,7 @@ TEST_CASE("over a group the advantage statistics and the KL are the group's; twi
   });
   const UpdateStats p = plain.update(buf, 0, 1e-3);
   const UpdateStats t = twin.update(buf, 0, 1e-3);
-  CHECK(group.calls == 2 * t.minibatches);  // advantage statistics and KL per minibatch
+  CHECK(group.double_sums == 2 * t.minibatches);  // advantage statistics and KL per minibatch
   CHECK(t.minibatches == p.minibatches);
   CHECK(t.approx_kl == Approx(p.approx_kl).epsilon(1e-3));
   // The statistics are summed in double over the group, the plain path in float: equal to rounding.

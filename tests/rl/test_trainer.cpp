@@ -4,6 +4,7 @@
 #include "gridworld.hpp"
 #include "rl/seeds.hpp"
 #include "train_fixture.hpp"
+#include "twin_group.hpp"
 #include "rl/trainer.hpp"
 
 #include <filesystem>
@@ -153,32 +154,7 @@ TEST_CASE("resuming from a corrupt, foreign-architecture, other-seed or missing 
   fs::remove_all(d);
 }
 
-namespace {
-
-// Rank 0 of two ranks that hold the same data, in one process. With `drift` the parameters it
-// receives from "rank 0" in the sync checks differ from its own, as if a rank had computed otherwise.
-class TwinGroup final : public Collective {
-public:
-  explicit TwinGroup(bool drift) : drift_(drift) {}
-  int rank() const override { return 0; }
-  int size() const override { return 2; }
-  void allreduceSum(std::span<float> v) const override {
-    for (float& x : v) x *= 2;
-  }
-  void allreduceSum(std::span<double> v) const override {
-    for (double& x : v) x *= 2;
-  }
-  void broadcast(std::span<float> v) const override {
-    if (v.size() > 1 && broadcasts_++ > 0 && drift_) v[0] += 1e-3f;  // the first is the start's
-  }
-  std::vector<std::string> gather(const std::string& b) const override { return {b, b}; }
-
-private:
-  bool drift_;
-  mutable int broadcasts_ = 0;
-};
-
-}  // namespace
+using test::TwinGroup;
 
 TEST_CASE("a group counts every rank's steps, writes a checkpoint per rank and stops when ranks diverge", "[rl]") {
   test::Gridworld env;
