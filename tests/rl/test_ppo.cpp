@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "gridworld.hpp"
+#include "train_fixture.hpp"
 #include "twin_group.hpp"
 #include "rl/collector.hpp"
 #include "rl/ppo.hpp"
@@ -12,12 +13,9 @@ using namespace shm::rl;
 namespace {
 
 config::PpoConfig smallConfig() {
-  config::PpoConfig cfg;
-  cfg.hidden = {16, 16};
+  config::PpoConfig cfg = test::smallPpoConfig();
   cfg.buffer = 128;
-  cfg.minibatch = 32;
   cfg.epochs = 3;
-  cfg.learning_rate = 1e-3;
   return cfg;
 }
 
