@@ -7,6 +7,7 @@
 #
 #   scripts/make_results.sh                # the full suite, about 30-60 minutes on 2 cores
 #   QUICK=1 OUT=/tmp/r scripts/make_results.sh   # 1 episode per cell, short training: checks the pipeline
+#   LIST=1 scripts/make_results.sh                # prints the runs it would start, and stops
 #
 # Knobs (environment): BUILD (build dir, default build), OUT (default results), JOBS (parallel
 # processes, default nproc), EPISODES (per PPO/lawnmower cell, default 10), RANDOM_EPISODES (per
@@ -93,8 +94,11 @@ for det in canny cnn; do
 done
 job video 60 "mkdir -p $WORK/runs/video && $COSIM --policy ppo --detector canny --cracks 10 --density high --episodes 1 --record $WORK/runs/video/episode.mp4 --out $WORK/runs/video"
 
-# Runs the jobs, longest first, JOBS at a time; each job's output goes to its log.
+# Runs the jobs, longest first, JOBS at a time; each job's output goes to its log. The list goes to
+# the report too, which prints every command; LIST=1 prints it and stops.
 sort -t$'\t' -k2,2nr "$jobs_file" -o "$jobs_file"
+cp "$jobs_file" "$WORK/runs/jobs.tsv"
+if [[ "${LIST:-0}" = 1 ]]; then cut -f1,3 "$jobs_file" | sed "s|$WORK|\$WORK|g"; exit 0; fi
 total_jobs=$(wc -l < "$jobs_file")
 total_weight=$(awk -F'\t' '{s += $2} END {print s}' "$jobs_file")
 echo "make_results.sh: $total_jobs runs on $JOBS processes, episodes $EPISODES (random $RANDOM_EPISODES), training $TRAIN_STEPS steps; work in $WORK" >&2

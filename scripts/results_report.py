@@ -527,6 +527,17 @@ def main():
            f"![ppo](figures/{figs['ppo']})", ""]
     if figs["shipped"]:
         md += ["Training of the shipped policy (`models/ppo_bridge/learning_curve.csv`):", "", f"![shipped](figures/{figs['shipped']})", ""]
+    jobs = os.path.join(a.runs, "jobs.tsv")
+    if os.path.exists(jobs):
+        work = os.path.dirname(os.path.abspath(a.runs))
+        md += ["## Commands", "", "Every run `scripts/make_results.sh` started (`$WORK` is its scratch folder, paths relative to "
+               "the repository):", "", "```"]
+        with open(jobs) as f:
+            for line in f:
+                name, _, cmd = line.rstrip("\n").split("\t", 2)
+                cmd = " ".join(cmd.replace(work, "$WORK").replace(a.root + "/", "").split())
+                md += [f"# {name}", cmd]
+        md += ["```", ""]
     md += ["## Video and crack map", "",
            "`episode.mp4`: the first episode of `shm_cosim --policy ppo --detector canny --cracks 10 --density high --record`; "
            "`crack_map.png`: its crack map as the UAV reports it (detections on the deck, true and false).", "",
