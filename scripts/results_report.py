@@ -235,20 +235,20 @@ def density_figure(cells, fig_dir):
     for col, (column, label) in enumerate([("completion_time_s", "task completion time, s"), ("pauses", "pauses per episode"),
                                            ("skips", "skips per episode")]):
         ax = axes[col]
+        means = []
         for pol, style in [("ppo", "-o"), ("lawnmower", "-s"), ("random", ":^")]:
             for d in DETECTORS:
                 pts = [(i, find(cells, dens, -1, 10, 0, d, pol)) for i, dens in enumerate(DENSITIES)]
                 pts = [(i, c.stat(column)) for i, c in pts if c]
+                means += [p[1][0] for p in pts]
                 if pts:
                     ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[p[1][1] for p in pts], fmt=style,
                                 color=COLOURS[d], capsize=3, label=f"{pol}, {d}", alpha=0.9 if pol != "random" else 0.5)
         ax.set_xticks(range(len(DENSITIES)), DENSITIES)
         ax.set_xlabel("traffic density")
         ax.set_ylabel(label)
-        ys = [line.get_ydata() for line in ax.get_lines()]
-        lo, hi = min((min(y) for y in ys if len(y)), default=1), max((max(y) for y in ys if len(y)), default=1)
-        if lo > 0 and hi / lo > 5:  # random flights take ten times the planned ones
-            ax.set_yscale("log")
+        if means and min(means) > 0 and max(means) / min(means) > 5:  # random flights take ten times the planned ones
+            ax.set_yscale("log", nonpositive="clip")
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.suptitle("Against traffic density (10 cracks, no false cracks; 95 % CI)")
