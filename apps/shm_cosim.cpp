@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
       return fail("--record: '" + record + "' must end in .mp4");
 
     experiment::OutputDir dir(out);
-    // This rank's cells as {"cell", "summary", "csv", "table"}; a failure is kept so that every rank
+    // This rank's cells as {"cell", "summary", "csv"}; a failure is kept so that every rank
     // still reaches the gather below instead of leaving the others waiting.
     nlohmann::json local = nlohmann::json::array();
     std::string error;
@@ -156,8 +156,7 @@ int main(int argc, char** argv) {
           const experiment::CellResult r = experiment::runCell(specs[i], onEpisode, onEnv, onFrame);
           local.push_back({{"cell", i},
                            {"summary", experiment::summaryJson(r)},
-                           {"csv", experiment::episodesCsvRows(r)},
-                           {"table", experiment::tablesMarkdownRow(r)}});
+                           {"csv", experiment::episodesCsvRows(r)}});
           ++done;
         }
         progress.finish();
@@ -191,7 +190,7 @@ int main(int argc, char** argv) {
       runs.push_back(c["summary"]);
       if (c.contains("csv")) {
         csv += c["csv"].get<std::string>();
-        tables += c["table"].get<std::string>();
+        tables += experiment::tablesMarkdownRow(c["summary"]);
       }
     }
     if (duration <= 0) {

@@ -170,11 +170,10 @@ std::string tablesMarkdownHeader() {
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
-std::string tablesMarkdownRow(const CellResult& c) {
+std::string tablesMarkdownRow(const nlohmann::json& j) {
   std::ostringstream o;
-  const nlohmann::json j = summaryJson(c);
-  o << "| " << j["density"].get<std::string>() << " | "
-    << (c.spec.settings.traffic.fixed_count < 0 ? std::string("-") : std::to_string(c.spec.settings.traffic.fixed_count))
+  const int cars = j["cars"].get<int>();
+  o << "| " << j["density"].get<std::string>() << " | " << (cars < 0 ? std::string("-") : std::to_string(cars))
     << " | " << j["false_cracks"] << " | " << j["detector"].get<std::string>() << " | "
     << j["policy"].get<std::string>() << " | " << j["episodes"] << " | " << fmt(j["mean_reward"]) << " ± "
     << fmt(j["mean_reward_ci95"]) << " | " << fmt(j["mean_completion_time_s"], 1) << " ± "
@@ -183,12 +182,6 @@ std::string tablesMarkdownRow(const CellResult& c) {
     << fmt(j["coverage"], 3) << " | " << fmt(j["pauses"], 1) << " | " << fmt(j["skips"], 1) << " | "
     << fmt(j["mean_vehicles_on_deck"], 1) << " |\n";
   return o.str();
-}
-
-std::string tablesMarkdown(const std::vector<CellResult>& cells) {
-  std::string out = tablesMarkdownHeader();
-  for (const CellResult& c : cells) out += tablesMarkdownRow(c);
-  return out;
 }
 
 }  // namespace shm::experiment

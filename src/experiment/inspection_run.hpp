@@ -52,11 +52,10 @@ nlohmann::json summaryJson(const CellResult& r);
 std::string episodesCsvHeader();
 std::string episodesCsvRows(const CellResult& r);
 
-/// tables.md: one row per cell with the headline figures.
-std::string tablesMarkdown(const std::vector<CellResult>& cells);
-/// The header lines of tables.md and one cell's row, for cells run by other processes.
+/// tables.md: its header lines, then one row per cell with the headline figures of the cell's
+/// summary (summaryJson), so rows are made wherever the summaries were gathered.
 std::string tablesMarkdownHeader();
-std::string tablesMarkdownRow(const CellResult& cell);
+std::string tablesMarkdownRow(const nlohmann::json& run);
 
 /// Mean and the half-width of its 95 % confidence interval (Student t) over `xs`.
 struct MeanCi {
