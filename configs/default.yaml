@@ -119,3 +119,11 @@ ppo:                           # Table II; unnamed pieces follow Stable-Baseline
   adam_eps: 1.0e-5             # CleanRL
   target_kl: 0.0               # early stop of an update; 0 = off
   total_episodes: 5.0e5        # Table II
+
+limits:                        # largest size a setting may produce; each is an extent divided by a step, so a
+                               # typo (1e-6 for 1e-2) would otherwise ask for terabytes. Checked where derived.
+  max_raster_mb: 64            # one deck raster (texture, coverage, occupancy), MB; the paper deck's largest is
+                               # the 12.6 MB texture at the camera GSD
+  max_grid_cells: 1.0e6        # survey grid cells (paper: 8 x 6 = 48); every step pools all of them
+  max_image_mb: 64             # one decoded image read from disk (dataset, shm_detect), MB of RGB; checked from
+                               # the PNG/JPEG header before decoding (a 4096 x 4096 photo is 50 MB)

@@ -163,6 +163,13 @@ void read(Reader r, PpoConfig& p) {
   r.finish();
 }
 
+void read(Reader r, LimitsConfig& l) {
+  r.number("max_raster_mb", l.max_raster_mb, 0.0, kInf, true);
+  r.number("max_grid_cells", l.max_grid_cells, 1.0, double(kMaxInt));
+  r.number("max_image_mb", l.max_image_mb, 0.0, kInf, true);
+  r.finish();
+}
+
 Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOrigins& flags) {
   Settings s;
   Reader r(root, "", origin, &flags);
@@ -176,6 +183,7 @@ Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOri
   read(r.child("env"), s.env);
   read(r.child("detect"), s.detect);
   read(r.child("ppo"), s.ppo);
+  read(r.child("limits"), s.limits);
   r.finish();
   return s;
 }

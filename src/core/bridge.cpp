@@ -1,16 +1,31 @@
 #include "core/bridge.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include "core/size_limit.hpp"
+
+#include <sstream>
 
 namespace shm::core {
 
+namespace {
+
+// The small slack keeps an exact multiple (800 m at 0.5 m) from growing a column.
+constexpr double kSlack = 1e-9;
+
+}  // namespace
+
 Mask deckAreaMask(const BridgeGeometry& g, double resolution) {
-  // The small epsilon keeps an exact multiple (800 m at 0.5 m) from growing a column.
-  Mask m(std::max(1, int(std::ceil(g.length / resolution - 1e-9))), std::max(1, int(std::ceil(g.breadth / resolution - 1e-9))),
-         resolution);
+  Mask m(int(countAlong(g.length, resolution, kSlack)), int(countAlong(g.breadth, resolution, kSlack)), resolution);
   for (const Polygon& piece : g.area) fillPolygon(m, piece, 1);
   return m;
+}
+
+void requireDeckRaster(const BridgeGeometry& g, double resolution, double bytes_per_px, double max_mb,
+                       const std::string& where, const std::string& what, const std::string& key) {
+  std::ostringstream by;
+  by.precision(6);
+  by << key << " = " << resolution << " m on the " << g.length << " x " << g.breadth << " m deck";
+  requireWithin({where, what, by.str(), countAlong(g.length, resolution, kSlack), countAlong(g.breadth, resolution, kSlack),
+                 bytes_per_px, max_mb, "limits.max_raster_mb"});
 }
 
 }  // namespace shm::core

@@ -28,6 +28,13 @@ struct BridgeGeometry {
 
 /// Raster over [0, length] x [0, breadth] at `resolution` m per pixel (> 0), 1 where a pixel's
 /// centre lies in the deck area: the deck mask shared by occupancy, coverage and the texture.
+/// Check its size with requireDeckRaster first when the resolution comes from a setting.
 Mask deckAreaMask(const BridgeGeometry& geometry, double resolution);
+
+/// Throws core::Error(where, ...) when a raster of deckAreaMask's shape at `resolution`, of
+/// `bytes_per_px` bytes a pixel, would exceed `max_mb` (limits.max_raster_mb); the message names
+/// `what` the raster is and `key`, the setting that gave the resolution.
+void requireDeckRaster(const BridgeGeometry& geometry, double resolution, double bytes_per_px, double max_mb,
+                       const std::string& where, const std::string& what, const std::string& key);
 
 }  // namespace shm::core

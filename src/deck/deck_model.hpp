@@ -3,6 +3,7 @@
 // cells have deck area, and the base the UAV starts from. Built once; never changes after.
 
 #include "config/deck.hpp"
+#include "config/limits.hpp"
 #include "core/bridge.hpp"
 #include "core/raster.hpp"
 
@@ -50,7 +51,9 @@ struct DeckModel {
 /// Builds the deck model. The cell side is deck.cell_size_m, or the camera footprint
 /// `footprint_m` when that is 0 (paper: 100 m cells, 8 x 6 on the 800 x 600 m deck); cells
 /// cover [0, length] x [0, breadth] from the deck origin. Throws core::Error("deck", ...) for
-/// a geometry without extent or area, or a non-positive cell size or coverage resolution.
-DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m);
+/// a geometry without extent or area, a non-positive cell size or coverage resolution, or a grid
+/// or coverage raster over `limits` (limits.max_grid_cells, limits.max_raster_mb).
+DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m,
+                         const config::LimitsConfig& limits = {});
 
 }  // namespace shm::deck

@@ -144,12 +144,11 @@ std::vector<Marking> laneMarkings(const core::BridgeGeometry& g) {
   return out;
 }
 
-DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, double res, std::uint64_t seed) {
+DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, double res, std::uint64_t seed,
+                              const config::LimitsConfig& limits) {
   if (!(res > 0.0)) throw core::Error("deck", "texture resolution must be positive, got " + std::to_string(res));
-  const double px = std::ceil(model.length() / res) * std::ceil(model.breadth() / res);
-  if (px > kMaxTexturePixels)
-    throw core::Error("deck", "a deck texture at " + std::to_string(res) + " m/px would have " + std::to_string(px / 1e6) +
-                                  " Mpx; use a coarser deck.resolution_m (0 = the camera GSD)");
+  core::requireDeckRaster(model.geometry, res, sizeof(std::uint8_t), limits.max_raster_mb, "deck", "deck texture",
+                          "the texture pixel (deck.resolution_m, 0 = the camera GSD)");
   DeckTexture t;
   t.on_deck = core::deckAreaMask(model.geometry, res);
   const int w = t.on_deck.width, h = t.on_deck.height;

@@ -5,6 +5,7 @@
 // a crop; off-deck pixels show the dark ground or water below. Deterministic for a seed.
 
 #include "config/deck.hpp"
+#include "config/limits.hpp"
 #include "core/raster.hpp"
 #include "deck/camera.hpp"
 #include "deck/deck_model.hpp"
@@ -21,10 +22,6 @@ struct DeckTexture {
   core::Mask on_deck;               ///< same size: 1 on the deck area
 };
 
-/// Largest texture built, pixels (64 Mpx grey); a finer resolution is refused rather than
-/// exhausting memory.
-inline constexpr double kMaxTexturePixels = 64e6;
-
 /// Texture resolution for a run: deck.resolution_m when set, else the camera's GSD (so a
 /// frame is a 1:1 crop; 0.195 m on the paper camera), m/px.
 double textureResolution(const config::DeckConfig& deck, const Camera& camera);
@@ -34,7 +31,8 @@ double textureResolution(const config::DeckConfig& deck, const Camera& camera);
 std::vector<Marking> laneMarkings(const core::BridgeGeometry& geometry);
 
 /// Renders the deck at `resolution` m/px. Throws core::Error("deck", ...) when the texture
-/// would exceed kMaxTexturePixels.
-DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, double resolution, std::uint64_t seed);
+/// would exceed limits.max_raster_mb, rather than exhausting memory.
+DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, double resolution, std::uint64_t seed,
+                              const config::LimitsConfig& limits = {});
 
 }  // namespace shm::deck

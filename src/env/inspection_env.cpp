@@ -29,6 +29,13 @@ void validate(const config::Settings& s) {
   if (!(s.uav.max_speed_mps > 0.0)) throw core::Error("env", "uav.max_speed_mps must be > 0");
 }
 
+// The occupancy rasters' size comes from traffic.occupancy_resolution_m: checked before they exist.
+traffic::Occupancy checkedOccupancy(const core::BridgeGeometry& geometry, const config::Settings& s) {
+  core::requireDeckRaster(geometry, s.traffic.occupancy_resolution_m, sizeof(std::uint8_t), s.limits.max_raster_mb, "env",
+                          "occupancy raster", "traffic.occupancy_resolution_m");
+  return traffic::Occupancy(geometry, s.traffic.occupancy_resolution_m);
+}
+
 }  // namespace
 
 std::vector<char> flyableCells(const deck::DeckModel& model) {
@@ -56,13 +63,13 @@ InspectionEnv::InspectionEnv(const config::Settings& settings, const core::Bridg
                              TrafficFactory traffic, std::shared_ptr<const detect::Detector> detector)
     : settings_((validate(settings), settings)),
       camera_(deck::makeCamera(settings.uav, settings.camera)),
-      deck_(deck::buildDeckModel(geometry, settings.deck, camera_.footprint_m)),
+      deck_(deck::buildDeckModel(geometry, settings.deck, camera_.footprint_m, settings.limits)),
       flyable_(flyableCells(deck_)),
       layout_{settings.env.obs_window, settings.env.obs_coarse},
       texture_res_(deck::textureResolution(settings.deck, camera_)),
       factory_(std::move(traffic)),
       detector_(std::move(detector)),
-      occupancy_(geometry, settings.traffic.occupancy_resolution_m) {
+      occupancy_(checkedOccupancy(geometry, settings)) {
   layout_.validate();
   if (!factory_) throw core::Error("env", "no traffic factory given");
   if (!detector_) throw core::Error("env", "no detector given");
@@ -74,7 +81,7 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   model_.seed = seed;
   model_.truth = deck::placeFeatures(deck_, settings_.cracks, features);
   renderer_.reset();  // it refers to the old texture
-  model_.texture = deck::renderDeckTexture(deck_, model_.truth, texture_res_, rng.next());
+  model_.texture = deck::renderDeckTexture(deck_, model_.truth, texture_res_, rng.next(), settings_.limits);
   renderer_ = std::make_unique<deck::FrameRenderer>(model_.texture, camera_, settings_.camera);
   traffic_.reset();  // libsumo runs one simulation per process: end the old one first
   traffic_ = factory_(rng.next());

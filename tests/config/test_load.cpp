@@ -31,6 +31,9 @@ TEST_CASE("the shipped default config equals the built-in defaults", "[config]")
   CHECK(file.traffic.flow_per_lane_vph == builtin.traffic.flow_per_lane_vph);
   CHECK(file.traffic.density == Density::High);
   CHECK(file.detect.canny.score_threshold == 0.6);
+  CHECK(file.limits.max_raster_mb == builtin.limits.max_raster_mb);
+  CHECK(file.limits.max_grid_cells == builtin.limits.max_grid_cells);
+  CHECK(file.limits.max_image_mb == builtin.limits.max_image_mb);
 }
 
 TEST_CASE("values are read over defaults", "[config]") {
@@ -61,6 +64,15 @@ TEST_CASE("out-of-range and mistyped values name key, value and range", "[config
   CHECK_THAT(errorOf("ppo:\n  minibatch: 4000\n"), Contains("must not exceed ppo.buffer"));
   CHECK_THAT(errorOf("traffic: 3\n"), Contains("traffic must be a mapping"));
   CHECK_THAT(errorOf("env:\n  reward:\n    scale: 0\n"), Contains("env.reward.scale = 0 is out of range"));
+}
+
+TEST_CASE("size limits are read and must be positive", "[config]") {
+  const Settings s = parseSettings("limits:\n  max_raster_mb: 512\n  max_grid_cells: 100\n  max_image_mb: 1.5\n");
+  CHECK(s.limits.max_raster_mb == 512.0);
+  CHECK(s.limits.max_grid_cells == 100.0);
+  CHECK(s.limits.max_image_mb == 1.5);
+  CHECK_THAT(errorOf("limits:\n  max_raster_mb: 0\n"), Contains("limits.max_raster_mb"));
+  CHECK_THAT(errorOf("limits:\n  max_grid_cells: 1e12\n"), Contains("limits.max_grid_cells"));
 }
 
 TEST_CASE("a YAML syntax error names the line", "[config]") {

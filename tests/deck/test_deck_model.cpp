@@ -45,3 +45,36 @@ TEST_CASE("a deck without area is refused", "[deck]") {
   g.area.clear();
   CHECK_THROWS_AS(buildDeckModel(g, config::DeckConfig{}, 100.0), core::Error);
 }
+
+TEST_CASE("a survey grid or coverage raster over its limit is one error naming the keys", "[deck]") {
+  const core::BridgeGeometry g = test::rectangleDeck(800, 600);
+  auto errorOf = [&](const config::DeckConfig& dc, double footprint) {
+    try {
+      buildDeckModel(g, dc, footprint);
+    } catch (const core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // uav.scan_range_m 0.01 m: 80000 x 60000 cells, more than an int holds as a product.
+  std::string msg = errorOf(config::DeckConfig{}, 0.01);
+  CHECK_THAT(msg, Catch::Contains("uav.scan_range_m"));
+  CHECK_THAT(msg, Catch::Contains("limits.max_grid_cells"));
+  CHECK_THAT(msg, Catch::Contains("80000 x 60000 (4800000000 cells)"));
+  config::DeckConfig dc;
+  dc.cell_size_m = 1e-9;  // sides beyond INT_MAX too
+  CHECK_THAT(errorOf(dc, 100.0), Catch::Contains("deck.cell_size_m"));
+  dc = {};
+  dc.coverage_resolution_m = 1e-6;  // 4.8e17 pixels
+  msg = errorOf(dc, 100.0);
+  CHECK_THAT(msg, Catch::Contains("deck.coverage_resolution_m"));
+  CHECK_THAT(msg, Catch::Contains("limits.max_raster_mb"));
+  CHECK(msg.find('\n') == std::string::npos);
+  // The limit is the setting: a grid the default allows is refused under a lower one.
+  config::LimitsConfig tight;
+  tight.max_grid_cells = 47;
+  dc.coverage_resolution_m = 2.0;
+  CHECK_THROWS_WITH(buildDeckModel(g, dc, 100.0, tight), Catch::Contains("48 cells"));
+  tight.max_grid_cells = 48;
+  CHECK(buildDeckModel(g, dc, 100.0, tight).grid.count() == 48);
+}

@@ -93,9 +93,13 @@ TEST_CASE("lane markings follow the lane geometry", "[deck]") {
   CHECK(mean(t.grey, 264, 266, 100, 1100) > 200);  // y = 26.45 m .. 26.55 m, the edge line
 }
 
-TEST_CASE("an over-fine texture is refused", "[deck]") {
+TEST_CASE("an over-fine texture is refused naming the setting and the limit", "[deck]") {
   const World w = world(1);
-  CHECK_THROWS_AS(renderDeckTexture(w.model, w.truth, 0.001, 1), core::Error);
+  CHECK_THROWS_WITH(renderDeckTexture(w.model, w.truth, 0.001, 1),
+                    Catch::Contains("deck.resolution_m") && Catch::Contains("limits.max_raster_mb"));
+  config::LimitsConfig tight;
+  tight.max_raster_mb = 0.1;  // the 120 x 60 m deck at 0.2 m is 600 x 300 px, 0.18 MB
+  CHECK_THROWS_WITH(renderDeckTexture(w.model, w.truth, 0.2, 1, tight), Catch::Contains("600 x 300 (0.18 MB)"));
 }
 
 TEST_CASE("the texture is at the camera GSD unless a resolution is configured", "[deck]") {

@@ -175,6 +175,19 @@ TEST_CASE("invalid settings are refused with the setting's name", "[env]") {
   CHECK_THROWS_WITH(InspectionEnv(s, deck, test::noTraffic(), test::canny()), Catch::Contains("cell_complete_fraction"));
 }
 
+TEST_CASE("a grid or raster too large for the limits is one error naming the key, not a crash", "[env]") {
+  const auto deck = test::rectangleDeck(800, 600);
+  config::Settings s = test::smallSettings();
+  s.uav.scan_range_m = 0.01;  // 80000 x 60000 cells: an int product overflowed, then the grid was indexed out of range
+  s.deck.cell_size_m = 0.0;
+  CHECK_THROWS_WITH(InspectionEnv(s, deck, test::noTraffic(), test::canny()),
+                    Catch::Contains("uav.scan_range_m") && Catch::Contains("limits.max_grid_cells"));
+  s = test::smallSettings();
+  s.traffic.occupancy_resolution_m = 1e-4;  // 8e6 x 6e6 pixels, 4.8e13 bytes
+  CHECK_THROWS_WITH(InspectionEnv(s, deck, test::noTraffic(), test::canny()),
+                    Catch::Contains("traffic.occupancy_resolution_m") && Catch::Contains("limits.max_raster_mb"));
+}
+
 TEST_CASE("flyable cells are the surveyable ones when connected - else the whole grid", "[env]") {
   core::BridgeGeometry g = test::rectangleDeck(100, 60);
   // An L-shaped deck: bottom row and the left column.
