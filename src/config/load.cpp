@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace shm::config {
@@ -188,6 +189,22 @@ Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOri
   return s;
 }
 
+/// Throws for a key given twice in one mapping: yaml-cpp would keep the first silently.
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& origin, const std::string& path) {
+  if (node.IsSequence())
+    for (const auto& item : node) rejectDuplicateKeys(item, origin, path);
+  if (!node.IsMap()) return;
+  std::map<std::string, int> lines;
+  for (const auto& kv : node) {
+    const std::string key = path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar();
+    const int line = kv.first.Mark().line + 1;
+    if (auto [it, fresh] = lines.emplace(key, line); !fresh)
+      throw core::Error("config", origin + ":" + std::to_string(line) + ": duplicate key '" + key + "' (first given at line " +
+                                      std::to_string(it->second) + ")");
+    rejectDuplicateKeys(kv.second, origin, key);
+  }
+}
+
 /// Writes each override into the document at its dotted key path.
 void applyOverrides(YAML::Node& root, const std::vector<Override>& overrides, OverrideOrigins& flags) {
   for (const auto& o : overrides) {
@@ -222,6 +239,7 @@ Settings parseSettings(const std::string& yaml, const std::string& origin, const
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw core::Error("config", origin + ": must be a YAML mapping at the top level");
+  rejectDuplicateKeys(root, origin, "");
   OverrideOrigins flags;
   applyOverrides(root, overrides, flags);
   return parseNode(root, origin, flags);

@@ -66,6 +66,15 @@ TEST_CASE("out-of-range and mistyped values name key, value and range", "[config
   CHECK_THAT(errorOf("env:\n  reward:\n    scale: 0\n"), Contains("env.reward.scale = 0 is out of range"));
 }
 
+TEST_CASE("a key given twice is refused naming both lines", "[config]") {
+  const std::string msg = errorOf("seed: 1\ntraffic:\n  density: low\n  warmup_s: 10\n  density: high\n");
+  CHECK_THAT(msg, Contains("test.yaml:5"));
+  CHECK_THAT(msg, Contains("duplicate key 'traffic.density'"));
+  CHECK_THAT(msg, Contains("line 3"));
+  CHECK_THAT(errorOf("seed: 1\nseed: 2\n"), Contains("test.yaml:2: duplicate key 'seed'"));
+  CHECK(errorOf("traffic:\n  max_speed_mps: 20\nuav:\n  max_speed_mps: 20\n").empty());  // one name, two sections
+}
+
 TEST_CASE("size limits are read and must be positive", "[config]") {
   const Settings s = parseSettings("limits:\n  max_raster_mb: 512\n  max_grid_cells: 100\n  max_image_mb: 1.5\n");
   CHECK(s.limits.max_raster_mb == 512.0);
