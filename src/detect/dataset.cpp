@@ -1,17 +1,20 @@
 #include "detect/dataset.hpp"
 
 #include "core/error.hpp"
+#include "core/size_limit.hpp"
 #include "detect/cv_view.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 namespace shm::detect {
 
@@ -43,12 +46,23 @@ void requireFolder(const fs::path& root, const char* cls) {
     throw core::Error("dataset", "no " + std::string(cls) + "/ folder in " + root.string() + " (" + contents(root) + ")");
 }
 
+// An image entry must be a regular file: a link may lead out of the set or to a device, and a
+// pipe or device never ends; either would change or stall the set without a word.
+void requireRegular(const fs::directory_entry& e) {
+  std::error_code ec;
+  if (e.is_symlink(ec)) throw core::Error("dataset", e.path().string() + " is a symbolic link; dataset images must be regular files");
+  if (!e.is_regular_file(ec)) throw core::Error("dataset", e.path().string() + " is not a regular file");
+}
+
 void addClass(const fs::path& root, const char* cls, bool crack, std::vector<Sample>& out) {
   const fs::path dir = root / cls;
   std::error_code ec;
   std::vector<std::string> paths;
   for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.is_regular_file() && isImage(e.path())) paths.push_back(e.path().string());
+    if (isImage(e.path())) {
+      requireRegular(e);
+      paths.push_back(e.path().string());
+    }
   if (ec) throw core::Error("dataset", "cannot list " + dir.string() + ": " + ec.message());
   if (paths.empty()) throw core::Error("dataset", "no png or jpg images in " + dir.string());
   std::sort(paths.begin(), paths.end());
@@ -90,6 +104,31 @@ std::string containerProblem(const std::vector<std::uint8_t>& b) {
   return "not a PNG or JPEG file";
 }
 
+std::uint32_t be16(const std::uint8_t* p) { return std::uint32_t(p[0]) << 8 | p[1]; }
+
+// Width and height from a PNG's IHDR or a JPEG's first frame header, or {0, 0} when the header
+// does not say: read before decoding, so an image too large to decode is refused without trying.
+std::array<std::uint32_t, 2> headerSize(const std::vector<std::uint8_t>& b) {
+  if (b.size() >= 24 && std::equal(b.begin() + 12, b.begin() + 16, "IHDR")) return {be32(&b[16]), be32(&b[20])};
+  if (b.size() < 4 || b[0] != 0xFF || b[1] != 0xD8) return {0, 0};
+  size_t at = 2;
+  while (at + 4 <= b.size() && b[at] == 0xFF) {
+    const std::uint8_t m = b[at + 1];
+    if (m == 0xFF) {  // fill byte before a marker
+      ++at;
+      continue;
+    }
+    if (m == 0x01 || (m >= 0xD0 && m <= 0xD8)) {  // markers without a length
+      at += 2;
+      continue;
+    }
+    const bool frame = m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC;
+    if (frame && at + 9 <= b.size()) return {be16(&b[at + 7]), be16(&b[at + 5])};
+    at += 2 + be16(&b[at + 2]);
+  }
+  return {0, 0};
+}
+
 }  // namespace
 
 std::vector<Sample> listDataset(const std::string& dir) {
@@ -104,12 +143,27 @@ std::vector<Sample> listDataset(const std::string& dir) {
   return out;
 }
 
-deck::Image loadSample(const std::string& path, int side) {
+deck::Image loadSample(const std::string& path, int side, double max_image_mb) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) throw core::Error("dataset", "cannot read image " + path + ": not a regular file");
+  const std::uintmax_t file_bytes = fs::file_size(path, ec);
+  if (!ec && double(file_bytes) > max_image_mb * 1e6) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "cannot read image " << path << ": the file is " << double(file_bytes) / 1e6 << " MB, over limits.max_image_mb = "
+      << max_image_mb;
+    throw core::Error("dataset", s.str());
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw core::Error("dataset", "cannot read image " + path);
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (const std::string why = containerProblem(bytes); !why.empty())
     throw core::Error("dataset", "cannot read image " + path + ": " + why);
+  const auto [w, h] = headerSize(bytes);
+  if (w == 0 || h == 0) throw core::Error("dataset", "cannot read image " + path + ": no image size in its header");
+  core::requireWithin({"dataset", "decoded image", path + " (header: " + std::to_string(w) + " x " + std::to_string(h) + " px)",
+                       double(w), double(h), 3.0, max_image_mb, "limits.max_image_mb"});
   cv::Mat bgr;
   try {
     bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);

@@ -3,8 +3,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 using namespace shm;
 namespace fs = std::filesystem;
@@ -25,6 +29,48 @@ std::string errorOf(const std::function<void()>& fn) {
     return e.what();
   }
   return "";
+}
+
+std::vector<std::uint8_t> bytesOf(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeBytes(const fs::path& p, const std::vector<std::uint8_t>& b) {
+  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+
+void put(std::vector<std::uint8_t>& b, size_t at, std::uint32_t v, int bytes) {
+  for (int k = 0; k < bytes; ++k) b[at + size_t(k)] = std::uint8_t(v >> (8 * (bytes - 1 - k)));
+}
+
+// A real PNG whose header claims `side` x `side` pixels, its IHDR checksum fixed so only the
+// size is hostile (a 32000 x 32000 bomb compresses to about a megabyte; the header is enough).
+std::vector<std::uint8_t> pngClaiming(const fs::path& dir, std::uint32_t side) {
+  deck::writePng((dir / "seed.png").string(), deck::Image(16, 16, 3, 100));
+  std::vector<std::uint8_t> b = bytesOf(dir / "seed.png");
+  put(b, 16, side, 4);
+  put(b, 20, side, 4);
+  std::uint32_t c = 0xFFFFFFFFu;  // CRC over "IHDR" and its 13 data bytes
+  for (size_t i = 12; i < 29; ++i) {
+    c ^= b[i];
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  put(b, 29, c ^ 0xFFFFFFFFu, 4);
+  return b;
+}
+
+// A real JPEG whose frame header claims `side` x `side` pixels.
+std::vector<std::uint8_t> jpegClaiming(const fs::path& dir, std::uint32_t side) {
+  deck::writePng((dir / "seed.jpg").string(), deck::Image(16, 16, 3, 100));
+  std::vector<std::uint8_t> b = bytesOf(dir / "seed.jpg");
+  for (size_t i = 2; i + 9 < b.size(); ++i)
+    if (b[i] == 0xFF && b[i + 1] == 0xC0) {
+      put(b, i + 5, side, 2);
+      put(b, i + 7, side, 2);
+      break;
+    }
+  return b;
 }
 
 }  // namespace
@@ -86,6 +132,39 @@ TEST_CASE("the dataset reader takes any size, png and jpg, and resizes to the in
   CHECK(r.channels == 3);
   CHECK(int(r.at(100, 100, 1)) == 90);
   CHECK(detect::loadSample(samples[2].path).channels == 3);  // grey files come back RGB
+  fs::remove_all(d);
+}
+
+TEST_CASE("an image too large to decode is refused from its header, before decoding", "[detect]") {
+  const fs::path d = freshDir("shm_detect_ds_bomb");
+  writeBytes(d / "bomb.png", pngClaiming(d, 32000));
+  writeBytes(d / "bomb.jpg", jpegClaiming(d, 30000));
+  writeBytes(d / "fine.png", pngClaiming(d, 16));
+  const std::string png = errorOf([&] { detect::loadSample((d / "bomb.png").string()); });
+  CHECK_THAT(png, Catch::Contains("bomb.png (header: 32000 x 32000 px)"));
+  CHECK_THAT(png, Catch::Contains("3.07e+03 MB), over limits.max_image_mb = 64"));
+  CHECK_THAT(errorOf([&] { detect::loadSample((d / "bomb.jpg").string()); }), Catch::Contains("30000 x 30000 px"));
+  CHECK(detect::loadSample((d / "fine.png").string()).width == 16);
+  // The limit is the caller's: 16 x 16 RGB is 768 bytes, and so is the file's own size checked.
+  CHECK_THAT(errorOf([&] { detect::loadSample((d / "fine.png").string(), 0, 0.0005); }),
+             Catch::Contains("over limits.max_image_mb = 0.0005"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("symbolic links and non-regular files in a dataset are refused naming them", "[detect]") {
+  const fs::path d = freshDir("shm_detect_ds_links");
+  fs::create_directories(d / "Positive");
+  fs::create_directories(d / "Negative");
+  deck::writePng((d / "Positive" / "a.png").string(), deck::Image(8, 8, 3, 100));
+  deck::writePng((d / "Negative" / "b.png").string(), deck::Image(8, 8, 3, 100));
+  REQUIRE(detect::listDataset(d.string()).size() == 2);
+  fs::create_symlink(d / "Positive" / "a.png", d / "Positive" / "link.png");
+  CHECK_THAT(errorOf([&] { detect::listDataset(d.string()); }), Catch::Contains("link.png is a symbolic link"));
+  fs::remove(d / "Positive" / "link.png");
+  REQUIRE(::mkfifo((d / "Negative" / "pipe.jpg").c_str(), 0600) == 0);  // reading it would never end
+  REQUIRE_THAT(errorOf([&] { detect::listDataset(d.string()); }), Catch::Contains("pipe.jpg is not a regular file"));
+  CHECK_THAT(errorOf([&] { detect::loadSample((d / "Negative" / "pipe.jpg").string()); }),
+             Catch::Contains("not a regular file"));
   fs::remove_all(d);
 }
 
