@@ -1,10 +1,12 @@
 // shm_train: trains the PPO inspection policy (Sec. V, Table II) on a bridge with traffic. Settings
 // come from --config plus flags; rl::train writes learning_curve.csv, eval.csv, checkpoint.shmnn
-// (atomically, every --checkpoint-every steps) and policy.shmnn into --out. The settings of a run are
-// kept in DIR/train_args.txt, so `shm_train --resume DIR` continues it with the same settings and
-// ends with the same files as an uninterrupted run (timing columns aside); the stored settings include
-// the checkpoint and evaluation schedule. Ctrl-C (or --stop-after) stops after the current update
-// with a checkpoint.
+// (atomically, every --checkpoint-every-s seconds of wall time, default 300, every --checkpoint-every
+// steps if given, and at the end) and policy.shmnn into --out. The settings of a run are kept in
+// DIR/train_args.txt, so `shm_train --resume DIR` continues it with the same settings and ends with
+// the same files as an uninterrupted run (timing columns aside); the stored settings include the
+// evaluation schedule and the step schedule of checkpoints. A run killed before its first checkpoint
+// is started again from its stored settings. SIGINT and SIGTERM (or --stop-after) stop at the end of
+// the current rollout or update with a checkpoint; the exit code is then 128 + the signal's number.
 //
 // Traffic (--traffic): "recorded" (default) runs SUMO once, records --traffic-record simulated
 // seconds after warm-up and replays that loop, each episode from an offset its seed fixes: the env
@@ -49,8 +51,15 @@ namespace {
 const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
 const char* kArgsFile = "train_args.txt";
 
+// Set by the handler, read by the trainer between rollouts and updates (a lock-free atomic store is
+// async-signal-safe).
 std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop = true; }
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+extern "C" void onSignal(int sig) {
+  g_signal = sig;
+  g_stop = true;
+}
 
 int fail(const std::string& msg) { return apps::fail("shm_train", msg); }
 
@@ -74,7 +83,7 @@ struct RunArgs {
     app.add_option("--traffic", traffic, "recorded (default) | per-episode | continuing, see --help text above");
     app.add_option("--traffic-record", record, "simulated seconds of traffic recorded for --traffic recorded (default 3600)");
     app.add_option("--set", set, "config override KEY=VALUE, e.g. --set ppo.epochs=10 (repeatable)");
-    app.add_option("--checkpoint-every", checkpoint_every, "steps between checkpoints (default: 10 rollouts)");
+    app.add_option("--checkpoint-every", checkpoint_every, "steps between checkpoints (default: none by steps)");
     app.add_option("--eval-every", eval_every, "steps between greedy evaluations (default: a tenth of --steps)");
     app.add_option("--eval-episodes", eval_episodes, "episodes per evaluation, 0 = none (default 5)");
   }
@@ -149,18 +158,21 @@ std::string fmt(double v, int digits = 1) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGPIPE, SIG_IGN);  // a closed stderr pipe is a write error, not a silent death
   dist::Communicator comm(argc, argv);
   const bool root = comm.rank() == 0;
   CLI::App app{"shm_train: PPO training of the UAV inspection policy on a bridge with SUMO traffic (SHM-Traffic)"};
   app.set_version_flag("--version", "shm_train " SHM_VERSION);
   RunArgs run;
   run.addTo(app);
-  std::string out, resume, stopAfter;
+  std::string out, resume, stopAfter, checkpointSeconds = "300";
   bool quiet = false;
   app.add_option("--out", out, "output directory (learning_curve.csv, eval.csv, checkpoint.shmnn, policy.shmnn)");
   app.add_option("--resume", resume, "continue the run in DIR from its checkpoint, with its stored settings");
   app.add_option("--stop-after", stopAfter,
                  "stop with a checkpoint once this invocation has trained this many steps (continue with --resume)");
+  app.add_option("--checkpoint-every-s", checkpointSeconds,
+                 "wall-clock seconds between checkpoints, 0 = none by time (default 300; not stored with the run)");
   app.add_flag("--quiet", quiet, "no progress lines");
   if (auto code = apps::parse(app, argc, argv, "shm_train")) return *code;
   quiet = quiet || !root;
@@ -250,8 +262,17 @@ int main(int argc, char** argv) {
     if (envOpts.traffic == experiment::TrafficMode::Continuing && topts.eval_episodes > 0)
       return fail("--traffic: 'continuing' traffic cannot replay the training episode after an evaluation; "
                   "add --eval-episodes 0 or use --traffic recorded");
-    if (topts.resume && !fs::exists(dir / "checkpoint.shmnn"))
-      return fail("--resume: no checkpoint in '" + resume + "'");
+    {
+      char* end = nullptr;
+      topts.checkpoint_every_s = std::strtod(checkpointSeconds.c_str(), &end);
+      if (checkpointSeconds.empty() || *end != '\0' || !(topts.checkpoint_every_s >= 0) ||
+          !std::isfinite(topts.checkpoint_every_s))
+        return fail("--checkpoint-every-s: '" + checkpointSeconds + "' must be a number of seconds >= 0");
+    }
+    topts.interrupt = &g_stop;
+    // A run killed before its first checkpoint left its settings and nothing to continue from.
+    const bool restart = topts.resume && !fs::exists(dir / "checkpoint.shmnn");
+    if (restart) topts.resume = false;
 
     // Flags checked: build the env (this reads the net and starts SUMO, which may still reject
     // them), and only then write into the output directory.
@@ -266,6 +287,9 @@ int main(int argc, char** argv) {
       if (ec) throw core::Error("--out", "cannot create '" + dir.string() + "': " + ec.message());
       if (!topts.resume) writeArgsFile(dir / kArgsFile, tokens);
     }
+    if (restart && root)  // said even with --quiet: the user asked to continue and gets a fresh start
+      std::fprintf(stderr, "shm_train: no checkpoint in '%s' yet: starting the run again from its stored settings\n",
+                   dir.string().c_str());
     if (!quiet) {
       const deck::Grid& g = env.deck().grid;
       std::fprintf(stderr, "shm_train: %s, grid %dx%d of %.0f m, %d surveyable cells, observation %d, detector %s, "
@@ -308,7 +332,7 @@ int main(int argc, char** argv) {
                            fmt(log.mean_reward) + "  time " + fmt(it == log.info.end() ? NAN : it->second, 0) +
                            " s  eval " + fmt(lastEval) + "  " + fmt(log.steps_per_second, 0) + " steps/s");
       if (stopAfterSteps > 0 && log.steps - firstSteps >= stopAfterSteps) planned = true;
-      return !g_stop.load() && !planned;
+      return !planned;
     };
     const rl::TrainResult res = rl::train(env, settings.ppo, topts, callback);
     if (progress) progress->finish();
@@ -316,7 +340,7 @@ int main(int argc, char** argv) {
     if (res.stopped) {
       std::fprintf(stderr, "shm_train: stopped at step %lld after %s; continue with: shm_train --resume %s\n",
                    (long long)res.steps, core::formatDuration(wall).c_str(), dir.string().c_str());
-      return planned ? 0 : 130;
+      return planned ? 0 : 128 + g_signal.load();
     }
     if (!quiet)
       std::fprintf(stderr, "shm_train: %lld steps, %lld updates in %s; final eval mean reward %s; wrote %s\n",
@@ -328,9 +352,13 @@ int main(int argc, char** argv) {
     const int code = fail(e.what());
     if (running && comm.size() > 1) comm.abort(code);
     return code;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "shm_train: %s\n", e.what());
-    if (running && comm.size() > 1) comm.abort(1);
-    return 1;
+  } catch (const std::bad_alloc&) {
+    const int code = fail("out of memory (std::bad_alloc) while setting up or training");
+    if (running && comm.size() > 1) comm.abort(code);
+    return code;
+  } catch (const std::exception& e) {  // a library's own exception (filesystem, say): one line too
+    const int code = fail(e.what());
+    if (running && comm.size() > 1) comm.abort(code);
+    return code;
   }
 }

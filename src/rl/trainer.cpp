@@ -177,6 +177,21 @@ bool crossed(std::int64_t before, std::int64_t after, std::int64_t every) {
   return every > 0 && before / every != after / every;
 }
 
+// Rank 0's flags, the same on every rank (each rank's own signal handler and clock may disagree).
+template <std::size_t N>
+std::array<bool, N> rootFlags(const Collective* group, std::array<bool, N> flags) {
+  if (!group) return flags;
+  std::array<float, N> f{};
+  for (std::size_t i = 0; i < N; ++i) f[i] = flags[i] ? 1.0f : 0.0f;
+  group->broadcast(f);
+  for (std::size_t i = 0; i < N; ++i) flags[i] = f[i] != 0.0f;
+  return flags;
+}
+
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 }  // namespace
 
 void savePolicy(const std::string& path, const ActorCritic<float>& model) {
@@ -234,13 +249,30 @@ TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& op
     evals.emplace(dir / "eval.csv", "update,steps,episodes,mean_reward,mean_length", opts.resume, updates);
   }
 
+  const auto interrupted = [&opts] { return opts.interrupt && opts.interrupt->load(); };
+  const std::function<double()> clock = opts.clock ? opts.clock : steadySeconds;
+  double last_checkpoint_s = clock();
+  const auto checkpoint = [&](const Collector& state) {
+    const std::vector<std::string> states = group ? group->gather(state.saveState())
+                                                  : std::vector<std::string>{state.saveState()};
+    if (root) saveCheckpoint(res.checkpoint_path, ppo, opts.seed, updates, states);
+    last_checkpoint_s = clock();
+  };
+
   RolloutBuffer buf(cfg.buffer, env.observationSize(), env.numActions());
   collector.restore(env);
   while (updates < total) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t steps_before = collector.steps() * ranks;
+    const Collector before = collector;  // what a checkpoint holds if an interrupt ends this rollout
     core::Rng rng(deriveSeed(seed, Stream::Rollout, std::uint64_t(updates)));
     collector.collect(env, ppo.model(), buf, cfg, rng);
+    if (rootFlags<1>(group, {root && interrupted()})[0]) {
+      collector = before;
+      if (updates > 0) checkpoint(collector);  // before the first update there is nothing to keep
+      res.stopped = true;
+      break;
+    }
     UpdateLog log;
     log.stats = ppo.update(buf, updates, ppo.learningRate(updates, total));
     log.update = ++updates;
@@ -282,17 +314,15 @@ TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& op
       curve->row(row.str());
     }
 
-    bool go_on = root && callback ? callback(log) : true;
-    if (group) {  // rank 0's callback decides for every rank
-      std::array<float, 1> flag{go_on ? 1.0f : 0.0f};
-      group->broadcast(flag);
-      go_on = flag[0] != 0.0f;
+    bool go_on = true, due = false;
+    if (root) {
+      go_on = (!callback || callback(log)) && !interrupted();
+      due = opts.checkpoint_every_s > 0 && clock() - last_checkpoint_s >= opts.checkpoint_every_s;
     }
-    if (last || !go_on || crossed(steps_before, log.steps, opts.checkpoint_every)) {
-      const std::vector<std::string> states = group ? group->gather(collector.saveState())
-                                                    : std::vector<std::string>{collector.saveState()};
-      if (root) saveCheckpoint(res.checkpoint_path, ppo, opts.seed, updates, states);
-    }
+    const std::array<bool, 2> decided = rootFlags<2>(group, {go_on, due});
+    go_on = decided[0];
+    due = decided[1];
+    if (last || !go_on || due || crossed(steps_before, log.steps, opts.checkpoint_every)) checkpoint(collector);
     if (!go_on && !last) {
       res.stopped = true;
       res.last_eval = {};

@@ -8,6 +8,14 @@
 // (the final actor and critic, the file `--policy ppo --model` loads). A resumed run continues from
 // checkpoint.shmnn and ends with the same files as an uninterrupted run (timing columns aside).
 //
+// Checkpoints are written at the end, on a stop, every checkpoint_every steps and every
+// checkpoint_every_s seconds of wall time (checked after each update), so a killed run loses at most
+// that much work plus one update. An interrupt (a flag a signal handler sets) is looked at after each
+// rollout and after each update: after a rollout the checkpoint holds the state before it (the
+// resumed run collects that rollout again, drawing the same numbers; during the first rollout there
+// is nothing to keep and no checkpoint is written), after an update the state after it. Where a
+// checkpoint falls changes nothing in the run's results.
+//
 // Data-parallel training (TrainOptions::group with N ranks, DD-PPO / OpenAI baselines' MpiAdam): every
 // rank collects its own rollouts on its own env with rankSeed(seed, rank); the minibatch gradients are
 // summed over the ranks and divided by N, so every rank takes the same Adam step from the same
@@ -23,6 +31,7 @@
 #include "rl/evaluate.hpp"
 #include "rl/ppo.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -35,7 +44,11 @@ struct TrainOptions {
   std::int64_t steps = 0;                 ///< environment steps, rounded up to whole rollouts of cfg.buffer
   std::uint64_t seed = 1;                 ///< every random draw of the run follows from it
   std::string out_dir;                    ///< created if missing
-  std::int64_t checkpoint_every = 0;      ///< steps between checkpoints; 0 = only at the end (or on stop)
+  std::int64_t checkpoint_every = 0;      ///< steps between checkpoints; 0 = none by steps
+  double checkpoint_every_s = 300;        ///< wall-clock seconds between checkpoints; 0 = none by time
+  std::function<double()> clock;          ///< monotonic seconds for checkpoint_every_s; empty = steady_clock
+  const std::atomic<bool>* interrupt = nullptr;  ///< once true, stop with a checkpoint at the next rollout
+                                                 ///< or update boundary (set by a signal handler)
   std::int64_t eval_every = 0;            ///< steps between greedy evaluations; 0 = only at the end
   int eval_episodes = 5;                  ///< episodes per evaluation; 0 = no evaluation
   bool resume = false;                    ///< continue from out_dir/checkpoint.shmnn
@@ -67,13 +80,14 @@ using TrainCallback = std::function<bool(const UpdateLog&)>;
 
 struct TrainResult {
   std::int64_t updates = 0, steps = 0;
-  bool stopped = false;        ///< the callback asked to stop before the step budget was reached
+  bool stopped = false;        ///< the callback or the interrupt stopped training before the step budget
   EvalResult last_eval;        ///< the final evaluation (empty when eval_episodes is 0 or stopped early)
   std::string policy_path, checkpoint_path, curve_path;
   nn::Vec<float> final_params;  ///< flatParams() of the trained networks (the same on every rank)
 };
 
-/// Trains a PPO actor-critic on `env` for opts.steps steps. Throws core::Error on bad options, an
+/// Trains a PPO actor-critic on `env` for opts.steps steps; on a stop, `updates` and `steps` are those
+/// the checkpoint holds. Throws core::Error on bad options, an
 /// unreadable or mismatched checkpoint on resume (another architecture, a corrupt file, another seed,
 /// another number of ranks), unwritable output, or ranks whose parameters diverged.
 TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& opts, const TrainCallback& callback = {});

@@ -1,17 +1,22 @@
 // shm_train as a user runs it: a tiny training run on the shipped bridge without traffic writes the
 // policy, the learning curve and a checkpoint; a run stopped half-way and resumed ends with the same
-// policy bytes and curve as an uninterrupted one; bad input exits 2 with one line naming it.
+// policy bytes and curve as an uninterrupted one, whether it was stopped by --stop-after, by SIGTERM or
+// killed before its first checkpoint; bad input exits 2 with one line naming it.
 
 #include <catch2/catch.hpp>
 
 #include "run_tool.hpp"
 
 #include <algorithm>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
@@ -48,6 +53,29 @@ fs::path tinyConfig(const fs::path& dir) {
                       "env:\n  max_steps: 150\n"
                       "ppo:\n  hidden: [16, 16]\n  buffer: 64\n  minibatch: 32\n  epochs: 2\n";
   return p;
+}
+
+/// Starts `shm_train --quiet args` in the background, sends it SIGTERM once `curve` has `rows` lines
+/// (the trainer is then past its setup), and returns its exit code and stderr.
+Result terminateAfterRows(const std::string& args, const fs::path& curve, int rows) {
+  const fs::path err = curve.parent_path().parent_path() / "term.err";
+  const std::string script = std::string(SHM_TRAIN) + " --quiet " + args + " 2>" + err.string() + " >/dev/null & pid=$!; " +
+                             "while [ \"$(cat " + curve.string() + " 2>/dev/null | wc -l)\" -lt " + std::to_string(rows) +
+                             " ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -TERM $pid; wait $pid; exit $?";
+  const int status = std::system(("sh -c '" + script + "'").c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+}
+
+/// Checks that the runs in `a` and `b` ended with the same files (the curve's timing column aside).
+void checkSameRun(const fs::path& a, const fs::path& b) {
+  CHECK(slurp(a / "policy.shmnn") == slurp(b / "policy.shmnn"));
+  CHECK(slurp(a / "checkpoint.shmnn") == slurp(b / "checkpoint.shmnn"));
+  const std::vector<std::string> ca = lines(slurp(a / "learning_curve.csv"));
+  const std::vector<std::string> cb = lines(slurp(b / "learning_curve.csv"));
+  REQUIRE(cb.size() == ca.size());
+  for (size_t i = 0; i < ca.size(); ++i) CHECK(withoutTiming(ca[i]) == withoutTiming(cb[i]));
+  CHECK(slurp(a / "eval.csv") == slurp(b / "eval.csv"));
+  CHECK(slurp(a / "train_args.txt") == slurp(b / "train_args.txt"));
 }
 
 }  // namespace
@@ -113,6 +141,53 @@ TEST_CASE("a stopped and resumed run ends like an uninterrupted one", "[apps][tr
   fs::remove_all(dir);
 }
 
+TEST_CASE("a run killed before its first checkpoint is started again by --resume", "[apps][train]") {
+  const fs::path dir = scratch("restart");
+  const std::string common = "--config " + tinyConfig(dir).string() + " --steps 192 --seed 3 --eval-episodes 1";
+  const fs::path whole = dir / "whole", killed = dir / "killed";
+  Result a = run(common + " --out " + whole.string());
+  INFO(a.err);
+  REQUIRE(a.code == 0);
+  Result b = run(common + " --out " + killed.string());
+  REQUIRE(b.code == 0);
+  // What kill -9 after two updates leaves when the first checkpoint was not due yet.
+  fs::remove(killed / "checkpoint.shmnn");
+  fs::remove(killed / "policy.shmnn");
+  const std::vector<std::string> curve = lines(slurp(killed / "learning_curve.csv"));
+  std::ofstream(killed / "learning_curve.csv", std::ios::trunc) << curve[0] << "\n" << curve[1] << "\n" << curve[2] << "\n";
+
+  Result again = run("--resume " + killed.string());
+  INFO(again.err);
+  REQUIRE(again.code == 0);
+  CHECK(again.err.find("no checkpoint in '" + killed.string() + "' yet: starting the run again") != std::string::npos);
+  checkSameRun(whole, killed);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("SIGTERM stops with a checkpoint the run resumes from, bit for bit", "[apps][train]") {
+  const fs::path dir = scratch("sigterm");
+  const std::string common = "--config " + tinyConfig(dir).string() + " --steps 640000 --seed 5 --eval-every 256 "
+                             "--eval-episodes 1";
+  const fs::path whole = dir / "whole", parts = dir / "parts";
+  Result t = terminateAfterRows(common + " --out " + parts.string(), parts / "learning_curve.csv", 3);
+  INFO(t.err);
+  REQUIRE(t.code == 128 + SIGTERM);
+  CHECK(t.err.find("stopped at step") != std::string::npos);
+  REQUIRE(fs::is_regular_file(parts / "checkpoint.shmnn"));
+  const long done = long(lines(slurp(parts / "learning_curve.csv")).size()) - 1;  // updates the checkpoint holds
+  REQUIRE(done >= 2);
+
+  // Three updates more after the resume, against a run stopped there without interruption.
+  Result r = run("--resume " + parts.string() + " --stop-after 192");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  Result a = run(common + " --stop-after " + std::to_string(64 * (done + 3)) + " --out " + whole.string());
+  INFO(a.err);
+  REQUIRE(a.code == 0);
+  checkSameRun(whole, parts);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("bad input fails with one line naming it, exit 2", "[apps][train]") {
   const fs::path dir = scratch("bad");
   const fs::path out = dir / "out";
@@ -137,6 +212,10 @@ TEST_CASE("bad input fails with one line naming it, exit 2", "[apps][train]") {
       {tiny + " --steps 64 --set ppo.clip=-1 --out " + out.string(), "ppo.clip"},
       {tiny + " --steps 64 --eval-episodes -1 --out " + out.string(), "--eval-episodes"},
       {tiny + " --steps 64 --checkpoint-every x --out " + out.string(), "--checkpoint-every"},
+      {tiny + " --steps 64 --checkpoint-every-s -5 --out " + out.string(), "--checkpoint-every-s: '-5'"},
+      {tiny + " --steps 64 --checkpoint-every-s inf --out " + out.string(), "--checkpoint-every-s: 'inf'"},
+      // Past validation, an allocation the machine cannot make: still one line and exit 2.
+      {tiny + " --steps 64 --set ppo.buffer=2000000000 --out " + out.string(), "out of memory"},
       {tiny + " --steps 64 --net " + (dir / "missing.net.xml").string() + " --out " + out.string(), "missing.net.xml"},
       {tiny + " --steps 64 --net " + (dir / "not_a_net.xml").string() + " --out " + out.string(), "not_a_net.xml"},
       {"--config " + (dir / "missing.yaml").string() + " --steps 64 --out " + out.string(), "--config: cannot read"},

@@ -7,6 +7,7 @@
 #include "twin_group.hpp"
 #include "rl/trainer.hpp"
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -129,6 +130,134 @@ TEST_CASE("a stopped and resumed run ends bit for bit where the uninterrupted ru
   CHECK(slurp(whole / "eval.csv") == slurp(split / "eval.csv"));
   fs::remove_all(whole);
   fs::remove_all(split);
+}
+
+namespace {
+
+// The gridworld, raising `flag` at its `at`-th step: an interrupt that arrives during a rollout.
+class InterruptingGridworld final : public Env {
+public:
+  InterruptingGridworld(std::atomic<bool>& flag, long at) : flag_(flag), at_(at) {}
+  Observation reset(std::uint64_t seed) override { return inner_.reset(seed); }
+  StepResult step(int action) override {
+    if (++steps_ == at_) flag_ = true;
+    return inner_.step(action);
+  }
+  ActionMask actionMask() const override { return inner_.actionMask(); }
+  int observationSize() const override { return inner_.observationSize(); }
+  int numActions() const override { return inner_.numActions(); }
+
+private:
+  test::Gridworld inner_;
+  std::atomic<bool>& flag_;
+  long at_, steps_ = 0;
+};
+
+// Resumes the run in `split` to its end and checks every file against the uninterrupted run in `whole`.
+void resumeAndCompare(const fs::path& whole, TrainOptions o) {
+  o.resume = true;
+  o.interrupt = nullptr;
+  test::Gridworld fresh;
+  const TrainResult r = train(fresh, smallConfig(), o);
+  CHECK_FALSE(r.stopped);
+  const fs::path split(o.out_dir);
+  CHECK(slurp(whole / "checkpoint.shmnn") == slurp(split / "checkpoint.shmnn"));
+  CHECK(slurp(whole / "policy.shmnn") == slurp(split / "policy.shmnn"));
+  CHECK(rowsWithoutTiming(whole / "learning_curve.csv") == rowsWithoutTiming(split / "learning_curve.csv"));
+  CHECK(slurp(whole / "eval.csv") == slurp(split / "eval.csv"));
+}
+
+}  // namespace
+
+TEST_CASE("checkpoints follow the wall clock as well as the steps, and the end", "[rl]") {
+  test::Gridworld env;
+  const fs::path whole = freshDir("clock_whole"), d = freshDir("clock");
+  train(env, smallConfig(), options(whole, 96 * 8));
+  TrainOptions o = options(d, 96 * 8);
+  double now = 0;
+  o.clock = [&now] { return now; };
+  o.checkpoint_every_s = 250;
+  // Each update takes 100 s on this clock; the callback sees the checkpoint as the last update left it.
+  std::vector<std::int64_t> written;  // updates after which checkpoint.shmnn changed
+  std::string last;
+  const TrainResult r = train(env, smallConfig(), o, [&](const UpdateLog& log) {
+    const std::string cur = slurp(d / "checkpoint.shmnn");
+    if (cur != last) written.push_back(log.update - 1);
+    last = cur;
+    now += 100;
+    return true;
+  });
+  CHECK(r.updates == 8);
+  CHECK(written == std::vector<std::int64_t>{3, 6});  // at 300 s and 600 s
+  CHECK(slurp(d / "checkpoint.shmnn") != last);           // and at the end
+  CHECK(slurp(whole / "checkpoint.shmnn") == slurp(d / "checkpoint.shmnn"));
+
+  // A run killed after the checkpoint of update 6 resumes from it to the same end.
+  fs::remove_all(d);
+  now = 0;
+  o.steps = 96 * 8;
+  std::string at6;
+  train(env, smallConfig(), o, [&](const UpdateLog& log) {
+    if (log.update == 7) at6 = slurp(d / "checkpoint.shmnn");
+    now += 100;
+    return log.update < 7;
+  });
+  // As if killed after update 7 before its checkpoint: the one of update 6 is what is on disk.
+  { std::ofstream(d / "checkpoint.shmnn", std::ios::binary | std::ios::trunc) << at6; }
+  o.checkpoint_every_s = 0;
+  o.clock = {};
+  resumeAndCompare(whole, o);
+  fs::remove_all(whole);
+  fs::remove_all(d);
+}
+
+TEST_CASE("an interrupt stops with a checkpoint after the update or the rollout it arrives in", "[rl]") {
+  const fs::path whole = freshDir("int_whole"), d = freshDir("int");
+  {
+    test::Gridworld env;
+    train(env, smallConfig(), options(whole, 500));
+  }
+  SECTION("during the callback of update 2: the checkpoint holds 2 updates") {
+    std::atomic<bool> flag{false};
+    TrainOptions o = options(d, 500);
+    o.checkpoint_every_s = 0;
+    o.interrupt = &flag;
+    test::Gridworld env;
+    const TrainResult r = train(env, smallConfig(), o, [&](const UpdateLog& log) {
+      if (log.update == 2) flag = true;
+      return true;
+    });
+    CHECK(r.stopped);
+    CHECK(r.updates == 2);
+    CHECK(rowsWithoutTiming(d / "learning_curve.csv").size() == 1 + 2);
+    resumeAndCompare(whole, o);
+  }
+  SECTION("during the rollout of update 3: the checkpoint holds the 2 updates before it") {
+    std::atomic<bool> flag{false};
+    TrainOptions o = options(d, 500);
+    o.checkpoint_every_s = 0;
+    o.interrupt = &flag;
+    InterruptingGridworld env(flag, 96 * 2 + 40);
+    const TrainResult r = train(env, smallConfig(), o);
+    CHECK(r.stopped);
+    CHECK(r.updates == 2);
+    CHECK(r.steps == 96 * 2);
+    resumeAndCompare(whole, o);
+  }
+  SECTION("during the very first rollout: nothing to keep, no checkpoint") {
+    std::atomic<bool> flag{false};
+    TrainOptions o = options(d, 500);
+    o.interrupt = &flag;
+    InterruptingGridworld env(flag, 10);
+    const TrainResult r = train(env, smallConfig(), o);
+    CHECK(r.stopped);
+    CHECK(r.updates == 0);
+    CHECK(r.steps == 0);
+    CHECK_FALSE(fs::exists(d / "checkpoint.shmnn"));
+    CHECK(rowsWithoutTiming(d / "learning_curve.csv").size() == 1);
+  }
+  fs::remove_all(whole);
+  fs::remove_all(d);
 }
 
 TEST_CASE("resuming from a corrupt, foreign-architecture, other-seed or missing checkpoint fails clearly", "[rl]") {
