@@ -1,6 +1,11 @@
-# Thin mains: command line into the experiment module.
+# Thin mains: command line into the experiment module. cli.cpp: what every tool does with its
+# command line and its failures.
+add_library(shm_apps_cli STATIC cli.cpp)
+target_link_libraries(shm_apps_cli PUBLIC CLI11::CLI11 PRIVATE shm::core)
+shm_set_warnings(shm_apps_cli)
+
 add_executable(shm_cosim shm_cosim.cpp)
-target_link_libraries(shm_cosim PRIVATE shm::experiment shm::dist CLI11::CLI11)
+target_link_libraries(shm_cosim PRIVATE shm_apps_cli shm::experiment shm::dist)
 target_compile_definitions(shm_cosim PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shm_set_warnings(shm_cosim)
 
@@ -26,7 +31,7 @@ foreach(tool shm_detect shm_train_cnn)
   if(TARGET shm::detect AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}.cpp)
     add_executable(app_${tool} ${tool}.cpp)
     set_target_properties(app_${tool} PROPERTIES OUTPUT_NAME ${tool})
-    target_link_libraries(app_${tool} PRIVATE shm::detect CLI11::CLI11 nlohmann_json::nlohmann_json)
+    target_link_libraries(app_${tool} PRIVATE shm_apps_cli shm::detect nlohmann_json::nlohmann_json)
     target_compile_definitions(app_${tool} PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     shm_set_warnings(app_${tool})
   endif()
@@ -35,7 +40,7 @@ endforeach()
 # PPO training (Table II learner on the inspection env).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/shm_train.cpp)
   add_executable(shm_train shm_train.cpp)
-  target_link_libraries(shm_train PRIVATE shm::experiment shm::rl shm::dist shm::env shm::traffic shm::detect CLI11::CLI11)
+  target_link_libraries(shm_train PRIVATE shm_apps_cli shm::experiment shm::rl shm::dist shm::env shm::traffic shm::detect)
   target_compile_definitions(shm_train PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   shm_set_warnings(shm_train)
 endif()

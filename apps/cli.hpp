@@ -1,33 +1,37 @@
 #pragma once
-// What every tool does with its command line: --help and --version exit 0, and any bad input is
-// one line "tool: what was wrong" with exit code 2.
+// What every tool does with its command line and its failures: --help and --version exit 0; bad
+// input, a missing file or a failed backend is one line "tool: what was wrong" and exit code 2; an
+// internal fault (a broken invariant, an unknown exception) is one line asking for a report and exit
+// code 3. No exception ends a tool by a signal, and a closed pipe or socket (SIGPIPE) is an error
+// like any other instead of a silent death.
 
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 
 namespace shm::apps {
 
-/// Prints "tool: msg" on stderr and returns the bad-input exit code, 2.
-inline int fail(const char* tool, const std::string& msg) {
-  std::fprintf(stderr, "%s: %s\n", tool, msg.c_str());
-  return 2;
-}
+constexpr int kExitBadInput = 2;  ///< bad input, unreadable file, failed backend
+constexpr int kExitInternal = 3;  ///< a fault in the tool itself: please report it
+
+/// Prints "tool: msg" on stderr as one line (newlines inside `msg` become spaces) and returns 2.
+int fail(const char* tool, const std::string& msg);
 
 /// Parses the command line; returns the exit code when the tool should stop (help, version, error).
-inline std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool) {
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(tool, e.what());
-  }
-  return std::nullopt;
-}
+std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool);
+
+/// Runs a tool's work: ignores SIGPIPE, makes std::terminate print one line and exit 3, and turns
+/// every exception escaping `body` into one line and exit 2 (std::exception) or 3 (std::logic_error,
+/// anything else). `speak` false keeps the line to itself (MPI ranks other than 0: rank 0 reports).
+int guard(const char* tool, const std::function<int()>& body, bool speak = true);
+
+/// Validator: a whole number >= 0 (a seed), so "-1" is refused instead of wrapping to 2^64 - 1.
+extern const CLI::Validator kNonNegativeInteger;
+/// Validator: a positive, finite number of seconds (not inf, not nan).
+extern const CLI::Validator kPositiveSeconds;
+/// Validator: a path that is not a directory (a YAML config); a missing file is the loader's to report.
+extern const CLI::Validator kNotADirectory;
 
 }  // namespace shm::apps

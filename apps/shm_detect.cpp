@@ -34,13 +34,14 @@ int main(int argc, char** argv) {
   app.add_option("--detector", detector, "detector: canny or cnn")->check(CLI::IsMember({"canny", "cnn"}));
   app.add_option("--model", model, "CNN weights (default: the shipped models/crack_cnn.shmnn)");
   app.add_option("--dataset", dataset, "folder with Positive/ and Negative/ images (any size, png or jpg)");
-  app.add_option("--config", configPath, "YAML config for the detector settings (default: paper defaults)");
+  app.add_option("--config", configPath, "YAML config for the detector settings (default: paper defaults)")
+      ->check(apps::kNotADirectory);
   app.add_flag("--quiet", quiet, "no progress line");
   app.add_option("images", images, "images to classify, one verdict line each");
   if (auto code = apps::parse(app, argc, argv, "shm_detect")) return *code;
   if (dataset.empty() == images.empty()) return fail("give either --dataset DIR or one or more IMAGE paths");
 
-  try {
+  return apps::guard("shm_detect", [&] {
     config::Settings settings = config::loadSettings(configPath);
     settings.detect.kind = detector == "cnn" ? config::DetectorKind::Cnn : config::DetectorKind::Canny;
     if (!model.empty()) settings.detect.cnn.model = model;
@@ -63,7 +64,5 @@ int main(int argc, char** argv) {
       std::cout << j.dump() << '\n';
     }
     return 0;
-  } catch (const core::Error& e) {
-    return fail(e.what());
-  }
+  });
 }

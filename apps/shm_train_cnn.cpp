@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   app.add_option("--lr", o.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
   app.add_option("--tile", o.tile_px, "net input side, pixels")->check(CLI::Range(32, 512));
   app.add_option("--out", out, "where to write the trained weights");
-  app.add_option("--seed", seed, "seed: data sets and training are reproducible from it");
+  app.add_option("--seed", seed, "seed: data sets and training are reproducible from it")->check(apps::kNonNegativeInteger);
   app.add_flag("--quiet", quiet, "no progress line");
   if (auto code = apps::parse(app, argc, argv, "shm_train_cnn")) return *code;
   const int modes = !makeDataset.empty() + !makeTiles.empty() + !datasets.empty();
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   if (o.train_last_conv && !o.freeze_conv) return fail("--train-last-conv needs --freeze-conv");
   o.seed = seed;
 
-  try {
+  return apps::guard("shm_train_cnn", [&] {
     if (!makeDataset.empty()) {
       detect::writeSyntheticDataset(makeDataset, images, seed, quiet);
       std::cout << nlohmann::json{{"dataset", makeDataset}, {"images", images}, {"seed", seed}}.dump() << std::endl;
@@ -115,7 +115,5 @@ int main(int argc, char** argv) {
     if (datasets.size() > 1) line["heldout_by_dataset"] = perSet;
     std::cout << line.dump() << std::endl;
     return 0;
-  } catch (const core::Error& e) {
-    return fail(e.what());
-  }
+  });
 }

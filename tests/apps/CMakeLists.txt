@@ -5,3 +5,10 @@ add_dependencies(test_apps shm_cosim)
 shm_add_test(test_shm_train SOURCES test_shm_train.cpp DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_shm_train PRIVATE SHM_TRAIN="$<TARGET_FILE:shm_train>")
 add_dependencies(test_shm_train shm_train)
+
+shm_add_test(test_cli SOURCES test_cli.cpp DEPS shm_apps_cli shm::core)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+
+shm_add_test(test_shm_detect SOURCES test_shm_detect.cpp)
+target_compile_definitions(test_shm_detect PRIVATE SHM_DETECT="$<TARGET_FILE:app_shm_detect>")
+add_dependencies(test_shm_detect app_shm_detect)

@@ -1,0 +1,116 @@
+#include "cli.hpp"
+
+#include "core/error.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <new>
+#include <stdexcept>
+
+#include <unistd.h>
+
+namespace shm::apps {
+namespace {
+
+const char* g_tool = "tool";
+
+std::string oneLine(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+int internalFault(const char* tool, const std::string& what) {
+  std::fprintf(stderr, "%s: internal fault: %s (please report it with the command line that caused it)\n", tool,
+               oneLine(what).c_str());
+  return kExitInternal;
+}
+
+/// An exception that escaped everything (a destructor, a noexcept function, another thread).
+[[noreturn]] void onTerminate() {
+  std::string what = "unhandled exception";
+  if (std::exception_ptr e = std::current_exception()) {
+    try {
+      std::rethrow_exception(e);
+    } catch (const std::exception& x) {
+      what = x.what();
+    } catch (...) {
+    }
+  }
+  internalFault(g_tool, what);
+  std::fflush(stderr);
+  _exit(kExitInternal);
+}
+
+}  // namespace
+
+int fail(const char* tool, const std::string& msg) {
+  std::fprintf(stderr, "%s: %s\n", tool, oneLine(msg).c_str());
+  return kExitBadInput;
+}
+
+std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(tool, e.what());
+  }
+  return std::nullopt;
+}
+
+int guard(const char* tool, const std::function<int()>& body, bool speak) {
+  g_tool = tool;
+  std::signal(SIGPIPE, SIG_IGN);
+  std::set_terminate(onTerminate);
+  try {
+    return body();
+  } catch (const core::Error& e) {
+    return speak ? fail(tool, e.what()) : kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    return speak ? fail(tool, "out of memory (a setting asks for more than this machine has)") : kExitBadInput;
+  } catch (const std::logic_error& e) {
+    return speak ? internalFault(tool, e.what()) : kExitInternal;
+  } catch (const std::exception& e) {
+    return speak ? fail(tool, e.what()) : kExitBadInput;
+  } catch (...) {
+    return speak ? internalFault(tool, "unknown exception") : kExitInternal;
+  }
+}
+
+const CLI::Validator kNonNegativeInteger(
+    [](std::string& v) {
+      errno = 0;
+      const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+      if (digits && (std::strtoull(v.c_str(), nullptr, 10), errno != ERANGE)) return std::string();
+      return "'" + v + "' must be a whole number >= 0";
+    },
+    "UINT");
+
+const CLI::Validator kPositiveSeconds(
+    [](std::string& v) {
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (!v.empty() && *end == '\0' && std::isfinite(d) && d > 0) return std::string();
+      return "'" + v + "' must be a positive, finite number of seconds";
+    },
+    "SECONDS");
+
+const CLI::Validator kNotADirectory(
+    [](std::string& v) {
+      std::error_code ec;
+      if (!std::filesystem::is_directory(v, ec)) return std::string();
+      return "'" + v + "' is a directory; give a YAML file";
+    },
+    "FILE");
+
+}  // namespace shm::apps
