@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "dist/communicator.hpp"
+#include "experiment/failure.hpp"
 #include "experiment/inspection_run.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/plot.hpp"
@@ -20,6 +21,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 using namespace shm;
 
@@ -27,14 +29,6 @@ namespace {
 
 const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
 
-int fail(const std::string& msg) { return apps::fail("shm_cosim", msg); }
-
-/// A positive number of seconds, for CLI11's check().
-std::string positiveSeconds(const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  return (*end == '\0' && d > 0) ? std::string() : "'" + v + "' must be a positive number of seconds";
-}
 
 /// Folder name of a sweep cell inside --out: "density-high_cars-2_false-0_canny_lawnmower".
 std::string cellName(const experiment::CellSpec& c) {
@@ -51,6 +45,7 @@ std::string cellName(const experiment::CellSpec& c) {
 int main(int argc, char** argv) {
   dist::Communicator comm(argc, argv);
   const bool root = comm.rank() == 0;
+  return apps::guard("shm_cosim", [&] {
   auto mine = [&](size_t cell) { return int(cell % size_t(comm.size())) == comm.rank(); };
   CLI::App app{"shm_cosim: UAV bridge-deck inspection under live SUMO traffic (SHM-Traffic)"};
   app.set_version_flag("--version", "shm_cosim " SHM_VERSION);
@@ -69,19 +64,20 @@ int main(int argc, char** argv) {
   app.add_option("--policy", policy, "random|lawnmower|ppo, or a comma list (default lawnmower)");
   app.add_option("--model", model, "PPO policy file for --policy ppo (default: the shipped policy)");
   app.add_option("--episodes", episodes, "episodes per sweep cell")->check(CLI::Range(1, 1000000));
-  app.add_option("--seed", seed, "master seed (default: config seed)");
-  app.add_option("--config", configPath, "YAML config (default: built-in paper defaults, see configs/default.yaml)");
+  app.add_option("--seed", seed, "master seed (default: config seed)")->check(apps::kNonNegativeInteger);
+  app.add_option("--config", configPath, "YAML config (default: built-in paper defaults, see configs/default.yaml)")
+      ->check(apps::kNotADirectory);
   app.add_option("--bridge-edges", bridgeEdges, "comma list of the net's bridge edge ids");
   app.add_option("--out", out, "output directory (default: out)");
   app.add_option("--record", record, "write a video (.mp4) of the first episode of the first cell");
   app.add_option("--duration", duration, "traffic only: simulated seconds after warm-up, no inspection")
-      ->check(positiveSeconds);
+      ->check(apps::kPositiveSeconds);
   app.add_flag("--traci", traci, "run SUMO as a separate process over TraCI");
   app.add_flag("--gui", gui, "run sumo-gui over TraCI");
   app.add_flag("--quiet", quiet, "no progress lines");
   if (auto code = apps::parse(app, argc, argv, "shm_cosim")) return *code;
 
-  try {
+  {
     std::vector<config::Override> base;
     if (app.count("--seed")) base.push_back({"seed", std::to_string(seed), "--seed"});
     if (!bridgeEdges.empty()) base.push_back({"traffic.bridge_edges", "[" + bridgeEdges + "]", "--bridge-edges"});
@@ -101,7 +97,7 @@ int main(int argc, char** argv) {
     axis(detector, "detect.detector", "--detector");
     std::vector<experiment::PolicyKind> policies;
     for (const std::string& p : experiment::splitList(policy)) policies.push_back(experiment::parsePolicy(p));
-    if (policies.empty()) return fail("--policy: needs at least one value");
+    if (policies.empty()) throw core::Error("--policy", "needs at least one value");
 
     // Validate every cell before anything runs, so bad input fails fast and writes nothing.
     std::vector<config::Settings> settings;
@@ -111,18 +107,35 @@ int main(int argc, char** argv) {
       settings.push_back(config::loadSettings(configPath, o));
     }
     if (net.empty()) net = settings.front().net.empty() ? kDefaultNet : settings.front().net;
-    if (!std::filesystem::is_regular_file(net)) return fail("--net: cannot read '" + net + "'");
+    if (!std::filesystem::is_regular_file(net)) throw core::Error("--net", "cannot read '" + net + "'");
     if (!record.empty() && std::filesystem::path(record).extension() != ".mp4")
-      return fail("--record: '" + record + "' must end in .mp4");
+      throw core::Error("--record", "'" + record + "' must end in .mp4");
 
-    experiment::OutputDir dir(out);
+    // Every rank writes into rank 0's staging folder, which rank 0 alone commits or removes.
+    std::string staging;
+    std::optional<experiment::OutputDir> dir;
+    try {
+      if (root) staging = dir.emplace(out).staging().string();
+    } catch (...) {
+      staging = "!" + experiment::encodeFailure(std::current_exception());
+    }
+    comm.broadcast(staging);
+    if (staging.starts_with("!")) experiment::rethrowFailure(staging.substr(1));
+    if (!root) dir.emplace(experiment::OutputDir::join(out, staging));
     // This rank's cells as {"cell", "summary", "csv"}; a failure is kept so that every rank
     // still reaches the gather below instead of leaving the others waiting.
     nlohmann::json local = nlohmann::json::array();
     std::string error;
-    std::unique_ptr<experiment::Recorder> recorder;
     size_t cells = settings.size();
+    std::unique_ptr<experiment::Recorder> recorder;
     try {
+      // The video is checked before anything runs; a video inside --out is staged with the rest.
+      if (!record.empty() && root && duration <= 0) {
+        namespace fs = std::filesystem;
+        const fs::path rel = fs::weakly_canonical(fs::absolute(record)).lexically_relative(fs::weakly_canonical(fs::absolute(out)));
+        const bool inside = !rel.empty() && *rel.begin() != "..";
+        recorder = std::make_unique<experiment::Recorder>(inside ? dir->stage(rel.string()).string() : record);
+      }
       if (duration > 0) {
         for (size_t i = 0; i < settings.size(); ++i)
           if (mine(i))
@@ -141,8 +154,7 @@ int main(int argc, char** argv) {
           if (!mine(i)) continue;
           const std::string name = cellName(specs[i]);
           env::FrameCallback onFrame;
-          if (i == 0 && !record.empty()) {
-            recorder = std::make_unique<experiment::Recorder>(record);
+          if (i == 0 && recorder) {
             onFrame = [&](const env::InspectionEnv& e) { recorder->frame(e); };
           }
           auto onEpisode = [&](int n, const env::EpisodeResult& e) {
@@ -151,7 +163,7 @@ int main(int argc, char** argv) {
           };
           // The crack map of each cell's first episode, as the UAV reports it to the base.
           auto onEnv = [&](const env::InspectionEnv& e, const env::EpisodeResult& r, int index) {
-            if (index == 0) experiment::writeCrackMap(dir, name + "/crack_map", e, r);
+            if (index == 0) experiment::writeCrackMap(*dir, name + "/crack_map", e, r);
           };
           const experiment::CellResult r = experiment::runCell(specs[i], onEpisode, onEnv, onFrame);
           local.push_back({{"cell", i},
@@ -161,8 +173,8 @@ int main(int argc, char** argv) {
         }
         progress.finish();
       }
-    } catch (const core::Error& e) {
-      error = e.what();
+    } catch (...) {
+      error = experiment::encodeFailure(std::current_exception());
     }
 
     // Rank 0 puts the cells back in sweep order; the first failure (in rank order) fails every rank.
@@ -179,10 +191,8 @@ int main(int argc, char** argv) {
       }
     }
     comm.broadcast(error);
-    if (!error.empty()) return root ? fail(error) : 2;
-    if (!root) dir.commit();  // this rank's crack maps, before rank 0 writes the summary
-    comm.barrier();
-    if (!root) return 0;
+    if (!error.empty()) experiment::rethrowFailure(error);
+    if (!root) return 0;  // its crack maps are in the staging folder, written before the gather
 
     nlohmann::json runs = nlohmann::json::array();
     std::string csv = experiment::episodesCsvHeader(), tables = experiment::tablesMarkdownHeader();
@@ -194,17 +204,16 @@ int main(int argc, char** argv) {
       }
     }
     if (duration <= 0) {
-      dir.writeText("episodes.csv", csv);
-      dir.writeText("tables.md", tables);
-      experiment::writePlots(dir, runs);
+      dir->writeText("episodes.csv", csv);
+      dir->writeText("tables.md", tables);
+      experiment::writePlots(*dir, runs);
       if (recorder) recorder->commit();
     }
     nlohmann::json summary = {{"tool", "shm_cosim " SHM_VERSION}, {"runs", runs}};
-    dir.writeText("summary.json", summary.dump(2) + "\n");
-    dir.commit();
-    if (!quiet) std::fprintf(stderr, "wrote %s\n", dir.path().c_str());
+    dir->writeText("summary.json", summary.dump(2) + "\n");
+    dir->commit();
+    if (!quiet) std::fprintf(stderr, "wrote %s\n", dir->path().c_str());
     return 0;
-  } catch (const core::Error& e) {
-    return fail(e.what());
   }
+  }, root);
 }

@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace shm::experiment {
 
 struct Recorder::Impl {
@@ -39,9 +42,17 @@ Recorder::Recorder(std::string path, double fps, int width_px)
   impl_->fps = fps;
   impl_->width = width_px;
   const std::filesystem::path p = std::filesystem::absolute(path_);
+  const std::filesystem::path folder = p.parent_path();
   std::error_code ec;
-  std::filesystem::create_directories(p.parent_path(), ec);
-  partial_ = (p.parent_path() / ("." + p.filename().string() + ".partial.mp4")).string();
+  if (!std::filesystem::is_directory(folder, ec))
+    throw core::Error("--record", "cannot write '" + path_ + "': folder '" + folder.string() + "' does not exist");
+  partial_ = (folder / ("." + p.filename().string() + ".partial.mp4")).string();
+  // Trying is the one sure test (access() says yes to root, even where no file can be made).
+  const int probe = open(partial_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (probe < 0)
+    throw core::Error("--record", "cannot write '" + path_ + "': folder '" + folder.string() + "' is not writable");
+  close(probe);
+  onSignal_ = std::make_unique<RemoveOnSignal>(partial_);
 }
 
 Recorder::~Recorder() {
@@ -60,7 +71,8 @@ void Recorder::frame(const env::InspectionEnv& env) {
     cv::cvtColor(rgb(cv::Rect(0, 0, map.width & ~1, map.height & ~1)), m.backdrop, cv::COLOR_RGB2BGR);
     m.scale = double(map.width) / model.length();
     if (!m.writer.isOpened()) {
-      m.writer.open(partial_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), m.fps, m.backdrop.size());
+      // FFmpeg only: when it cannot open the file, OpenCV's next backends print their own noise.
+      m.writer.open(partial_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), m.fps, m.backdrop.size());
       if (!m.writer.isOpened()) throw core::Error("record", "cannot write video '" + path_ + "'");
     }
   }

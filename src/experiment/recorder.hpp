@@ -7,6 +7,7 @@
 #include "env/inspection_env.hpp"
 #include "env/run_episode.hpp"
 #include "experiment/output_dir.hpp"
+#include "experiment/remove_on_signal.hpp"
 
 #include <memory>
 #include <string>
@@ -15,7 +16,8 @@ namespace shm::experiment {
 
 class Recorder {
 public:
-  /// Records into `path` (.mp4) at `fps` frames per second, `width_px` wide.
+  /// Records into `path` (.mp4) at `fps` frames per second, `width_px` wide. Its folder must exist
+  /// and be writable: core::Error("--record", ...) otherwise, before anything runs.
   explicit Recorder(std::string path, double fps = 10.0, int width_px = 960);
   ~Recorder();
   Recorder(const Recorder&) = delete;
@@ -31,6 +33,7 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string path_, partial_;
+  std::unique_ptr<RemoveOnSignal> onSignal_;  ///< the partial video goes if the run is interrupted
   int frames_ = 0;
 };
 

@@ -3,6 +3,7 @@
 // and a fresh scratch folder per test.
 
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -26,6 +27,18 @@ inline Result runTool(const std::string& exe, const std::string& args) {
   while (fgets(buf.data(), buf.size(), p)) out += buf.data();
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+/// Starts `exe --quiet args` (args as shell words) in the background, output discarded; returns its pid.
+inline pid_t spawnTool(const std::string& exe, const std::string& args) {
+  const std::string cmd = "exec " + exe + " --quiet " + args + " >/dev/null 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);  // even if the test's are ignored
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
 }
 
 /// An empty folder under the temporary directory, unique to this process and `name`.

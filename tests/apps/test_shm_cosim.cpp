@@ -6,9 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -137,5 +141,110 @@ TEST_CASE("bad episode flags fail with one line and exit 2", "[apps]") {
     CHECK_THAT(r.err, Catch::Matchers::Contains(expect));
     CHECK_FALSE(fs::exists(dir / "out"));
   }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("flags that would run forever, ignore the config or wrap around fail with one line", "[apps]") {
+  fs::path dir = scratch("flags");
+  fs::create_directories(dir / "configs");
+  fs::create_directories(dir / "readonly");
+  const std::pair<std::string, std::string> cases[] = {
+      {"--config " + (dir / "configs").string(), "--config: '" + (dir / "configs").string() + "' is a directory"},
+      {"--seed -1", "--seed: '-1' must be a whole number >= 0"},
+      {"--duration inf", "--duration: 'inf' must be a positive, finite number of seconds"},
+      {"--duration nan", "--duration: 'nan'"},
+      {"--record " + (dir / "missing" / "v.mp4").string(), "--record: cannot write"},
+      {"--record /proc/self/v.mp4", "--record: cannot write"},
+  };
+  for (const auto& [args, expect] : cases) {
+    INFO(args);
+    Result r = run(args + " --density none --cracks 1 --out " + (dir / "out").string());
+    CHECK(r.code == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::Matchers::Contains(expect));
+    CHECK_FALSE(r.err.find("18446744073709551615") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a setting too large for memory, or sumo-gui without a display, ends as one line and exit 2", "[apps]") {
+  fs::path dir = scratch("faults");
+  std::ofstream(dir / "huge.yaml") << "traffic:\n  backend: none\n  density: none\ndeck:\n  coverage_resolution_m: 1e-6\n";
+  Result r = run("--config " + (dir / "huge.yaml").string() + " --cracks 1 --out " + (dir / "out").string());
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  r = shm::test::runTool("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SHM_COSIM),
+                         "--gui --duration 1 --out " + (dir / "out").string());
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+namespace {
+
+/// Entries of `dir` whose name starts with `prefix`.
+size_t entriesStarting(const fs::path& dir, const std::string& prefix) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().starts_with(prefix);
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("SIGINT, SIGTERM and SIGHUP leave no staging folder and no --out", "[apps]") {
+  fs::path dir = scratch("signals");
+  std::ofstream(dir / "empty_road.yaml") << "traffic:\n  backend: none\n  density: none\n";
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    INFO("signal " << sig);
+    const pid_t pid = shm::test::spawnTool(
+        SHM_COSIM, "--config " + (dir / "empty_road.yaml").string() + " --episodes 100000 --out " + (dir / "out").string());
+    // Wait (without a time limit: a slow machine is not a failure) for the run to stage its results.
+    while (entriesStarting(dir, ".out.staging-") == 0) usleep(20000);
+    usleep(200000);
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == sig);
+    CHECK(entriesStarting(dir, ".out.staging-") == 0);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a rerun replaces --out whole and removes what killed runs left", "[apps]") {
+  fs::path dir = scratch("rerun");
+  fs::path out = dir / "out";
+  std::ofstream(dir / "empty_road.yaml") << "traffic:\n  backend: none\n  density: none\n";
+  const std::string common = "--config " + (dir / "empty_road.yaml").string() + " --cracks 1 --out " + out.string();
+  REQUIRE(run("--false-cracks 0,1 " + common).code == 0);
+  CHECK(fs::exists(out / "density-none_cracks-1_false-1_canny_lawnmower"));
+
+  // A staging folder of a dead process is removed; one of a live process (this test) is not.
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const fs::path stale = dir / (".out.staging-" + std::to_string(dead));
+  const fs::path live = dir / (".out.staging-" + std::to_string(getpid()));
+  fs::create_directories(stale / "cell");
+  fs::create_directories(live);
+  REQUIRE(run("--false-cracks 0 " + common).code == 0);
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(out / "density-none_cracks-1_false-0_canny_lawnmower"));
+  CHECK_FALSE(fs::exists(out / "density-none_cracks-1_false-1_canny_lawnmower"));
+  std::ifstream f(out / "summary.json");
+  CHECK(nlohmann::json::parse(f).at("runs").size() == 1);
+
+  // A folder that holds something else is not replaced.
+  fs::path mine = dir / "mine";
+  fs::create_directories(mine);
+  std::ofstream(mine / "notes.txt") << "keep\n";
+  Result r = run("--false-cracks 0 --config " + (dir / "empty_road.yaml").string() + " --cracks 1 --out " + mine.string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("--out"));
+  CHECK(fs::exists(mine / "notes.txt"));
   fs::remove_all(dir);
 }
