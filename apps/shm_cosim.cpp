@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
           };
           // The crack map of each cell's first episode, as the UAV reports it to the base.
           auto onEnv = [&](const env::InspectionEnv& e, const env::EpisodeResult& r, int index) {
-            if (index == 0) experiment::writeCrackMap(dir, name + "/crack_map", e, r);
+            if (index == 0) experiment::writeCrackMap(dir, name + "/crack_map", e, r, specs[i].net);
           };
           const experiment::CellResult r = experiment::runCell(specs[i], onEpisode, onEnv, onFrame);
           local.push_back({{"cell", i},

@@ -1,6 +1,6 @@
 # Modules in dependency order (../shared/DESIGN.md): each may use only those above it. dist (the MPI
 # wrapper) implements rl::Collective and is used by the apps only.
-foreach(module core config traffic deck nn detect rl dist env experiment)
+foreach(module core config geo traffic deck nn detect rl dist env experiment)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

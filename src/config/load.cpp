@@ -163,6 +163,13 @@ void read(Reader r, PpoConfig& p) {
   r.finish();
 }
 
+void read(Reader r, GeoConfig& g) {
+  r.number("origin_lon_deg", g.origin_lon_deg, -180.0, 180.0);
+  r.number("origin_lat_deg", g.origin_lat_deg, -89.0, 89.0);
+  r.number("heading_deg", g.heading_deg, -360.0, 360.0);
+  r.finish();
+}
+
 Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOrigins& flags) {
   Settings s;
   Reader r(root, "", origin, &flags);
@@ -176,6 +183,7 @@ Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOri
   read(r.child("env"), s.env);
   read(r.child("detect"), s.detect);
   read(r.child("ppo"), s.ppo);
+  read(r.child("geo"), s.geo);
   r.finish();
   return s;
 }

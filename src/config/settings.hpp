@@ -4,6 +4,7 @@
 #include "config/deck.hpp"
 #include "config/detect.hpp"
 #include "config/env.hpp"
+#include "config/geo.hpp"
 #include "config/ppo.hpp"
 #include "config/traffic.hpp"
 
@@ -24,6 +25,7 @@ struct Settings {
   EnvConfig env;
   DetectConfig detect;
   PpoConfig ppo;
+  GeoConfig geo;                ///< geo-reference of a net without a projection
 };
 
 /// One command-line value applied over the file: key path ("traffic.density"), YAML value text

@@ -35,12 +35,6 @@ void drawLine(Image& img, const Polyline& line, double res, double width_px, Rgb
     core::forEachPixelIn(q, img.width, img.height, res, [&](int r, int c) { set(img, r, c, col); });
 }
 
-Polyline closed(const core::Polygon& p) {
-  Polyline l(p.begin(), p.end());
-  if (!p.empty()) l.push_back(p.front());
-  return l;
-}
-
 std::array<Vec2, 2> boundsOf(const Detection& d) {
   if (d.outline.empty()) return {d.centre_deck, d.centre_deck};
   return core::bounds(d.outline);
@@ -148,42 +142,150 @@ std::string detectionsCsv(const std::vector<Detection>& detections, const core::
   return s.str();
 }
 
-std::string detectionsGeoJson(const std::vector<Detection>& detections, const core::Frame2& frame) {
-  std::ostringstream s;
-  s << "{\"type\":\"FeatureCollection\",\"name\":\"detections\",\"features\":[";
+const char* toString(CellOutcome outcome) {
+  switch (outcome) {
+    case CellOutcome::Complete: return "complete";
+    case CellOutcome::Skipped: return "skipped";
+    case CellOutcome::Unfinished: break;
+  }
+  return "unfinished";
+}
+
+std::vector<SurveyCell> surveyCells(const DeckModel& model, const std::vector<char>& complete,
+                                    const std::vector<char>& queued, const std::vector<Cell>& path) {
+  const Grid& g = model.grid;
+  std::vector<int> visits(size_t(g.count()), 0);
+  for (size_t i = 0; i < path.size(); ++i)
+    if (g.inside(path[i]) && (i == 0 || !(path[i] == path[i - 1]))) ++visits[size_t(g.index(path[i]))];
+  std::vector<SurveyCell> out;
+  for (int i = 0; i < g.count(); ++i) {
+    if (!model.surveyable[size_t(i)]) continue;
+    const CellOutcome o = queued[size_t(i)] ? CellOutcome::Skipped
+                          : complete[size_t(i)] ? CellOutcome::Complete
+                                                : CellOutcome::Unfinished;
+    out.push_back({g.cell(i), o, visits[size_t(i)]});
+  }
+  return out;
+}
+
+namespace {
+
+// Writes GeoJSON features in longitude/latitude: deck points -> net (frame) -> WGS84 (geo).
+class FeatureWriter {
+public:
+  FeatureWriter(const core::Frame2& frame, const geo::GeoReference& geo) : frame_(frame), geo_(geo) {}
+
+  void polygon(const core::Polygon& deck) {
+    Polyline ring;
+    for (const Vec2& p : deck) ring.push_back(lonLat(p));
+    // RFC 7946 Sec. 3.1.6: exterior rings counter-clockwise, first position repeated at the end.
+    if (core::signedArea(core::Polygon(ring.begin(), ring.end())) < 0) std::reverse(ring.begin(), ring.end());
+    ring.push_back(ring.front());
+    begin("Polygon") << '[';
+    positions(ring);
+    s_ << "]}";
+  }
+  void lineString(const Polyline& deck) {
+    Polyline line;
+    for (const Vec2& p : deck) line.push_back(lonLat(p));
+    begin("LineString");
+    positions(line);
+    s_ << '}';
+  }
+  void point(const Vec2& deck) {
+    begin("Point");
+    position(lonLat(deck));
+    s_ << '}';
+  }
+  /// Ends the feature opened by a geometry: `kind`, the centre in deck and net metres, then `extra`
+  /// (",\"key\":value..." or empty).
+  void properties(const std::string& kind, const Vec2& centre_deck, const std::string& extra) {
+    const Vec2 net = frame_.toParent(centre_deck);
+    s_ << ",\"properties\":{\"kind\":" << jsonString(kind) << extra << ",\"deck_x\":" << num(centre_deck.x())
+       << ",\"deck_y\":" << num(centre_deck.y()) << ",\"net_x\":" << num(net.x()) << ",\"net_y\":" << num(net.y())
+       << "}}";
+  }
+  std::string collection(const std::string& name) const {
+    return "{\"type\":\"FeatureCollection\",\"name\":" + jsonString(name) + ",\"georeference\":" +
+           jsonString(geo_.description()) + ",\"features\":[" + s_.str() + "\n]}\n";
+  }
+
+private:
+  Vec2 lonLat(const Vec2& deck) const { return geo_.lonLat(frame_.toParent(deck)); }
+  std::ostringstream& begin(const char* type) {
+    s_ << (features_++ ? "," : "") << "\n{\"type\":\"Feature\",\"geometry\":{\"type\":\"" << type
+       << "\",\"coordinates\":";
+    return s_;
+  }
+  // 7 decimals of a degree: about 1 cm, finer than the deck's texture.
+  void position(const Vec2& ll) { s_ << '[' << num(ll.x(), 7) << ',' << num(ll.y(), 7) << ']'; }
+  void positions(const Polyline& line) {
+    s_ << '[';
+    for (size_t k = 0; k < line.size(); ++k) {
+      if (k) s_ << ',';
+      position(line[k]);
+    }
+    s_ << ']';
+  }
+
+  const core::Frame2& frame_;
+  const geo::GeoReference& geo_;
+  std::ostringstream s_;
+  int features_ = 0;
+};
+
+}  // namespace
+
+std::string detectionsGeoJson(const std::vector<Detection>& detections, const core::Frame2& frame,
+                              const geo::GeoReference& geo) {
+  FeatureWriter w(frame, geo);
   for (size_t i = 0; i < detections.size(); ++i) {
     const Detection& d = detections[i];
-    const Vec2 net = frame.toParent(d.centre_deck);
-    if (i) s << ',';
-    s << "\n{\"type\":\"Feature\",\"geometry\":";
-    if (d.outline.size() >= 3) {
-      s << "{\"type\":\"Polygon\",\"coordinates\":[[";
-      const Polyline ring = closed(d.outline);  // GeoJSON rings repeat their first point
-      for (size_t k = 0; k < ring.size(); ++k) {
-        const Vec2 q = frame.toParent(ring[k]);
-        s << (k ? "," : "") << '[' << num(q.x()) << ',' << num(q.y()) << ']';
-      }
-      s << "]]}";
-    } else {
-      s << "{\"type\":\"Point\",\"coordinates\":[" << num(net.x()) << ',' << num(net.y()) << "]}";
-    }
-    s << ",\"properties\":{\"id\":" << i << ",\"label\":" << jsonString(d.label) << ",\"confidence\":" << num(d.confidence, 4)
-      << ",\"deck_x\":" << num(d.centre_deck.x()) << ",\"deck_y\":" << num(d.centre_deck.y()) << ",\"net_x\":" << num(net.x())
-      << ",\"net_y\":" << num(net.y()) << ",\"crop\":" << jsonString(cropName(i)) << "}}";
+    if (d.outline.size() >= 3) w.polygon(d.outline);
+    else w.point(d.centre_deck);
+    w.properties("detection", d.centre_deck,
+                 ",\"id\":" + std::to_string(i) + ",\"label\":" + jsonString(d.label) +
+                     ",\"confidence\":" + num(d.confidence, 4) + ",\"crop\":" + jsonString(cropName(i)));
   }
-  s << "\n]}\n";
-  return s.str();
+  return w.collection("detections");
+}
+
+std::string surveyGeoJson(const DeckModel& model, const std::vector<SurveyCell>& cells, const Polyline& uav_path,
+                          const geo::GeoReference& geo) {
+  FeatureWriter w(model.geometry.frame, geo);
+  const double L = model.length(), B = model.breadth();
+  w.polygon({Vec2(0, 0), Vec2(L, 0), Vec2(L, B), Vec2(0, B)});
+  w.properties("deck", Vec2(L / 2, B / 2), ",\"length_m\":" + num(L) + ",\"breadth_m\":" + num(B));
+  const Grid& g = model.grid;
+  for (const SurveyCell& c : cells) {
+    const Vec2 lo(c.cell.col * g.cell_m, c.cell.row * g.cell_m), hi = lo + Vec2(g.cell_m, g.cell_m);
+    w.polygon({lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())});
+    w.properties("cell", g.centre(c.cell),
+                 ",\"col\":" + std::to_string(c.cell.col) + ",\"row\":" + std::to_string(c.cell.row) +
+                     ",\"state\":" + jsonString(toString(c.outcome)) + ",\"visits\":" + std::to_string(c.visits) +
+                     ",\"revisited\":" + (c.visits > 1 ? "true" : "false"));
+  }
+  if (uav_path.size() >= 2) {
+    double length = 0;
+    for (size_t i = 1; i < uav_path.size(); ++i) length += (uav_path[i] - uav_path[i - 1]).norm();
+    w.lineString(uav_path);
+    w.properties("survey_path", uav_path.front(),
+                 ",\"steps\":" + std::to_string(uav_path.size() - 1) + ",\"length_m\":" + num(length));
+  }
+  return w.collection("survey");
 }
 
 void writeCrackMap(const std::string& dir, const DeckModel& model, const DeckTexture& texture, const GroundTruth& truth,
-                   const std::vector<Detection>& detections, const Polyline& uav_path) {
+                   const std::vector<Detection>& detections, const Polyline& uav_path,
+                   const std::vector<SurveyCell>& cells, const geo::GeoReference& geo) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "crops", ec);
   if (ec) throw core::Error("deck", "cannot create " + (fs::path(dir) / "crops").string() + ": " + ec.message());
   writePng((fs::path(dir) / "crack_map.png").string(), crackMapImage(model, texture, truth, detections, uav_path));
   writeText(fs::path(dir) / "detections.csv", detectionsCsv(detections, model.geometry.frame));
-  writeText(fs::path(dir) / "detections.geojson", detectionsGeoJson(detections, model.geometry.frame));
+  writeText(fs::path(dir) / "detections.geojson", detectionsGeoJson(detections, model.geometry.frame, geo));
+  writeText(fs::path(dir) / "survey.geojson", surveyGeoJson(model, cells, uav_path, geo));
   for (size_t i = 0; i < detections.size(); ++i)
     writePng((fs::path(dir) / cropName(i)).string(), detectionCrop(texture, detections[i]));
 }

@@ -1,7 +1,9 @@
 #pragma once
 // The survey's report to the base (the paper's UAV "sends the crack images along with their
 // locations"): a deck-wide map with the ground truth, the detections and the UAV's path; the
-// detections as CSV and GeoJSON in deck and SUMO-net coordinates; a crop image per detection.
+// detections as CSV in deck and SUMO-net coordinates; the detections and the survey (deck
+// outline, cells with what became of them, the path) as GeoJSON in WGS84 longitude/latitude
+// (RFC 7946), deck and net metres kept as properties; a crop image per detection.
 // Detections come from detect/ (which fills this struct or maps its own to it).
 
 #include "core/geometry.hpp"
@@ -9,6 +11,7 @@
 #include "deck/ground_truth.hpp"
 #include "deck/image.hpp"
 #include "deck/surface.hpp"
+#include "geo/geo_reference.hpp"
 
 #include <string>
 #include <vector>
@@ -37,17 +40,42 @@ Image detectionCrop(const DeckTexture& texture, const Detection& d, double margi
 /// max_y,crop (bounds in deck m; crop = the crop file name). Net coordinates through `frame`.
 std::string detectionsCsv(const std::vector<Detection>& detections, const core::Frame2& frame);
 
-/// GeoJSON FeatureCollection in SUMO-net coordinates (projected metres, not WGS84): a Polygon
-/// per detection with an outline, else a Point, with id, label, confidence, deck_x, deck_y and
-/// crop as properties.
-std::string detectionsGeoJson(const std::vector<Detection>& detections, const core::Frame2& frame);
+/// What became of a surveyable cell by the end of the survey (Alg. 1).
+enum class CellOutcome { Complete, Skipped, Unfinished };
+const char* toString(CellOutcome outcome);  ///< "complete", "skipped", "unfinished"
+
+struct SurveyCell {
+  Cell cell;
+  CellOutcome outcome = CellOutcome::Unfinished;
+  int visits = 0;  ///< separate arrivals over the cell along the path (pauses on it count once); > 1 = revisited
+};
+
+/// Per surveyable cell of `model`, in grid order: Skipped while still queued for a revisit
+/// (`queued`, per grid index), else Complete when `complete`, else Unfinished; visits counted
+/// along `path` (the cells flown over, the base first).
+std::vector<SurveyCell> surveyCells(const DeckModel& model, const std::vector<char>& complete,
+                                    const std::vector<char>& queued, const std::vector<Cell>& path);
+
+/// RFC 7946 FeatureCollection "detections" in WGS84 longitude/latitude through `geo` (net
+/// coordinates from the deck frame): a Polygon per detection with an outline, else a Point, with
+/// kind "detection", id, label, confidence, crop and the centre's deck_x, deck_y, net_x, net_y.
+std::string detectionsGeoJson(const std::vector<Detection>& detections, const core::Frame2& frame,
+                              const geo::GeoReference& geo);
+
+/// RFC 7946 FeatureCollection "survey" like detectionsGeoJson: the deck's extent (kind "deck",
+/// length_m, breadth_m), a Polygon per surveyable cell (kind "cell": col, row, state, visits,
+/// revisited) and the UAV path as a LineString (kind "survey_path": steps, length_m); centres in
+/// deck and net metres as properties.
+std::string surveyGeoJson(const DeckModel& model, const std::vector<SurveyCell>& cells, const core::Polyline& uav_path,
+                          const geo::GeoReference& geo);
 
 /// File name of detection `i`'s crop inside the crack map directory: "crops/detection_0007.png".
 std::string cropName(size_t i);
 
-/// Writes crack_map.png, detections.csv, detections.geojson and crops/ into `dir` (created if
-/// missing). Throws core::Error("deck", ...) naming the file that cannot be written.
+/// Writes crack_map.png, detections.csv, detections.geojson, survey.geojson and crops/ into `dir`
+/// (created if missing). Throws core::Error("deck", ...) naming the file that cannot be written.
 void writeCrackMap(const std::string& dir, const DeckModel& model, const DeckTexture& texture, const GroundTruth& truth,
-                   const std::vector<Detection>& detections, const core::Polyline& uav_path);
+                   const std::vector<Detection>& detections, const core::Polyline& uav_path,
+                   const std::vector<SurveyCell>& cells, const geo::GeoReference& geo);
 
 }  // namespace shm::deck

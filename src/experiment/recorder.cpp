@@ -2,6 +2,8 @@
 
 #include "core/error.hpp"
 #include "deck/crack_map.hpp"
+#include "geo/geo_reference.hpp"
+#include "traffic/net_location.hpp"
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -98,9 +100,13 @@ void Recorder::commit() {
 }
 
 void writeCrackMap(OutputDir& dir, const std::string& name, const env::InspectionEnv& env,
-                   const env::EpisodeResult& result) {
+                   const env::EpisodeResult& result, const std::string& net) {
+  const traffic::NetLocation loc = traffic::readNetLocation(net);
+  const env::EpisodeState& st = env.state();
   deck::writeCrackMap(dir.stageDir(name).string(), env.deck(), env.episode().texture, env.episode().truth,
-                      env::crackMapDetections(result.detections), result.path);
+                      env::crackMapDetections(result.detections), result.path,
+                      deck::surveyCells(env.deck(), st.complete, st.queued, result.cells),
+                      geo::GeoReference::forNet(loc.proj_parameter, loc.net_offset_m, env.settings().geo));
 }
 
 }  // namespace shm::experiment
