@@ -5,6 +5,7 @@
 #include "config/detect.hpp"
 #include "config/env.hpp"
 #include "config/limits.hpp"
+#include "config/geo.hpp"
 #include "config/ppo.hpp"
 #include "config/traffic.hpp"
 
@@ -26,6 +27,7 @@ struct Settings {
   DetectConfig detect;
   PpoConfig ppo;
   LimitsConfig limits;
+  GeoConfig geo;                ///< geo-reference of a net without a projection
 };
 
 /// One command-line value applied over the file: key path ("traffic.density"), YAML value text
