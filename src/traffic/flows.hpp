@@ -18,6 +18,7 @@ struct RoadEdge {
   int lanes = 1;
   double length = 0.0;                  ///< m
   std::vector<std::string> successors;  ///< edges reachable through a connection
+  std::vector<std::vector<std::string>> lane_classes;  ///< per lane, the vClasses allowed on it (empty or missing: all)
 };
 
 /// A route that crosses the bridge along one corridor in one direction.
@@ -26,8 +27,10 @@ struct BridgeRoute {
   std::vector<std::string> edges;  ///< upstream approach (if any), bridge edges, downstream (if any)
   size_t first_bridge = 0;         ///< index in edges of the first bridge edge
   size_t last_bridge = 0;          ///< index in edges of the last bridge edge
-  int lanes = 1;                   ///< lanes of the first bridge edge: one flow per lane
+  int lanes = 1;                   ///< lanes of the first bridge edge: one flow per open lane
   int entry_lanes = 1;             ///< lanes of edges.front(), where vehicles are inserted
+  std::vector<std::vector<std::string>> lane_classes;   ///< per lane of the first bridge edge, vClasses allowed (empty: all)
+  std::vector<std::vector<std::string>> entry_classes;  ///< per lane of edges.front(), vClasses allowed (empty: all)
 };
 
 /// Routes covering every bridge edge in its direction of travel. A corridor starts at a bridge edge
@@ -46,9 +49,21 @@ struct FlowSpec {
   double end_s = 1e7;             ///< flows run from 0 to this simulated time, s
 };
 
+/// Whether a lane that allows `classes` (SUMO vClass names; empty: every class) admits `vclass`.
+bool laneAllows(const std::vector<std::string>& classes, const std::string& vclass);
+
+/// Lane `lane` of a lane list `classes` (RoadEdge::lane_classes layout) admits every vClass of
+/// `mix` with a positive share: a shoulder or an emergency lane does not, so no flow starts there.
+bool laneOpen(const std::vector<std::vector<std::string>>& classes, int lane, const config::VehicleMix& mix);
+
+/// The lanes of r's first bridge edge open to `mix` (laneOpen), in index order.
+std::vector<int> openLanes(const BridgeRoute& r, const config::VehicleMix& mix);
+
 /// SUMO route XML: vTypeDistribution "mix" (passenger 5 x 1.8 m, delivery 6.5 x 2.16 m, truck
 /// 7.1 x 2.4 m, bus 12 x 2.5 m: SUMO 1.15's vClass defaults), for each route "<id>" and its
-/// bridge-only part "<id>.deck", and one flow per lane with probability vph/3600 per second.
+/// bridge-only part "<id>.deck", and one flow "<id>.l<lane>" per open lane (openLanes) with
+/// probability vph/3600 per second, departing on the same lane of the entry edge when that lane
+/// exists and is open, else on a free one.
 /// Throws core::Error("traffic", ...) for a mix of all zeros or a flow above 3600 veh/h per lane.
 std::string routesXml(const std::vector<BridgeRoute>& routes, const FlowSpec& spec);
 

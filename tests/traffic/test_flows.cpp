@@ -8,7 +8,7 @@ using namespace shm;
 
 namespace {
 traffic::RoadEdge edge(std::string id, std::string from, std::string to, std::vector<std::string> succ, int lanes = 2) {
-  return traffic::RoadEdge{std::move(id), std::move(from), std::move(to), lanes, 100.0, std::move(succ)};
+  return traffic::RoadEdge{std::move(id), std::move(from), std::move(to), lanes, 100.0, std::move(succ), {}};
 }
 // Two-way road a-b-c-d with the bridge between b and c, U-turn connections at b and c.
 std::vector<traffic::RoadEdge> twoWay() {
@@ -53,4 +53,36 @@ TEST_CASE("route XML has the type mix, deck routes and one flow per lane", "[tra
   spec.vph_per_lane = 100;
   spec.mix = {0, 0, 0, 0};
   CHECK_THROWS_AS(traffic::routesXml({}, spec), core::Error);
+}
+
+TEST_CASE("no flow starts on a lane closed to the mix: shoulders and emergency lanes", "[traffic]") {
+  // A highway carriageway: hard shoulder 0 and inner shoulder 3 admit only emergency vehicles,
+  // lane 2 of the approach is a bus lane.
+  auto net = twoWay();
+  const std::vector<std::vector<std::string>> shoulders{{"emergency", "authority"}, {}, {}, {"emergency"}};
+  for (auto& e : net) {
+    e.lanes = 4;
+    e.lane_classes = shoulders;
+  }
+  net[0].lane_classes[2] = {"bus"};
+  traffic::FlowSpec spec;
+  spec.vph_per_lane = 900;
+  const auto routes = traffic::bridgeRoutes(net, {"bc", "cb"});
+  CHECK(traffic::openLanes(routes[0], spec.mix) == std::vector<int>{1, 2});
+  const std::string xml = traffic::routesXml(routes, spec);
+  CHECK(xml.find("id=\"shm.r0.l0\"") == std::string::npos);
+  CHECK(xml.find("id=\"shm.r0.l3\"") == std::string::npos);
+  const auto departLane = [&](const std::string& flow) {
+    const size_t at = xml.find("<flow id=\"" + flow + "\"");
+    if (at == std::string::npos) return std::string("none");
+    const size_t from = xml.find("departLane=\"", at) + 12;
+    return xml.substr(from, xml.find('"', from) - from);
+  };
+  CHECK(departLane("shm.r0.l1") == "1");
+  CHECK(departLane("shm.r0.l2") == "free");  // the entry edge's lane 2 is a bus lane
+  CHECK(departLane("shm.r1.l2") == "2");
+  config::VehicleMix busesOnly{0, 0, 0, 1};
+  CHECK(traffic::laneOpen(net[0].lane_classes, 2, busesOnly));
+  CHECK_FALSE(traffic::laneOpen(net[0].lane_classes, 2, spec.mix));
+  CHECK(traffic::laneOpen({}, 2, spec.mix));  // no permissions known: open
 }

@@ -107,6 +107,7 @@ BridgeNet readLoadedNet(const std::string& net, const std::vector<NetEdge>& edge
       const std::string lane = e.id + "_" + std::to_string(i);
       const bool bridgeLane = onBridge.count(e.id) > 0;
       if (bridgeLane) addLane(lane);
+      r.lane_classes.push_back(Api::Lane::getAllowed(lane));
       for (const auto& link : Api::Lane::getLinks(lane)) {
         const std::string to = laneEdge(link.approachedLane);
         succ.insert(to);
@@ -256,11 +257,16 @@ private:
   // Spreads the fixed-count vehicles over corridors and lanes, 1 m + a gap apart on each lane.
   void placeFixed() {
     if (routes_.empty()) throw core::Error("traffic", "fixed count: the bridge has no corridor to drive on");
+    config::VehicleMix passengers{};
+    passengers.passenger = 1.0;
+    passengers.van = passengers.truck = passengers.bus = 0.0;
     std::map<std::pair<size_t, int>, int> perLane;
     for (int i = 0; i < fixed_; ++i) {
       const size_t slot = size_t(i) % routes_.size();
       const BridgeRoute& r = routes_[slot];
-      const int lane = (i / int(routes_.size())) % r.lanes;
+      const std::vector<int> open = openLanes(r, passengers);
+      if (open.empty()) throw core::Error("traffic", "fixed count: no lane of " + r.edges[r.first_bridge] + " admits passenger cars");
+      const int lane = open[size_t(i / int(routes_.size())) % open.size()];
       const int k = perLane[{slot, lane}]++;
       const double pos = 6.0 + 20.0 * k;  // front bumper, m from the start of the first bridge edge
       const std::string id = "shm.fixed." + std::to_string(i);

@@ -161,3 +161,20 @@ TEST_CASE("fixed count on the shipped bridge: 2 cars at every step", "[traffic]"
     REQUIRE(src->footprints().size() == 2);
   }
 }
+
+TEST_CASE("the shipped highway bridge runs: no flow or fixed car on its emergency-only shoulders", "[traffic]") {
+  const std::string net = std::string(SHM_SOURCE_DIR) + "/sumo_scenarios/highway_bridge/highway_bridge.net.xml";
+  for (const int cars : {-1, 2}) {
+    auto cfg = shortRun();
+    cfg.fixed_count = cars;
+    auto src = traffic::sumo::startEmbedded(cfg, {net, 5, {}});
+    std::size_t most = 0;
+    for (int i = 0; i < 20; ++i) {
+      src->advance(0.5);
+      most = std::max(most, src->footprints().size());
+    }
+    INFO("cars " << cars);
+    if (cars < 0) CHECK(most > 10);  // high density on 2 x 3 travel lanes of 800 m
+    else CHECK(most == 2);
+  }
+}
