@@ -1,7 +1,8 @@
 # Thin mains: command line into the experiment module. cli.cpp: what every tool does with its
 # command line and its failures.
 add_library(shm_apps_cli STATIC cli.cpp)
-target_link_libraries(shm_apps_cli PUBLIC CLI11::CLI11 PRIVATE shm::core)
+target_link_libraries(shm_apps_cli PUBLIC CLI11::CLI11 shm::config PRIVATE shm::core)
+target_compile_definitions(shm_apps_cli PRIVATE SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shm_set_warnings(shm_apps_cli)
 
 add_executable(shm_cosim shm_cosim.cpp)

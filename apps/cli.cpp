@@ -113,4 +113,33 @@ const CLI::Validator kNotADirectory(
     },
     "FILE");
 
+const std::vector<SettingFlag>& settingFlags() {
+  static const std::vector<SettingFlag> flags = {
+      {"--density", "traffic.density", "traffic density none|low|medium|high"},
+      {"--cars", "traffic.fixed_count", "keep exactly N vehicles on the deck (paper: 2)"},
+      {"--cracks", "cracks.count", "real cracks per episode (paper: 5 or 10)"},
+      {"--false-cracks", "cracks.false_count", "false cracks per episode (paper: 0,1,2,5)"},
+      {"--detector", "detect.detector", "canny|cnn"},
+  };
+  return flags;
+}
+
+std::vector<config::Override> runOverrides(const std::string& seed, const std::string& bridgeEdges, bool traci,
+                                           bool gui) {
+  std::vector<config::Override> o;
+  if (!seed.empty()) o.push_back({"seed", seed, "--seed"});
+  if (!bridgeEdges.empty()) o.push_back({"traffic.bridge_edges", "[" + bridgeEdges + "]", "--bridge-edges"});
+  if (traci || gui) o.push_back({"traffic.backend", "traci", gui ? "--gui" : "--traci"});
+  if (gui) o.push_back({"traffic.gui", "true", "--gui"});
+  return o;
+}
+
+std::string resolveNet(const std::string& flagValue, const config::Settings& settings) {
+  const std::string net = !flagValue.empty()      ? flagValue
+                          : !settings.net.empty() ? settings.net
+                                                  : SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
+  if (!std::filesystem::is_regular_file(net)) throw core::Error("--net", "cannot read '" + net + "'");
+  return net;
+}
+
 }  // namespace shm::apps

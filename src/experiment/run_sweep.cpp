@@ -1,0 +1,150 @@
+#include "experiment/run_sweep.hpp"
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "experiment/failure.hpp"
+#include "experiment/output_dir.hpp"
+#include "experiment/plot.hpp"
+#include "experiment/recorder.hpp"
+#include "experiment/traffic_run.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <optional>
+
+namespace fs = std::filesystem;
+
+namespace shm::experiment {
+namespace {
+
+/// The video's file: inside --out it is staged with the rest, so it arrives with them.
+std::unique_ptr<Recorder> makeRecorder(const std::string& record, const fs::path& out, OutputDir& dir) {
+  const fs::path rel = fs::weakly_canonical(fs::absolute(record)).lexically_relative(fs::weakly_canonical(fs::absolute(out)));
+  const bool inside = !rel.empty() && *rel.begin() != "..";
+  return std::make_unique<Recorder>(inside ? dir.stage(rel.string()).string() : record);
+}
+
+/// The staging folder, made by rank 0 and joined by the others; a failure on rank 0 fails all.
+OutputDir stagingFor(const fs::path& out, const dist::Communicator& comm) {
+  std::optional<OutputDir> dir;
+  std::string staging;
+  try {
+    if (comm.rank() == 0) staging = dir.emplace(out).staging().string();
+  } catch (...) {
+    staging = "!" + encodeFailure(std::current_exception());
+  }
+  comm.broadcast(staging);
+  if (staging.starts_with("!")) rethrowFailure(staging.substr(1));
+  return dir ? std::move(*dir) : OutputDir::join(out, staging);
+}
+
+/// This rank's cells as {"cell", "summary", "csv"} (csv for inspection cells only).
+nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, OutputDir& dir,
+                       std::unique_ptr<Recorder>& recorder, size_t& cells) {
+  const bool root = comm.rank() == 0;
+  auto mine = [&](size_t cell) { return int(cell % size_t(comm.size())) == comm.rank(); };
+  nlohmann::json local = nlohmann::json::array();
+  cells = plan.settings.size();
+  if (plan.duration_s > 0) {
+    for (size_t i = 0; i < plan.settings.size(); ++i)
+      if (mine(i))
+        local.push_back({{"cell", i},
+                         {"summary", toJson(runTraffic(plan.settings[i], plan.net, plan.duration_s, plan.progress && root))}});
+    return local;
+  }
+  std::vector<CellSpec> specs;
+  for (const auto& s : plan.settings)
+    for (auto p : plan.policies) specs.push_back({s, plan.net, p, plan.model, plan.episodes});
+  cells = specs.size();
+  size_t localCells = 0;
+  for (size_t i = 0; i < specs.size(); ++i) localCells += mine(i);
+  core::Progress progress("episodes", double(localCells * size_t(plan.episodes)), !plan.progress || !root);
+  size_t done = 0;  // this rank's cells finished
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (!mine(i)) continue;
+    const std::string name = cellName(specs[i]);
+    env::FrameCallback onFrame;
+    if (i == 0 && recorder) onFrame = [&](const env::InspectionEnv& e) { recorder->frame(e); };
+    auto onEpisode = [&](int n, const env::EpisodeResult& e) {
+      progress.update(double(done * size_t(plan.episodes) + size_t(n)),
+                      name + "  reward " + std::to_string(int(e.metrics.total_reward)));
+    };
+    // The crack map of each cell's first episode, as the UAV reports it to the base.
+    auto onEnv = [&](const env::InspectionEnv& e, const env::EpisodeResult& r, int index) {
+      if (index == 0) writeCrackMap(dir, name + "/crack_map", e, r);
+    };
+    const CellResult r = runCell(specs[i], onEpisode, onEnv, onFrame);
+    local.push_back({{"cell", i}, {"summary", summaryJson(r)}, {"csv", episodesCsvRows(r)}});
+    ++done;
+  }
+  progress.finish();
+  return local;
+}
+
+}  // namespace
+
+std::string cellName(const CellSpec& c) {
+  const config::Settings& s = c.settings;
+  std::string n = std::string("density-") + config::toString(s.traffic.density);
+  if (s.traffic.fixed_count >= 0) n += "_cars-" + std::to_string(s.traffic.fixed_count);
+  n += "_cracks-" + std::to_string(s.cracks.count) + "_false-" + std::to_string(s.cracks.false_count) + "_" +
+       config::toString(s.detect.kind) + "_" + toString(c.policy);
+  return n;
+}
+
+void runSweep(const SweepPlan& plan, const dist::Communicator& comm, const fs::path& out) {
+  const bool root = comm.rank() == 0;
+  OutputDir dir = stagingFor(out, comm);
+  // A failure is kept so that every rank still reaches the gather below instead of leaving the
+  // others waiting.
+  nlohmann::json local;
+  std::string error;
+  size_t cells = 0;
+  std::unique_ptr<Recorder> recorder;
+  try {
+    // The video's folder is checked before anything runs.
+    if (!plan.record.empty() && root && plan.duration_s <= 0) recorder = makeRecorder(plan.record, out, dir);
+    local = runMine(plan, comm, dir, recorder, cells);
+  } catch (...) {
+    error = encodeFailure(std::current_exception());
+  }
+
+  // Rank 0 puts the cells back in sweep order; the first failure (in rank order) fails every rank.
+  const std::vector<std::string> parts = comm.gather(error.empty() ? local.dump() : "!" + error);
+  std::vector<nlohmann::json> byCell(cells);
+  for (const std::string& part : parts) {
+    if (part.starts_with("!")) {
+      if (error.empty()) error = part.substr(1);
+      continue;
+    }
+    for (nlohmann::json& c : nlohmann::json::parse(part)) {
+      const size_t cell = c["cell"].get<size_t>();
+      byCell[cell] = std::move(c);
+    }
+  }
+  comm.broadcast(error);
+  if (!error.empty()) rethrowFailure(error);
+  if (!root) return;  // its crack maps are in the staging folder, written before the gather
+
+  nlohmann::json runs = nlohmann::json::array();
+  std::string csv = episodesCsvHeader(), tables = tablesMarkdownHeader();
+  for (const nlohmann::json& c : byCell) {
+    runs.push_back(c["summary"]);
+    if (c.contains("csv")) {
+      csv += c["csv"].get<std::string>();
+      tables += tablesMarkdownRow(c["summary"]);
+    }
+  }
+  if (plan.duration_s <= 0) {
+    dir.writeText("episodes.csv", csv);
+    dir.writeText("tables.md", tables);
+    writePlots(dir, runs);
+    if (recorder) recorder->commit();
+  }
+  nlohmann::json summary = {{"tool", "shm_cosim " SHM_VERSION}, {"runs", runs}};
+  dir.writeText("summary.json", summary.dump(2) + "\n");
+  dir.commit();
+}
+
+}  // namespace shm::experiment
