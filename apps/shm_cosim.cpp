@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "dist/communicator.hpp"
+#include "experiment/inspection_run.hpp"
 #include "experiment/run_sweep.hpp"
 #include "experiment/sweep.hpp"
 
@@ -27,14 +28,14 @@ int main(int argc, char** argv) {
     CLI::App app{"shm_cosim: UAV bridge-deck inspection under live SUMO traffic (SHM-Traffic)"};
     app.set_version_flag("--version", "shm_cosim " SHM_VERSION);
     std::map<std::string, std::string> swept;  // flag -> its value list, for settingFlags()
-    std::string net, policy = "lawnmower", configPath, bridgeEdges, out = "out";
+    std::string net, policy = "ppo", configPath, bridgeEdges, out = "out";
     std::uint64_t seed = 0;
     experiment::SweepPlan plan;
     bool traci = false, gui = false, quiet = false;
     app.add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
     for (const apps::SettingFlag& f : apps::settingFlags())
       app.add_option(f.flag, swept[f.flag], std::string(f.help) + "; a comma list sweeps");
-    app.add_option("--policy", policy, "random|lawnmower|ppo, or a comma list (default lawnmower)");
+    app.add_option("--policy", policy, "random|lawnmower|ppo, or a comma list (default ppo: the shipped policy)");
     app.add_option("--model", plan.model, "PPO policy file for --policy ppo (default: the shipped policy)");
     app.add_option("--episodes", plan.episodes, "episodes per sweep cell")->check(CLI::Range(1, 1000000));
     app.add_option("--seed", seed, "master seed (default: config seed)")->check(apps::kNonNegativeInteger);
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
     if (!plan.record.empty() && std::filesystem::path(plan.record).extension() != ".mp4")
       throw core::Error("--record", "'" + plan.record + "' must end in .mp4");
     plan.progress = !quiet;
+    if (!app.count("--policy") && plan.model.empty() && !quiet && root)
+      std::fprintf(stderr, "shm_cosim: flying the shipped PPO policy %s (--policy lawnmower flies the planned serpentine survey)\n",
+                   experiment::shippedPolicy().c_str());
 
     experiment::runSweep(plan, comm, out);
     if (!quiet && root) std::fprintf(stderr, "wrote %s\n", out.c_str());

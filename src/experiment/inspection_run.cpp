@@ -13,9 +13,6 @@ namespace {
 
 const std::vector<std::string> kPolicies = {"random", "lawnmower", "ppo"};
 
-/// The shipped PPO policy, trained on the shipped bridge (see scripts/train_ppo.sh).
-const char* kShippedPolicy = SHM_SOURCE_DIR "/models/ppo_bridge.shmnn";
-
 std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, const env::InspectionEnv& env) {
   switch (spec.policy) {
     case PolicyKind::Random:
@@ -23,9 +20,18 @@ std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, const env::Inspecti
     case PolicyKind::Lawnmower:
       return std::make_unique<env::LawnmowerPolicy>(env);
     case PolicyKind::Ppo: {
-      const std::string path = spec.model.empty() ? kShippedPolicy : spec.model;
-      return std::make_unique<rl::PpoPolicy>(
-          rl::loadPolicy(path, env.observationSize(), env.numActions(), spec.settings.ppo.hidden));
+      if (!spec.model.empty())
+        return std::make_unique<rl::PpoPolicy>(
+            rl::loadPolicy(spec.model, env.observationSize(), env.numActions(), spec.settings.ppo.hidden));
+      // The shipped policy fits any net (the observation has one size for every grid), but not
+      // settings that change the observation's layout or the network (env.obs_*, ppo.hidden).
+      try {
+        return std::make_unique<rl::PpoPolicy>(
+            rl::loadPolicy(shippedPolicy(), env.observationSize(), env.numActions(), spec.settings.ppo.hidden));
+      } catch (const core::Error& e) {
+        throw core::Error("--policy", std::string(e.what()) + "; the shipped PPO policy does not fit these settings: "
+                                                             "fly --policy lawnmower, or train one with shm_train and pass --model");
+      }
     }
   }
   throw core::Error("policy", "unknown policy");
@@ -55,6 +61,8 @@ std::string fmt(double v, int digits = 2) {
 }
 
 }  // namespace
+
+std::string shippedPolicy() { return SHM_SOURCE_DIR "/models/ppo_bridge.shmnn"; }
 
 PolicyKind parsePolicy(const std::string& name) {
   for (size_t i = 0; i < kPolicies.size(); ++i)

@@ -19,6 +19,10 @@ enum class PolicyKind { Random, Lawnmower, Ppo };
 PolicyKind parsePolicy(const std::string& name);
 const char* toString(PolicyKind p);
 
+/// The shipped PPO policy file, trained on the shipped bridge (scripts/train_ppo.sh); what --policy
+/// ppo flies without --model, and shm_cosim's default.
+std::string shippedPolicy();
+
 struct CellSpec {
   config::Settings settings;   ///< validated, overrides applied
   std::string net;             ///< SUMO net

@@ -218,7 +218,8 @@ TEST_CASE("a rerun replaces --out whole and removes what killed runs left", "[ap
   fs::path dir = scratch("rerun");
   fs::path out = dir / "out";
   std::ofstream(dir / "empty_road.yaml") << "traffic:\n  backend: none\n  density: none\n";
-  const std::string common = "--config " + (dir / "empty_road.yaml").string() + " --cracks 1 --out " + out.string();
+  const std::string common =
+      "--policy lawnmower --config " + (dir / "empty_road.yaml").string() + " --cracks 1 --out " + out.string();
   REQUIRE(run("--false-cracks 0,1 " + common).code == 0);
   CHECK(fs::exists(out / "density-none_cracks-1_false-1_canny_lawnmower"));
 
@@ -246,5 +247,21 @@ TEST_CASE("a rerun replaces --out whole and removes what killed runs left", "[ap
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Matchers::Contains("--out"));
   CHECK(fs::exists(mine / "notes.txt"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("without --policy the shipped PPO policy flies, and settings it does not fit suggest the lawnmower", "[apps]") {
+  fs::path dir = scratch("default_policy");
+  std::ofstream(dir / "empty_road.yaml") << "traffic:\n  backend: none\n  density: none\n";
+  std::ofstream(dir / "window.yaml") << "traffic:\n  backend: none\n  density: none\nenv:\n  obs_window: 3\n";
+  REQUIRE(run("--config " + (dir / "empty_road.yaml").string() + " --cracks 1 --out " + (dir / "out").string()).code == 0);
+  std::ifstream f(dir / "out" / "summary.json");
+  CHECK(nlohmann::json::parse(f).at("runs").at(0).at("policy") == "ppo");
+  Result r = run("--config " + (dir / "window.yaml").string() + " --cracks 1 --out " + (dir / "out2").string());
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("ppo_bridge.shmnn"));
+  CHECK_THAT(r.err, Catch::Matchers::Contains("--policy lawnmower"));
+  CHECK_FALSE(fs::exists(dir / "out2"));
   fs::remove_all(dir);
 }
