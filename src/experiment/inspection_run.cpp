@@ -3,7 +3,7 @@
 #include "core/error.hpp"
 #include "env/lawnmower.hpp"
 #include "experiment/env_factory.hpp"
-#include "rl/trainer.hpp"
+#include "rl/policy_file.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,7 +1,8 @@
 #pragma once
-// The training driver behind shm_train: rollouts, PPO updates, periodic greedy evaluation,
-// checkpoints and the learning curve on disk. All file I/O of the rl module lives in trainer.cpp;
-// the algorithm it drives (Collector, Ppo) is pure.
+// The training loop behind shm_train: rollouts, PPO updates, periodic greedy evaluation and
+// checkpoints. The files it writes are laid out by training_log.hpp (the curves) and
+// policy_file.hpp (the policy), the ranks of a data-parallel run are kept together by
+// data_parallel.hpp; the algorithm it drives (Collector, Ppo) is pure.
 //
 // Files in out_dir: learning_curve.csv (one row per update), eval.csv (one row per evaluation),
 // checkpoint.shmnn (networks, Adam state and the trainer's counters, written atomically), policy.shmnn
@@ -16,13 +17,11 @@
 // is nothing to keep and no checkpoint is written), after an update the state after it. Where a
 // checkpoint falls changes nothing in the run's results.
 //
-// Data-parallel training (TrainOptions::group with N ranks, DD-PPO / OpenAI baselines' MpiAdam): every
-// rank collects its own rollouts on its own env with rankSeed(seed, rank); the minibatch gradients are
-// summed over the ranks and divided by N, so every rank takes the same Adam step from the same
-// parameters (broadcast from rank 0 at the start, checked equal every kSyncCheckEvery updates and at
-// the end). opts.steps counts the steps of all ranks together. The logged figures are over all ranks;
-// only rank 0 evaluates, calls the callback, writes files and returns the paths. With one rank (or no
-// group) training is exactly the plain run.
+// Data-parallel training (TrainOptions::group with N ranks, data_parallel.hpp): every rank collects
+// its own rollouts on its own env with rankSeed(seed, rank) and takes the same Adam step from the
+// same parameters. opts.steps counts the steps of all ranks together. The logged figures are over
+// all ranks; only rank 0 evaluates, calls the callback, writes files and returns the paths. With one
+// rank (or no group) training is exactly the plain run.
 
 #include "config/ppo.hpp"
 #include "rl/actor_critic.hpp"
@@ -30,11 +29,11 @@
 #include "rl/env.hpp"
 #include "rl/evaluate.hpp"
 #include "rl/ppo.hpp"
+#include "rl/training_log.hpp"
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -58,23 +57,6 @@ struct TrainOptions {
   const Collective* group = nullptr;      ///< the ranks of a data-parallel run; null = this process alone
 };
 
-/// Updates between the checks that every rank holds rank 0's parameters.
-inline constexpr std::int64_t kSyncCheckEvery = 10;
-
-/// What the progress callback sees after each update.
-struct UpdateLog {
-  std::int64_t update = 0;     ///< updates done (1 after the first)
-  std::int64_t total_updates = 0;
-  std::int64_t steps = 0;      ///< environment steps done (by all ranks)
-  double mean_reward = 0;      ///< over the last 100 finished training episodes of each rank (NaN before the first)
-  double mean_length = 0;
-  std::map<std::string, double> info;  ///< the info_columns' means
-  UpdateStats stats;
-  double steps_per_second = 0; ///< of this update's rollout and optimisation together
-  bool evaluated = false;      ///< whether `eval` holds a fresh evaluation
-  EvalResult eval;
-};
-
 /// Return false to stop training after this update (a checkpoint is written first).
 using TrainCallback = std::function<bool(const UpdateLog&)>;
 
@@ -91,11 +73,5 @@ struct TrainResult {
 /// unreadable or mismatched checkpoint on resume (another architecture, a corrupt file, another seed,
 /// another number of ranks), unwritable output, or ranks whose parameters diverged.
 TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& opts, const TrainCallback& callback = {});
-
-/// Writes the actor and critic to `path` atomically (SHMNN format, no optimiser state).
-void savePolicy(const std::string& path, const ActorCritic<float>& model);
-/// Loads a policy file into networks for the given sizes; core::Error("model") when the file's
-/// architecture differs or the file is corrupt.
-ActorCritic<float> loadPolicy(const std::string& path, int obs_size, int num_actions, const std::vector<int>& hidden);
 
 }  // namespace shm::rl

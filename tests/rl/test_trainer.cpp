@@ -5,6 +5,7 @@
 #include "rl/seeds.hpp"
 #include "train_fixture.hpp"
 #include "twin_group.hpp"
+#include "rl/policy_file.hpp"
 #include "rl/trainer.hpp"
 
 #include <atomic>
