@@ -1,0 +1,205 @@
+#include "experiment/training_run.hpp"
+
+#include "core/error.hpp"
+#include "rl/seeds.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+namespace shm::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
+
+// The stored flags in train_args.txt order; --set (repeatable) sits where its null member is.
+struct Field {
+  const char* flag;
+  std::string TrainingArgs::*member;
+  bool path;
+};
+const Field kFields[] = {
+    {"--config", &TrainingArgs::config, true},
+    {"--steps", &TrainingArgs::steps, false},
+    {"--seed", &TrainingArgs::seed, false},
+    {"--net", &TrainingArgs::net, true},
+    {"--density", &TrainingArgs::density, false},
+    {"--cars", &TrainingArgs::cars, false},
+    {"--cracks", &TrainingArgs::cracks, false},
+    {"--false-cracks", &TrainingArgs::false_cracks, false},
+    {"--detector", &TrainingArgs::detector, false},
+    {"--traffic", &TrainingArgs::traffic, false},
+    {"--traffic-record", &TrainingArgs::record, false},
+    {"--set", nullptr, false},
+    {"--checkpoint-every", &TrainingArgs::checkpoint_every, false},
+    {"--eval-every", &TrainingArgs::eval_every, false},
+    {"--eval-episodes", &TrainingArgs::eval_episodes, false},
+};
+
+std::string joined(const std::vector<std::string>& t) {
+  std::string s;
+  for (const std::string& x : t) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
+std::vector<std::string> readArgsFile(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw core::Error("--resume", "no run to resume: cannot read '" + path.string() + "'");
+  std::vector<std::string> t;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) t.push_back(line);
+  return t;
+}
+
+void writeArgsFile(const fs::path& path, const std::vector<std::string>& t) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    for (const std::string& x : t) out << x << "\n";
+    if (!out) throw core::Error("--out", "cannot write '" + tmp.string() + "'");
+  }
+  fs::rename(tmp, path);
+}
+
+std::vector<config::Override> overrides(const TrainingArgs& a) {
+  std::vector<config::Override> o;
+  if (!a.seed.empty()) o.push_back({"seed", std::to_string(parseCount(a.seed, "--seed", 0)), "--seed"});
+  if (!a.density.empty()) o.push_back({"traffic.density", a.density, "--density"});
+  if (!a.cars.empty()) o.push_back({"traffic.fixed_count", a.cars, "--cars"});
+  if (!a.cracks.empty()) o.push_back({"cracks.count", a.cracks, "--cracks"});
+  if (!a.false_cracks.empty()) o.push_back({"cracks.false_count", a.false_cracks, "--false-cracks"});
+  if (!a.detector.empty()) o.push_back({"detect.detector", a.detector, "--detector"});
+  for (const std::string& kv : a.set) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw core::Error("--set", "'" + kv + "' must be KEY=VALUE");
+    o.push_back({kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq)});
+  }
+  return o;
+}
+
+}  // namespace
+
+std::vector<std::string> TrainingArgs::tokens() const {
+  std::vector<std::string> t;
+  auto put = [&](const char* flag, const std::string& v) {
+    if (!v.empty()) t.insert(t.end(), {flag, v});
+  };
+  for (const Field& f : kFields) {
+    if (!f.member) {
+      for (const std::string& s : set) put(f.flag, s);
+      continue;
+    }
+    const std::string& v = this->*f.member;
+    put(f.flag, f.path && !v.empty() ? fs::absolute(v).lexically_normal().string() : v);
+  }
+  return t;
+}
+
+TrainingArgs TrainingArgs::fromTokens(const std::vector<std::string>& tokens, const std::string& file) {
+  TrainingArgs a;
+  for (std::size_t i = 0; i < tokens.size(); i += 2) {
+    const auto f = std::find_if(std::begin(kFields), std::end(kFields),
+                                [&](const Field& x) { return tokens[i] == x.flag; });
+    if (f == std::end(kFields) || i + 1 == tokens.size())
+      throw core::Error("--resume", "bad '" + file + "': '" + tokens[i] + "' is not a stored flag with a value");
+    if (f->member)
+      a.*(f->member) = tokens[i + 1];
+    else
+      a.set.push_back(tokens[i + 1]);
+  }
+  return a;
+}
+
+long long parseCount(const std::string& v, const std::string& flag, long long min) {
+  char* end = nullptr;
+  errno = 0;
+  const long long n = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno != 0 || n < min)
+    throw core::Error(flag, "'" + v + "' must be an integer >= " + std::to_string(min));
+  return n;
+}
+
+double parseSeconds(const std::string& v, const std::string& flag, bool allow_zero) {
+  char* end = nullptr;
+  const double s = std::strtod(v.c_str(), &end);
+  if (allow_zero && (v.empty() || *end != '\0' || !(s >= 0) || !std::isfinite(s)))
+    throw core::Error(flag, "'" + v + "' must be a number of seconds >= 0");
+  if (!allow_zero && (v.empty() || *end != '\0' || !(s > 0)))
+    throw core::Error(flag, "'" + v + "' must be a positive number of seconds");
+  return s;
+}
+
+TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, double checkpoint_every_s, int ranks,
+                         int rank)
+    : args_(given) {
+  // Where the run lives, and which settings it has.
+  const bool resume = !place.resume.empty();
+  if (resume && !place.out.empty() &&
+      fs::absolute(place.resume).lexically_normal() != fs::absolute(place.out).lexically_normal())
+    throw core::Error("--out", "'" + place.out + "' differs from --resume '" + place.resume +
+                                   "' (a resumed run stays in its directory)");
+  dir_ = resume ? fs::path(place.resume) : fs::path(place.out);
+  if (dir_.empty()) throw core::Error("--out", "an output directory is required");
+  if (resume) {
+    if (!fs::is_directory(dir_)) throw core::Error("--resume", "'" + place.resume + "' is not a directory");
+    const std::vector<std::string> stored = readArgsFile(dir_ / kArgsFile);
+    // Flags given with --resume must repeat the stored ones (the defaults of --traffic and
+    // --traffic-record aside, which a bare `--resume DIR` also carries).
+    const std::vector<std::string> tokens = given.tokens();
+    if (tokens != TrainingArgs{}.tokens() && tokens != stored)
+      throw core::Error("--resume", "'" + place.resume + "' was trained with: " + joined(stored) +
+                                        " (given: " + joined(tokens) + ")");
+    args_ = TrainingArgs::fromTokens(stored, (dir_ / kArgsFile).string());
+  } else if (fs::exists(dir_ / "checkpoint.shmnn")) {
+    throw core::Error("--out", "'" + place.out + "' already holds a training run; continue it with --resume " +
+                                   place.out + " or choose another directory");
+  }
+
+  if (args_.steps.empty()) throw core::Error("--steps", "required (environment steps to train)");
+  const long long steps = parseCount(args_.steps, "--steps", 1);
+  const std::vector<config::Override> o = overrides(args_);
+  if (!args_.config.empty() && !fs::is_regular_file(args_.config))
+    throw core::Error("--config", "cannot read '" + args_.config + "'");
+  settings_ = config::loadSettings(args_.config, o);
+  net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
+  if (!fs::is_regular_file(net_)) throw core::Error("--net", "cannot read '" + net_ + "'");
+  try {
+    env_.traffic = parseTrafficMode(args_.traffic);
+  } catch (const core::Error&) {
+    throw core::Error("--traffic", "'" + args_.traffic + "' must be one of recorded, per-episode, continuing");
+  }
+  env_.record_s = parseSeconds(args_.record, "--traffic-record", false);
+  env_.traffic_seed = rl::rankSeed(settings_.seed, rank);
+
+  batch_ = (long long)settings_.ppo.buffer * ranks;  // steps of one update, all ranks
+  rounded_ = (steps + batch_ - 1) / batch_ * batch_;
+  train_.steps = steps;
+  train_.seed = settings_.seed;
+  train_.out_dir = dir_.string();
+  train_.resume = resume;
+  train_.checkpoint_every = args_.checkpoint_every.empty() ? 0 : parseCount(args_.checkpoint_every, "--checkpoint-every", 0);
+  train_.checkpoint_every_s = checkpoint_every_s;
+  train_.eval_every = args_.eval_every.empty() ? std::max(batch_, rounded_ / 10) : parseCount(args_.eval_every, "--eval-every", 0);
+  train_.eval_episodes = int(parseCount(args_.eval_episodes, "--eval-episodes", 0));
+  train_.info_columns = {"completion_time_s", "episode_reward"};
+  train_.eval_max_steps = long(settings_.env.max_steps) + 1;  // the env truncates at max_steps
+  if (env_.traffic == TrafficMode::Continuing && train_.eval_episodes > 0)
+    throw core::Error("--traffic", "'continuing' traffic cannot replay the training episode after an evaluation; "
+                                   "add --eval-episodes 0 or use --traffic recorded");
+  // A run killed before its first checkpoint left its settings and nothing to continue from.
+  restart_ = resume && !fs::exists(dir_ / "checkpoint.shmnn");
+  if (restart_) train_.resume = false;
+}
+
+void TrainingRun::store() const {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw core::Error("--out", "cannot create '" + dir_.string() + "': " + ec.message());
+  if (!train_.resume) writeArgsFile(dir_ / kArgsFile, args_.tokens());
+}
+
+}  // namespace shm::experiment

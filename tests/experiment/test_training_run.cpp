@@ -1,0 +1,109 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.hpp"
+#include "experiment/training_run.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+using namespace shm;
+using namespace shm::experiment;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("shm_training_run_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TrainingArgs tiny(const fs::path& dir) {
+  std::ofstream(dir / "tiny.yaml") << "traffic:\n  backend: none\n  density: none\nppo:\n  buffer: 64\n  minibatch: 32\n";
+  TrainingArgs a;
+  a.config = (dir / "tiny.yaml").string();
+  a.steps = "1000";
+  a.seed = "9";
+  a.set = {"ppo.epochs=3"};
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("training arguments round-trip through their stored tokens", "[experiment]") {
+  const fs::path d = scratch("tokens");
+  TrainingArgs a = tiny(d);
+  a.eval_every = "128";
+  const std::vector<std::string> t = a.tokens();
+  CHECK(t == std::vector<std::string>{"--config", fs::absolute(d / "tiny.yaml").lexically_normal().string(), "--steps",
+                                      "1000", "--seed", "9", "--traffic", "recorded", "--traffic-record", "3600", "--set",
+                                      "ppo.epochs=3", "--eval-every", "128", "--eval-episodes", "5"});
+  CHECK(TrainingArgs::fromTokens(t, "f").tokens() == t);
+  CHECK_THROWS_WITH(TrainingArgs::fromTokens({"--bogus", "1"}, "f"), Catch::Contains("'--bogus'"));
+  CHECK_THROWS_WITH(TrainingArgs::fromTokens({"--steps"}, "f"), Catch::Contains("--resume"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("a training run turns its arguments into trainer options, and a resume takes the stored ones", "[experiment]") {
+  const fs::path d = scratch("run");
+  const TrainingArgs a = tiny(d);
+  TrainingRun run(a, {(d / "out").string(), ""}, 300, 2, 0);
+  CHECK(run.settings().ppo.epochs == 3);
+  CHECK(run.updateSteps() == 128);     // 64 a rank, 2 ranks
+  CHECK(run.roundedSteps() == 1024);
+  CHECK(run.trainOptions().eval_every == 128);  // a tenth of the run, at least one update
+  CHECK(run.trainOptions().checkpoint_every == 0);
+  CHECK(run.trainOptions().checkpoint_every_s == 300);
+  CHECK(run.trainOptions().seed == 9);
+  CHECK_FALSE(run.restart());
+  run.store();
+  CHECK(fs::is_regular_file(d / "out" / TrainingRun::kArgsFile));
+
+  // A bare resume takes the stored arguments; with no checkpoint yet it is a restart.
+  TrainingRun again(TrainingArgs{}, {"", (d / "out").string()}, 60, 1, 0);
+  CHECK(again.settings().ppo.epochs == 3);
+  CHECK(again.restart());
+  CHECK_FALSE(again.trainOptions().resume);
+  TrainingArgs other = a;
+  other.seed = "10";
+  CHECK_THROWS_WITH(TrainingRun(other, {"", (d / "out").string()}, 60, 1, 0), Catch::Contains("was trained with"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("bad training arguments name their flag", "[experiment]") {
+  const fs::path d = scratch("bad");
+  const auto where = [&](TrainingArgs a, RunPlace p = {}) {
+    if (p.out.empty() && p.resume.empty()) p.out = (d / "out").string();
+    try {
+      TrainingRun(a, p, 300, 1, 0);
+    } catch (const core::Error& e) {
+      return e.where();
+    }
+    return std::string("none");
+  };
+  TrainingArgs a = tiny(d);
+  CHECK(where(a) == "none");
+  CHECK(where(a, {"", (d / "missing").string()}) == "--resume");
+  CHECK(where(a, {(d / "x").string(), (d / "y").string()}) == "--out");
+  TrainingArgs b = a;
+  b.steps = "0";
+  CHECK(where(b) == "--steps");
+  b = a;
+  b.record = "0";
+  CHECK(where(b) == "--traffic-record");
+  b = a;
+  b.traffic = "live";
+  CHECK(where(b) == "--traffic");
+  b = a;
+  b.set = {"ppo.epochs"};
+  CHECK(where(b) == "--set");
+  b = a;
+  b.eval_episodes = "-1";
+  CHECK(where(b) == "--eval-episodes");
+  CHECK_THROWS_WITH(parseSeconds("inf", "--checkpoint-every-s", true), Catch::Contains(">= 0"));
+  CHECK(parseSeconds("0", "--checkpoint-every-s", true) == 0);
+  CHECK_THROWS_AS(parseSeconds("0", "--traffic-record", false), core::Error);
+  fs::remove_all(d);
+}
