@@ -1,5 +1,6 @@
 #include "nn/param_file.hpp"
 
+#include "core/bytes.hpp"
 #include "core/error.hpp"
 
 #include <cerrno>
@@ -20,71 +21,36 @@ core::Error fileError(const std::string& path, const std::string& what) {
   return core::Error("model", "'" + path + "': " + what);
 }
 
-class Writer {
-public:
-  template <class V>
-  void put(V v) {
-    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  void putBytes(const std::string& s) {
-    put<std::uint64_t>(s.size());
-    bytes_ += s;
-  }
-  template <class T>
-  void putValues(const Vec<T>& v) {
-    bytes_.append(reinterpret_cast<const char*>(v.data()), std::size_t(v.size()) * sizeof(T));
-  }
-  std::string& bytes() { return bytes_; }
+using Writer = core::ByteWriter;
 
-private:
-  std::string bytes_;
-};
-
-class Reader {
+// The file's reader: a truncated file names the file and its size.
+class Reader : public core::ByteReader {
 public:
-  Reader(const std::string& bytes, const std::string& path) : b_(bytes), path_(path) {}
-  template <class V>
-  V get() {
-    V v;
-    need(sizeof v);
-    std::memcpy(&v, b_.data() + pos_, sizeof v);
-    pos_ += sizeof v;
-    return v;
-  }
-  std::string getBytes() {
-    const auto n = get<std::uint64_t>();
-    need(n);
-    std::string s = b_.substr(pos_, n);
-    pos_ += n;
-    return s;
-  }
+  Reader(const std::string& bytes, const std::string& path)
+      : core::ByteReader(bytes, "model", "'" + path + "': truncated (" + std::to_string(bytes.size()) + " bytes)") {}
   // Reads n stored scalars of `bytes` width each, converting to T.
   template <class T>
   Vec<T> getValues(Eigen::Index n, std::uint32_t bytes) {
     need(std::uint64_t(n) * bytes);
+    const char* p = take(std::size_t(n) * bytes);
     Vec<T> v(n);
     if (bytes == 4) {
       Eigen::VectorXf f(n);
-      std::memcpy(f.data(), b_.data() + pos_, std::size_t(n) * 4);
+      std::memcpy(f.data(), p, std::size_t(n) * 4);
       v = f.cast<T>();
     } else {
       Eigen::VectorXd d(n);
-      std::memcpy(d.data(), b_.data() + pos_, std::size_t(n) * 8);
+      std::memcpy(d.data(), p, std::size_t(n) * 8);
       v = d.cast<T>();
     }
-    pos_ += std::size_t(n) * bytes;
     return v;
   }
-  void need(std::uint64_t n) const {
-    if (n > b_.size() - pos_) throw fileError(path_, "truncated (" + std::to_string(b_.size()) + " bytes)");
-  }
-  std::size_t pos() const { return pos_; }
-
-private:
-  const std::string& b_;
-  const std::string& path_;
-  std::size_t pos_ = 0;
 };
+
+template <class T>
+void putValues(Writer& w, const Vec<T>& v) {
+  w.append(v.data(), std::size_t(v.size()) * sizeof(T));
+}
 
 // One layer as the file describes it; compared field by field against the receiving network.
 struct LayerDesc {
@@ -259,20 +225,20 @@ void saveModel(const std::string& path, const std::vector<const Sequential<T>*>&
     throw fileError(path, "optimiser state has " + std::to_string(adam->m.size()) + " moments for " +
                               std::to_string(total) + " parameters");
   Writer w;
-  w.bytes().append(kMagic, sizeof kMagic);
+  w.append(kMagic, sizeof kMagic);
   w.put<std::uint32_t>(kParamFileVersion);
   w.put<std::uint32_t>(sizeof(T));
   w.put<std::uint32_t>(adam ? 1u : 0u);
   w.put<std::uint32_t>(std::uint32_t(nets.size()));
   for (const Sequential<T>* n : nets) writeDesc(w, describe(*n));
-  w.putBytes(extra);
+  w.putString(extra);
   const std::uint64_t payload = std::uint64_t(total) * sizeof(T) * (adam ? 3 : 1) + (adam ? 8 : 0);
   w.put<std::uint64_t>(payload);
-  for (const Sequential<T>* n : nets) w.putValues(n->flatParams());
+  for (const Sequential<T>* n : nets) putValues(w, n->flatParams());
   if (adam) {
     w.put<std::int64_t>(adam->step);
-    w.putValues(adam->m);
-    w.putValues(adam->v);
+    putValues(w, adam->m);
+    putValues(w, adam->v);
   }
   const std::string& b = w.bytes();
   w.put<std::uint64_t>(fnv1a(b.data() + sizeof kMagic, b.size() - sizeof kMagic));
@@ -297,7 +263,7 @@ void loadModel(const std::string& path, const std::vector<Sequential<T>*>& nets,
   const std::uint32_t count = getCount(r, 16);
   std::vector<NetDesc> descs;
   for (std::uint32_t i = 0; i < count; ++i) descs.push_back(readDesc(r));
-  std::string extra_bytes = r.getBytes();
+  std::string extra_bytes = r.getString();
   const auto payload = r.get<std::uint64_t>();
   r.need(payload);
   if (bytes.size() - r.pos() - payload < 8) throw fileError(path, "truncated (no checksum)");

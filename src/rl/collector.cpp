@@ -1,7 +1,7 @@
 #include "rl/collector.hpp"
 
 #include "core/error.hpp"
-#include "rl/bytes.hpp"
+#include "core/bytes.hpp"
 #include "rl/seeds.hpp"
 
 #include <limits>
@@ -74,7 +74,7 @@ double Collector::meanInfo(const std::string& key) const {
 }
 
 std::string Collector::saveState() const {
-  ByteWriter w;
+  core::ByteWriter w;
   w.put<std::uint64_t>(seed_);
   w.put<std::uint64_t>(episode_);
   w.put<std::int64_t>(steps_);
@@ -95,7 +95,7 @@ std::string Collector::saveState() const {
 }
 
 void Collector::loadState(const std::string& bytes) {
-  ByteReader r(bytes);
+  core::ByteReader r(bytes, "rl", "checkpoint state is truncated");
   Collector c(r.get<std::uint64_t>());
   c.episode_ = r.get<std::uint64_t>();
   c.steps_ = r.get<std::int64_t>();

@@ -2,7 +2,7 @@
 
 #include "core/error.hpp"
 #include "nn/param_file.hpp"
-#include "rl/bytes.hpp"
+#include "core/bytes.hpp"
 #include "rl/collector.hpp"
 #include "rl/data_parallel.hpp"
 #include "rl/policy_file.hpp"
@@ -21,7 +21,7 @@ constexpr const char* kGroupStateTag = "shm-ppo-trainer-ranks/1";
 
 // One rank's state uses the original layout; a data-parallel run stores every rank's collector.
 std::string encodeState(std::uint64_t seed, std::int64_t updates, const std::vector<std::string>& collectors) {
-  ByteWriter w;
+  core::ByteWriter w;
   w.putString(collectors.size() == 1 ? kStateTag : kGroupStateTag);
   w.put<std::uint64_t>(seed);
   w.put<std::int64_t>(updates);
@@ -47,7 +47,7 @@ std::int64_t loadCheckpoint(const std::string& path, Ppo& ppo, std::uint64_t see
   std::int64_t updates = 0;
   Collector c(rankSeed(seed, rank));
   try {
-    ByteReader r(extra);
+    core::ByteReader r(extra, "rl", "checkpoint state is truncated");
     const std::string tag = r.getString();
     if (tag != kStateTag && tag != kGroupStateTag) throw core::Error("rl", "not a PPO trainer checkpoint");
     const auto saved_seed = r.get<std::uint64_t>();

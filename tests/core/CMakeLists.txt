@@ -1,1 +1,1 @@
-shm_add_test(test_core SOURCES test_bridge.cpp test_geometry.cpp test_raster.cpp test_rng.cpp DEPS shm::core)
+shm_add_test(test_core SOURCES test_bridge.cpp test_geometry.cpp test_raster.cpp test_rng.cpp test_bytes.cpp test_seed_mix.cpp DEPS shm::core)

@@ -13,7 +13,7 @@ TEST_CASE("derived seeds are deterministic and distinct across streams and indic
     for (Stream s : {Stream::Init, Stream::Episode, Stream::Rollout, Stream::Minibatch, Stream::Eval})
       for (std::uint64_t i = 0; i < 50; ++i) seen.insert(deriveSeed(base, s, i));
   CHECK(seen.size() == 3 * 5 * 50);
-  CHECK(splitmix64(0) == 0xE220A8397B1DCDAFULL);  // the reference SplitMix64 output for state 0
+  CHECK(deriveSeed(1, Stream::Episode, 3) == shm::core::mixSeed(1, 2, 3));  // the stream's number is part of the seed
 }
 
 TEST_CASE("rank 0 keeps the run seed; other ranks get their own", "[rl]") {
