@@ -16,7 +16,12 @@ include(ShmHelpers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
+# SUMO (libsumo, libtraci): off builds and tests everything that does not need it.
+option(SHM_WITH_SUMO "Build the SUMO clients (src/traffic/sumo) and what needs them (experiment, apps)" ON)
+if(SHM_WITH_SUMO)
+  find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
+endif()
+message(STATUS "SHM_WITH_SUMO: ${SHM_WITH_SUMO}")
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 

@@ -1,4 +1,5 @@
-# Thin mains: command line into the experiment module.
+# Thin mains: command line into the experiment module (which needs SUMO: SHM_WITH_SUMO).
+if(TARGET shm_experiment)
 add_executable(shm_cosim shm_cosim.cpp)
 target_link_libraries(shm_cosim PRIVATE shm::experiment shm::dist CLI11::CLI11)
 target_compile_definitions(shm_cosim PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -8,7 +9,7 @@ shm_set_warnings(shm_cosim)
 file(GLOB SHM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
 add_executable(shm_bench ${SHM_BENCH_SOURCES})
 target_include_directories(shm_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-set(SHM_BENCH_MODULES core config traffic deck nn detect rl env experiment)
+set(SHM_BENCH_MODULES core config traffic traffic_sumo deck nn detect rl env experiment)
 foreach(module ${SHM_BENCH_MODULES})
   if(TARGET shm_${module})
     target_link_libraries(shm_bench PRIVATE shm::${module})
@@ -20,6 +21,7 @@ if(SHM_WITH_MPI)  # bench_scale.cpp starts shm_train on 1 and 2 ranks through th
   target_compile_definitions(shm_bench PRIVATE SHM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 shm_set_warnings(shm_bench)
+endif()
 
 # Detector tools (arrive with src/detect). The library target shm_detect is taken, hence OUTPUT_NAME.
 foreach(tool shm_detect shm_train_cnn)
@@ -33,7 +35,7 @@ foreach(tool shm_detect shm_train_cnn)
 endforeach()
 
 # PPO training (Table II learner on the inspection env).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/shm_train.cpp)
+if(TARGET shm_experiment AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/shm_train.cpp)
   add_executable(shm_train shm_train.cpp)
   target_link_libraries(shm_train PRIVATE shm::experiment shm::rl shm::dist shm::env shm::traffic shm::detect CLI11::CLI11)
   target_compile_definitions(shm_train PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,9 @@ target_link_libraries(shm_catch_main PUBLIC Catch2::Catch2)
 
 # Tests mirror src/: one folder per module, tagged [module].
 foreach(module core config traffic deck nn detect rl dist env experiment apps)
+  if(NOT SHM_WITH_SUMO AND module MATCHES "^(experiment|apps)$")
+    continue()  # they run live traffic
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

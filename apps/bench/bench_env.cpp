@@ -11,6 +11,7 @@
 #include "detect/canny.hpp"
 #include "env/inspection_env.hpp"
 #include "env/lawnmower.hpp"
+#include "traffic/continuing.hpp"
 #include "traffic/traffic.hpp"
 
 #include <chrono>
@@ -43,7 +44,7 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
   s.cracks.false_count = 0;  // expansion joints find no room on the 16 m strips of this deck (deck issue)
   const std::string net = std::string(SHM_SOURCE_DIR) + "/sumo_scenarios/bridge/bridge.net.xml";
   traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, 42, {}});
-  env::InspectionEnv env(s, live.geometry, env::continuingFactory(*live.source),
+  env::InspectionEnv env(s, live.geometry, traffic::continuingFactory(*live.source),
                          std::make_shared<detect::CannyDetector>(s.detect.canny));
   env::LawnmowerPolicy mower(env);
   core::Rng rng(1);

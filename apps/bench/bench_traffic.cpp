@@ -6,6 +6,7 @@
 #include "bench.hpp"
 
 #include "traffic/occupancy.hpp"
+#include "traffic/sumo/net_reader.hpp"
 #include "traffic/sumo/sumo_source.hpp"
 
 #include <algorithm>

@@ -3,5 +3,5 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 shm_add_module(experiment
   SOURCES output_dir.cpp sweep.cpp traffic_run.cpp inspection_run.cpp recorder.cpp env_factory.cpp plot.cpp
   PUBLIC_DEPS shm::config shm::env nlohmann_json::nlohmann_json
-  PRIVATE_DEPS shm::core shm::traffic shm::deck shm::detect shm::rl ${OpenCV_LIBS})
+  PRIVATE_DEPS shm::core shm::traffic shm::traffic_sumo shm::deck shm::detect shm::rl ${OpenCV_LIBS})
 target_compile_definitions(shm_experiment PRIVATE SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,10 +2,9 @@
 
 #include "core/error.hpp"
 #include "detect/detector.hpp"
-#include "env/traffic_feed.hpp"
+#include "traffic/continuing.hpp"
 #include "traffic/traffic.hpp"
 
-#include <algorithm>
 
 namespace shm::experiment {
 namespace {
@@ -22,33 +21,6 @@ TrafficMode parseTrafficMode(const std::string& name) {
 
 const char* toString(TrafficMode m) { return kModes[int(m)]; }
 
-TrafficRecording::TrafficRecording(traffic::TrafficSource& source, double seconds) : step_(source.stepLength()) {
-  const long n = std::max(1L, traffic::stepsFor(seconds, step_));
-  frames_.reserve(std::size_t(n));
-  frames_.push_back(source.footprints());
-  for (long i = 1; i < n; ++i) {
-    try {
-      source.advance(step_);
-    } catch (const core::Error& e) {
-      if (e.where() == "fcd") break;  // a replayed recording ran out: keep what it had
-      throw;
-    }
-    frames_.push_back(source.footprints());
-  }
-}
-
-double TrafficRecording::meanVehicles() const {
-  double n = 0;
-  for (const auto& f : frames_) n += double(f.size());
-  return n / double(frames_.size());
-}
-
-env::TrafficFactory recordedFactory(std::shared_ptr<const TrafficRecording> rec) {
-  return [rec](std::uint64_t seed) {
-    return std::make_unique<RecordedTraffic>(rec, std::size_t(seed % std::uint64_t(rec->frames())));
-  };
-}
-
 EnvBundle makeEnv(const config::Settings& s, const std::string& net, const EnvOptions& opts) {
   EnvBundle b;
   std::shared_ptr<const detect::Detector> detector = detect::makeDetector(s.detect);
@@ -64,18 +36,18 @@ EnvBundle makeEnv(const config::Settings& s, const std::string& net, const EnvOp
     }
     case TrafficMode::Recorded: {
       traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, opts.traffic_seed, {}});
-      auto rec = std::make_shared<const TrafficRecording>(*live.source, opts.record_s);
+      auto rec = std::make_shared<const traffic::TrafficRecording>(*live.source, opts.record_s);
       live.source.reset();  // the simulation ends here; episodes replay the recording
       b.recording = rec;
       b.traffic_owner = rec;
-      b.env = std::make_unique<env::InspectionEnv>(s, live.geometry, recordedFactory(rec), detector);
+      b.env = std::make_unique<env::InspectionEnv>(s, live.geometry, traffic::recordedFactory(rec), detector);
       break;
     }
     case TrafficMode::Continuing: {
       traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, opts.traffic_seed, {}});
       std::shared_ptr<traffic::TrafficSource> shared = std::move(live.source);
       b.traffic_owner = shared;
-      b.env = std::make_unique<env::InspectionEnv>(s, live.geometry, env::continuingFactory(*shared), detector);
+      b.env = std::make_unique<env::InspectionEnv>(s, live.geometry, traffic::continuingFactory(*shared), detector);
       break;
     }
   }

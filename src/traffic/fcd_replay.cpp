@@ -112,7 +112,7 @@ void FcdReplay::advance(double seconds) {
   size_t i = current_;
   while (i < frames_.size() && frames_[i].time < target - 0.5 * step_) ++i;
   if (i == frames_.size())
-    throw core::Error("fcd", "'" + path_ + "' ends at " + std::to_string(frames_.back().time + step_ - warmup_) +
+    throw RecordingEnded("fcd", "'" + path_ + "' ends at " + std::to_string(frames_.back().time + step_ - warmup_) +
                                  " s after warm-up, the run needs " + std::to_string(target + step_ - warmup_) + " s");
   current_ = i;
 }

@@ -40,7 +40,7 @@ public:
   FcdReplay(const std::string& fcd, const core::BridgeGeometry& deck, double warmup_s,
             std::vector<std::string> type_files = {});
 
-  /// Moves on by whole recorded steps; throws core::Error("fcd", ...) past the recording's end.
+  /// Moves on by whole recorded steps; throws RecordingEnded("fcd", ...) past the recording's end.
   void advance(double seconds) override;
   double time() const override { return frames_[current_].time + step_ - warmup_; }
   const std::vector<Footprint>& footprints() const override { return frames_[current_].footprints; }

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "traffic/fcd_replay.hpp"
+#include "traffic/sumo/net_reader.hpp"
 #include "traffic/sumo/sumo_source.hpp"
 
 #include <cstdlib>
@@ -23,12 +24,11 @@ core::BridgeGeometry readDeck(const config::TrafficConfig& cfg, const std::strin
 Traffic makeTraffic(const config::TrafficConfig& cfg, const TrafficRun& run) {
   ensureSumoHome();
   Traffic t;
-  const sumo::SumoRun sr{run.net, run.seed, run.route_files};
   switch (cfg.backend) {
     case config::TrafficBackend::Libsumo:
     case config::TrafficBackend::Traci: {
       const bool traci = cfg.backend == config::TrafficBackend::Traci || cfg.gui;
-      auto s = traci ? sumo::startTraci(cfg, sr) : sumo::startEmbedded(cfg, sr);
+      auto s = traci ? sumo::startTraci(cfg, run) : sumo::startEmbedded(cfg, run);
       t.geometry = s->geometry();
       t.source = std::move(s);
       break;

@@ -11,19 +11,10 @@
 #include "core/bridge.hpp"
 #include "traffic/traffic_source.hpp"
 
-#include <cstdint>
 #include <memory>
 #include <string>
-#include <vector>
 
 namespace shm::traffic {
-
-/// Per-run inputs besides the traffic config.
-struct TrafficRun {
-  std::string net;                       ///< SUMO .net.xml holding the bridge
-  std::uint64_t seed = 0;                ///< SUMO seed
-  std::vector<std::string> route_files;  ///< SUMO route files instead of generated flows (optional)
-};
 
 struct Traffic {
   core::BridgeGeometry geometry;          ///< the deck, from the net's bridge edges

@@ -1,10 +1,15 @@
 #pragma once
 // What the co-simulation sees of traffic: a clock that advances in SUMO steps and the vehicles on
 // the deck as oriented rectangles in deck coordinates. Sources: embedded libsumo and TraCI
-// (sumo/sumo_source.hpp), replay of SUMO FCD output (fcd_replay.hpp) and NoTraffic (here).
+// (sumo/sumo_source.hpp), replay of SUMO FCD output (fcd_replay.hpp), recordings (recorded.hpp),
+// views of one long run (continuing.hpp) and NoTraffic (here).
 
+#include "core/error.hpp"
 #include "core/geometry.hpp"
 
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +35,23 @@ public:
   virtual const std::vector<Footprint>& footprints() const = 0;
   /// Length of one simulation step, s.
   virtual double stepLength() const = 0;
+};
+
+/// Per-run inputs of a traffic source besides the traffic config.
+struct TrafficRun {
+  std::string net;                       ///< SUMO .net.xml holding the bridge
+  std::uint64_t seed = 0;                ///< SUMO --seed (taken modulo 2^31)
+  std::vector<std::string> route_files;  ///< SUMO route files instead of generated flows (optional; not with a fixed count)
+};
+
+/// A new traffic source for an episode, at its time 0; `seed` is derived from the episode seed.
+using TrafficFactory = std::function<std::unique_ptr<TrafficSource>(std::uint64_t seed)>;
+
+/// Thrown by advance() of a source that replays a finite recording and has reached its end
+/// (where "fcd"): callers that record as much as there is stop there, any other caller reports it.
+class RecordingEnded : public core::Error {
+public:
+  using core::Error::Error;
 };
 
 /// Number of whole steps `advance(seconds)` takes: round(seconds / step), at least 1.

@@ -1,5 +1,12 @@
+# Sources that need no SUMO, scripted or from inline files.
 shm_add_test(test_traffic
   SOURCES test_traffic_source.cpp test_bridge_geometry.cpp test_occupancy.cpp test_xml_scan.cpp
-          test_net_file.cpp test_flows.cpp test_fcd_replay.cpp test_traffic.cpp
-          sumo/test_libsumo_source.cpp sumo/test_traci_source.cpp
+          test_net_file.cpp test_flows.cpp test_fcd_replay.cpp test_recorded.cpp test_continuing.cpp
   DEPS shm::traffic)
+
+# The SUMO clients, the net reader and the factory, against small nets netconvert builds.
+if(SHM_WITH_SUMO)
+  shm_add_test(test_traffic_sumo
+    SOURCES test_traffic.cpp sumo/test_deck_search.cpp sumo/test_sumo_source.cpp sumo/test_traci_client.cpp
+    DEPS shm::traffic_sumo)
+endif()

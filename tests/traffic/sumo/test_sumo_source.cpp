@@ -1,7 +1,9 @@
 #include "traffic/sumo/sumo_source.hpp"
 
 #include "core/error.hpp"
+#include "traffic/fcd_replay.hpp"
 #include "traffic/occupancy.hpp"
+#include "traffic/sumo/net_reader.hpp"
 #include "../test_nets.hpp"
 
 #include <catch2/catch.hpp>
@@ -177,4 +179,43 @@ TEST_CASE("the shipped highway bridge runs: no flow or fixed car on its emergenc
     if (cars < 0) CHECK(most > 10);  // high density on 2 x 3 travel lanes of 800 m
     else CHECK(most == 2);
   }
+}
+
+TEST_CASE("replaying an embedded run's FCD output gives the same footprints", "[traffic]") {
+  const auto dir = tt::freshDir("fcdrun");
+  const std::string net = tt::straightBridgeNet(dir);
+  config::TrafficConfig cfg;
+  cfg.warmup_s = 30.0;
+  cfg.density = config::Density::High;
+  cfg.fcd_output = (dir / "run.fcd.xml").string();
+  std::vector<std::vector<traffic::Footprint>> live;
+  core::BridgeGeometry deck;
+  {
+    auto src = traffic::sumo::startEmbedded(cfg, {net, 5, {}});
+    deck = src->geometry();
+    live.push_back(src->footprints());
+    while (src->time() < 40.0) {
+      src->advance(2.0);
+      live.push_back(src->footprints());
+    }
+  }
+  traffic::FcdReplay replay(cfg.fcd_output, deck, cfg.warmup_s);
+  CHECK(replay.stepLength() == cfg.step_length_s);
+  size_t vehicles = 0;
+  for (size_t t = 0; t < live.size(); ++t) {
+    if (t) replay.advance(2.0);
+    CHECK(replay.time() == Approx(2.0 * double(t)));
+    const auto& got = replay.footprints();
+    REQUIRE(got.size() == live[t].size());
+    for (size_t i = 0; i < got.size(); ++i) {
+      CHECK(got[i].id == live[t][i].id);
+      CHECK(got[i].type == live[t][i].type);
+      CHECK((got[i].box.center - live[t][i].box.center).norm() < 1e-4);  // FCD written with 6 decimals
+      CHECK(got[i].box.heading == Approx(live[t][i].box.heading).margin(1e-5));
+      CHECK(got[i].box.length == live[t][i].box.length);
+      CHECK(got[i].box.width == live[t][i].box.width);
+      ++vehicles;
+    }
+  }
+  CHECK(vehicles > 100);
 }

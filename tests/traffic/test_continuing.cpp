@@ -1,12 +1,12 @@
-#include "env/traffic_feed.hpp"
+#include "traffic/continuing.hpp"
 
 #include <catch2/catch.hpp>
 
 using namespace shm;
-using namespace shm::env;
+using namespace shm::traffic;
 
-TEST_CASE("continuing traffic restarts the clock per episode but advances the shared source", "[env]") {
-  traffic::NoTraffic shared(0.5);
+TEST_CASE("continuing traffic restarts the clock per episode but advances the shared source", "[traffic]") {
+  NoTraffic shared(0.5);
   shared.advance(10.0);
   const TrafficFactory make = continuingFactory(shared);
   auto first = make(1);

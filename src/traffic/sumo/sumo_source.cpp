@@ -1,0 +1,243 @@
+#include "traffic/sumo/sumo_source.hpp"
+
+#include "core/error.hpp"
+#include "traffic/bridge_geometry.hpp"
+#include "traffic/fcd_replay.hpp"
+#include "traffic/net_file.hpp"
+#include "traffic/sumo/fixed_count.hpp"
+#include "traffic/sumo/net_reader.hpp"
+#include "traffic/sumo/sumo_call.hpp"
+#include "traffic/sumo/sumo_client.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+namespace shm::traffic::sumo {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+/// A temporary folder removed with its contents when the owner goes.
+class TempDir {
+public:
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "shm-traffic-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw core::Error("traffic", "cannot create a temporary folder in " + tmpl);
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+private:
+  std::filesystem::path path_;
+};
+
+class Source final : public SumoSource {
+public:
+  Source(std::unique_ptr<SumoClient> client, const config::TrafficConfig& cfg, const TrafficRun& run,
+         const std::string& binary)
+      : client_(std::move(client)), step_(cfg.step_length_s) {
+    if (!(step_ > 0.0)) throw core::Error("traffic", "step length must be > 0 s");
+    if (client_->running())
+      throw core::Error("traffic", std::string("a ") + client_->name() +
+                                       " simulation is already running in this process (one at a time)");
+    try {
+      init(cfg, run, binary);
+    } catch (...) {
+      close();
+      throw;
+    }
+  }
+
+  ~Source() override { close(); }
+
+  void advance(double seconds) override {
+    stepBy(stepsFor(seconds, step_));
+    if (fixed_) fixed_->check(footprints_.size(), "at t = " + num(time()) + " s");  // no message to format per step otherwise
+  }
+  double time() const override { return double(steps_ - warmupSteps_) * step_; }
+  const std::vector<Footprint>& footprints() const override { return footprints_; }
+  double stepLength() const override { return step_; }
+  const core::BridgeGeometry& geometry() const override { return watch_.deck; }
+
+private:
+  void close() {
+    if (!open_) return;
+    open_ = false;
+    client_->close();
+  }
+
+  void init(const config::TrafficConfig& cfg, const TrafficRun& run, const std::string& binary) {
+    const std::vector<NetEdge> edges = readNetEdges(run.net);
+    std::vector<std::string> cmd{binary, "-n", run.net};
+    cmd.insert(cmd.end(), quietOptions().begin(), quietOptions().end());
+    sumoCall("SUMO could not load " + run.net, [&] {
+      client_->start(cmd);
+      return 0;
+    });
+    open_ = true;
+    const BridgeNet net =
+        sumoCall("reading " + run.net, [&] { return readLoadedNet(*client_, run.net, edges, cfg.bridge_edges, cfg.shoulder_m); });
+    watch_.deck = net.geometry;
+    watch_.lane_data = cfg.fixed_count >= 0;
+
+    std::vector<std::string> routeFiles = run.route_files;
+    if (cfg.fixed_count >= 0 || routeFiles.empty()) {
+      std::vector<BridgeRoute> routes = bridgeRoutes(net.roads, net.bridge_edges);
+      FlowSpec spec;
+      spec.vph_per_lane = cfg.fixed_count >= 0 ? 0.0 : cfg.flow_per_lane_vph[size_t(cfg.density)];
+      spec.mix = cfg.mix;
+      spec.max_speed_mps = cfg.max_speed_mps;
+      routeFiles = {tmp_.file("bridge.rou.xml")};
+      writeRoutes(routeFiles[0], routes, spec);
+      if (cfg.fixed_count >= 0) fixed_.emplace(cfg.fixed_count, std::move(routes));
+    }
+    std::string joined;
+    for (const auto& f : routeFiles) joined += (joined.empty() ? "" : ",") + f;
+    std::vector<std::string> args{"-n", run.net, "-r", joined, "--step-length", num(step_),
+                                  "--seed", std::to_string(run.seed % 2147483648ULL), "--begin", "0"};
+    args.insert(args.end(), quietOptions().begin(), quietOptions().end());
+    if (!cfg.fcd_output.empty()) args.insert(args.end(), {"--fcd-output", cfg.fcd_output, "--precision", "6"});
+    if (fixed_) args.insert(args.end(), {"--collision.action", "none", "--time-to-teleport", "-1"});
+    sumoCall("SUMO could not load the routes", [&] {
+      client_->load(args);
+      return 0;
+    });
+    if (!cfg.fcd_output.empty()) writeSizes(vehicleSizesPath(cfg.fcd_output));
+
+    sumoCall("SUMO subscription", [&] {
+      client_->watch(watch_);
+      return 0;
+    });
+    if (fixed_) sumoCall("fixed count", [&] {
+      fixed_->place(*client_);
+      return 0;
+    });
+    warmupSteps_ = std::lround(cfg.warmup_s / step_);
+    if (warmupSteps_ > 0) stepBy(warmupSteps_);
+    else refresh();
+    if (fixed_) fixed_->check(footprints_.size(), "after warm-up");
+  }
+
+  void writeSizes(const std::string& path) {
+    std::map<std::string, VehicleSize> sizes;
+    for (const auto& t : client_->typeIds()) {
+      const Size s = client_->typeSize(t);
+      sizes[t] = {s.length_m, s.width_m};
+    }
+    writeVehicleSizes(path, sizes);
+  }
+
+  void stepBy(long n) {
+    sumoCall("SUMO step", [&] {
+      if (fixed_) {
+        const auto length = [this](const VehicleState& v) { return sizeOf(v.type, v.id).length_m; };
+        for (long i = 0; i < n; ++i) {
+          fixed_->keep(*client_, near_, step_, length);
+          ++steps_;
+          client_->step(1, double(steps_) * step_);
+          refresh();
+        }
+      } else {
+        steps_ += n;
+        client_->step(n, double(steps_) * step_);
+        refresh();
+      }
+      return 0;
+    });
+  }
+
+  /// Length and width of a vehicle type, read once per type. A type longer than the current reach
+  /// widens the search from the next step on (both clients alike).
+  const Size& sizeOf(const std::string& type, const std::string& vehicle) {
+    auto it = sizes_.find(type);
+    if (it != sizes_.end()) return it->second;
+    Size t;
+    try {
+      t = client_->typeSize(type);
+    } catch (const std::exception&) {
+      // A vehicle-specific type ("type@vehicle") is not listed with the types; its id is unique.
+      t = client_->vehicleSize(vehicle);
+    }
+    const double needed = std::hypot(t.length_m, t.width_m) + 2.0;
+    if (needed > watch_.reach_m) {
+      watch_.reach_m = needed;
+      widen_ = true;
+    }
+    return sizes_.emplace(type, t).first->second;
+  }
+
+  void refresh() {
+    client_->vehicles(near_);
+    footprints_.clear();
+    for (const VehicleState& v : near_) {
+      const Size& size = sizeOf(v.type, v.id);
+      Footprint f;
+      f.box = footprintFromSumo(v.front.x(), v.front.y(), v.angle_deg, size.length_m, size.width_m, watch_.deck.frame);
+      if (!overlapsDeck(f.box, watch_.deck)) continue;
+      f.id = v.id;
+      f.type = v.type;
+      f.speed_mps = v.speed_mps;
+      footprints_.push_back(std::move(f));
+    }
+    if (widen_) {
+      widen_ = false;
+      client_->watch(watch_);
+    }
+  }
+
+  std::unique_ptr<SumoClient> client_;
+  TempDir tmp_;
+  double step_;
+  bool open_ = false;
+  DeckWatch watch_;                 ///< the deck and how far around it vehicles are read
+  std::optional<FixedCount> fixed_;
+  long steps_ = 0;
+  long warmupSteps_ = 0;
+  std::vector<VehicleState> near_;  ///< vehicles near the deck after the last step
+  std::vector<Footprint> footprints_;
+  std::map<std::string, Size> sizes_;
+  bool widen_ = false;
+};
+
+// libtraci prints "Could not connect ... Retrying" on stdout while SUMO opens its port; that is
+// expected start-up, not something to show the user.
+class MuteStdout {
+public:
+  MuteStdout() : old_(std::cout.rdstate()) { std::cout.setstate(std::ios::failbit); }
+  ~MuteStdout() { std::cout.clear(old_); }
+  MuteStdout(const MuteStdout&) = delete;
+  MuteStdout& operator=(const MuteStdout&) = delete;
+
+private:
+  std::ios::iostate old_;
+};
+
+}  // namespace
+
+std::unique_ptr<SumoSource> startEmbedded(const config::TrafficConfig& cfg, const TrafficRun& run) {
+  return std::make_unique<Source>(libsumoClient(), cfg, run, "sumo");
+}
+
+std::unique_ptr<SumoSource> startTraci(const config::TrafficConfig& cfg, const TrafficRun& run) {
+  checkNetFile(run.net);
+  MuteStdout mute;
+  return std::make_unique<Source>(traciClient(cfg.port), cfg, run, cfg.gui ? "sumo-gui" : "sumo");
+}
+
+}  // namespace shm::traffic::sumo

@@ -1,0 +1,107 @@
+// SumoClient over TraCI: libtraci starts `sumo` or `sumo-gui` as a separate process on a loopback
+// port; every call is a socket round trip, so vehicles come from one context subscription.
+#include <libsumo/libtraci.h>
+
+#include "traffic/sumo/deck_search.hpp"
+#include "traffic/sumo/sumo_client.hpp"
+
+#include <sstream>
+
+namespace shm::traffic::sumo {
+namespace {
+
+using namespace libtraci;
+
+class TraciClient final : public SumoClient {
+public:
+  explicit TraciClient(int port) : port_(port) {}
+
+  const char* name() const override { return "TraCI"; }
+  bool running() const override { return Simulation::isLoaded(); }
+  void start(const std::vector<std::string>& cmd) override { Simulation::start(cmd, port_ > 0 ? port_ : -1, 20); }
+  void load(const std::vector<std::string>& args) override { Simulation::load(args); }
+  void close() noexcept override {
+    try {
+      Simulation::close();
+    } catch (...) {
+      // Closing a simulation SUMO already ended has nothing left to report.
+    }
+  }
+  // Several steps are asked as a target time: one round trip.
+  void step(long n, double end_s) override { n == 1 ? Simulation::step() : Simulation::step(end_s); }
+
+  std::vector<std::string> edgeIds() override { return Edge::getIDList(); }
+  std::string edgeParameter(const std::string& edge, const std::string& key) override { return Edge::getParameter(edge, key); }
+  int laneCount(const std::string& edge) override { return Edge::getLaneNumber(edge); }
+  std::vector<std::string> laneIds() override { return Lane::getIDList(); }
+  std::vector<core::Vec2> laneShape(const std::string& lane) override {
+    std::vector<core::Vec2> out;
+    for (const auto& p : Lane::getShape(lane).value) out.push_back({p.x, p.y});
+    return out;
+  }
+  double laneWidth(const std::string& lane) override { return Lane::getWidth(lane); }
+  double laneLength(const std::string& lane) override { return Lane::getLength(lane); }
+  std::vector<std::string> laneAllowed(const std::string& lane) override { return Lane::getAllowed(lane); }
+  std::vector<LaneLink> laneLinks(const std::string& lane) override {
+    std::vector<LaneLink> out;
+    for (const auto& l : Lane::getLinks(lane)) out.push_back({l.approachedLane, l.approachedInternal});
+    return out;
+  }
+
+  std::vector<std::string> typeIds() override { return VehicleType::getIDList(); }
+  Size typeSize(const std::string& type) override { return {VehicleType::getLength(type), VehicleType::getWidth(type)}; }
+  Size vehicleSize(const std::string& id) override { return {Vehicle::getLength(id), Vehicle::getWidth(id)}; }
+  void addVehicle(const std::string& id, const std::string& route, const std::string& type, int lane, double pos_m) override {
+    std::ostringstream pos;
+    pos.precision(12);
+    pos << pos_m;
+    Vehicle::add(id, route, type, "now", std::to_string(lane), pos.str(), "max");
+  }
+  void moveVehicle(const std::string& id, const std::string& lane, double pos_m) override { Vehicle::moveTo(id, lane, pos_m); }
+
+  void watch(const DeckWatch& area) override {
+    if (!poi_) {
+      const core::Vec2 centre = area.deck.frame.toParent({0.5 * area.deck.length, 0.5 * area.deck.breadth});
+      POI::add(kPoi, centre.x(), centre.y(), libsumo::TraCIColor(0, 0, 0, 0));
+      poi_ = true;
+    }
+    std::vector<int> vars{libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_TYPE, libsumo::VAR_SPEED};
+    if (area.lane_data) vars.insert(vars.end(), {libsumo::VAR_ROAD_ID, libsumo::VAR_LANEPOSITION, libsumo::VAR_LANE_INDEX});
+    POI::subscribeContext(kPoi, libsumo::CMD_GET_VEHICLE_VARIABLE, contextRadius(area.deck, area.reach_m), vars);
+    laneData_ = area.lane_data;
+  }
+
+  void vehicles(std::vector<VehicleState>& out) override {
+    out.clear();
+    // The results are a map by vehicle id: already ordered by id.
+    for (const auto& [id, res] : POI::getContextSubscriptionResults(kPoi)) {
+      const auto dbl = [&](int var) { return static_cast<const libsumo::TraCIDouble&>(*res.at(var)).value; };
+      const auto str = [&](int var) { return static_cast<const libsumo::TraCIString&>(*res.at(var)).value; };
+      const auto& pos = static_cast<const libsumo::TraCIPosition&>(*res.at(libsumo::VAR_POSITION));
+      VehicleState v;
+      v.id = id;
+      v.front = {pos.x, pos.y};
+      v.angle_deg = dbl(libsumo::VAR_ANGLE);
+      v.type = str(libsumo::VAR_TYPE);
+      v.speed_mps = dbl(libsumo::VAR_SPEED);
+      if (laneData_) {
+        v.road = str(libsumo::VAR_ROAD_ID);
+        v.lane_pos_m = dbl(libsumo::VAR_LANEPOSITION);
+        v.lane = static_cast<const libsumo::TraCIInt&>(*res.at(libsumo::VAR_LANE_INDEX)).value;
+      }
+      out.push_back(std::move(v));
+    }
+  }
+
+private:
+  static constexpr const char* kPoi = "shm.deck";
+  int port_;
+  bool poi_ = false;
+  bool laneData_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<SumoClient> traciClient(int port) { return std::make_unique<TraciClient>(port); }
+
+}  // namespace shm::traffic::sumo
