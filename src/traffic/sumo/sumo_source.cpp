@@ -144,7 +144,7 @@ private:
   }
 
   void stepBy(long n) {
-    sumoCall("SUMO step", [&] {
+    try {
       if (fixed_) {
         const auto length = [this](const VehicleState& v) { return sizeOf(v.type, v.id).length_m; };
         for (long i = 0; i < n; ++i) {
@@ -158,8 +158,13 @@ private:
         client_->step(n, double(steps_) * step_);
         refresh();
       }
-      return 0;
-    });
+    } catch (const core::Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      // A SUMO that died or broke the connection: say which client and which step, once.
+      throw core::Error("traffic", std::string(client_->name()) + ": SUMO step " + std::to_string(steps_) + " (t = " +
+                                       num(double(steps_) * step_) + " s): " + firstLine(e.what()));
+    }
   }
 
   /// Length and width of a vehicle type, read once per type. A type longer than the current reach
@@ -236,6 +241,11 @@ std::unique_ptr<SumoSource> startEmbedded(const config::TrafficConfig& cfg, cons
 
 std::unique_ptr<SumoSource> startTraci(const config::TrafficConfig& cfg, const TrafficRun& run) {
   checkNetFile(run.net);
+  // sumo-gui with no display would die at start with X11 noise and leave the socket unanswered.
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if (cfg.gui && (!display || !*display) && (!wayland || !*wayland))
+    throw core::Error("traffic", "--gui needs a display: DISPLAY is not set (run without --gui, or under xvfb-run)");
   MuteStdout mute;
   return std::make_unique<Source>(traciClient(cfg.port), cfg, run, cfg.gui ? "sumo-gui" : "sumo");
 }

@@ -5,6 +5,7 @@
 #include "traffic/sumo/deck_search.hpp"
 #include "traffic/sumo/sumo_client.hpp"
 
+#include <csignal>
 #include <sstream>
 
 namespace shm::traffic::sumo {
@@ -18,7 +19,12 @@ public:
 
   const char* name() const override { return "TraCI"; }
   bool running() const override { return Simulation::isLoaded(); }
-  void start(const std::vector<std::string>& cmd) override { Simulation::start(cmd, port_ > 0 ? port_ : -1, 20); }
+  void start(const std::vector<std::string>& cmd) override {
+    // A SUMO that dies mid-run must surface as an exception from the next call, not kill this
+    // process by SIGPIPE on the socket write.
+    std::signal(SIGPIPE, SIG_IGN);
+    Simulation::start(cmd, port_ > 0 ? port_ : -1, 20);
+  }
   void load(const std::vector<std::string>& args) override { Simulation::load(args); }
   void close() noexcept override {
     try {

@@ -1,9 +1,17 @@
 #include "traffic/sumo/sumo_source.hpp"
 
+#include "core/error.hpp"
+
 #include "../test_nets.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <unistd.h>
 
 using namespace shm;
 namespace tt = shm::traffic::test;
@@ -79,4 +87,51 @@ TEST_CASE("TraCI and embedded agree on a diagonal deck between approaches", "[tr
   cfg.warmup_s = 40.0;
   cfg.density = config::Density::High;
   CHECK(compareSources(net, cfg, 5) > 100);
+}
+
+namespace {
+// The pid of the running `sumo` whose command line mentions `text`, or 0 (libtraci starts SUMO
+// detached from this process, so it is found by its arguments).
+pid_t sumoRunning(const std::string& text) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(entry.path() / "cmdline");
+    const std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmd.rfind("sumo", 0) == 0 && cmd.find(text) != std::string::npos) return pid_t(std::stol(pid));
+  }
+  return 0;
+}
+}  // namespace
+
+TEST_CASE("a TraCI SUMO killed mid-run gives one error naming the client and the step, no SIGPIPE", "[traffic]") {
+  const auto dir = tt::freshDir("killed");
+  config::TrafficConfig cfg;
+  cfg.warmup_s = 5.0;
+  auto src = traffic::sumo::startTraci(cfg, {tt::straightBridgeNet(dir), 1, {}});
+  src->advance(1.0);
+  const pid_t sumo = sumoRunning(dir.string());
+  REQUIRE(sumo > 0);
+  REQUIRE(kill(sumo, SIGKILL) == 0);
+  try {
+    for (int i = 0; i < 3; ++i) src->advance(1.0);  // the first write may still land in the socket buffer
+    FAIL("no error");
+  } catch (const core::Error& e) {
+    const std::string msg = e.what();
+    CHECK(msg.rfind("traffic: TraCI: SUMO step ", 0) == 0);
+    CHECK(msg.find('\n') == std::string::npos);
+  }
+}
+
+TEST_CASE("sumo-gui with no display fails before sumo-gui starts, in one line", "[traffic]") {
+  const auto dir = tt::freshDir("nogui");
+  config::TrafficConfig cfg;
+  cfg.gui = true;
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  unsetenv("DISPLAY");
+  unsetenv("WAYLAND_DISPLAY");
+  CHECK_THROWS_WITH(traffic::sumo::startTraci(cfg, {tt::straightBridgeNet(dir), 1, {}}),
+                    "traffic: --gui needs a display: DISPLAY is not set (run without --gui, or under xvfb-run)");
+  if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
 }
