@@ -72,13 +72,25 @@ FcdReplay::FcdReplay(const std::string& fcd, const core::BridgeGeometry& deck, d
   const std::string text = readTextFile(fcd, "fcd");
   XmlScanner scan(text);
   XmlTag tag;
+  const auto here = [&] { return fcd + ":" + std::to_string(scan.line()) + ": "; };
+  const auto number = [&](std::string_view text, const char* key) {
+    try {
+      return parseNumber(text, key, "fcd");
+    } catch (const core::Error&) {
+      throw core::Error("fcd", here() + key + " '" + std::string(text) + "' is not a number");
+    }
+  };
   try {
     while (scan.next(tag)) {
       if (tag.closing) continue;
       if (tag.name == "timestep") {
         const auto t = tag.attr("time");
-        if (!t) throw core::Error("fcd", "line " + std::to_string(scan.line()) + ": <timestep> without time");
-        frames_.push_back({parseNumber(*t, "time", "fcd"), {}});
+        if (!t) throw core::Error("fcd", here() + "<timestep> without time");
+        const double time = number(*t, "time");
+        if (!frames_.empty() && !(time > frames_.back().time))
+          throw core::Error("fcd", here() + "timestep " + std::string(*t) + " s does not follow " +
+                                       std::to_string(frames_.back().time) + " s (timesteps must increase)");
+        frames_.push_back({time, {}});
       } else if (tag.name == "vehicle" && !frames_.empty()) {
         Footprint f;
         f.id = xmlUnescape(tag.attr("id").value_or(""));
@@ -88,8 +100,8 @@ FcdReplay::FcdReplay(const std::string& fcd, const core::BridgeGeometry& deck, d
           throw core::Error("fcd", "vehicle type '" + f.type + "' has no size: give the route file that defines it");
         const auto num = [&](const char* key) {
           const auto v = tag.attr(key);
-          if (!v) throw core::Error("fcd", "line " + std::to_string(scan.line()) + ": vehicle without " + key);
-          return parseNumber(*v, key, "fcd");
+          if (!v) throw core::Error("fcd", here() + "vehicle without " + key);
+          return number(*v, key);
         };
         f.box = footprintFromSumo(num("x"), num("y"), num("angle"), size->second.length, size->second.width, deck.frame);
         f.speed_mps = tag.attr("speed") ? num("speed") : 0.0;

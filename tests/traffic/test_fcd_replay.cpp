@@ -31,3 +31,16 @@ TEST_CASE("FCD replay reads timesteps, sizes from vTypes, and keeps vehicles on 
   CHECK_THROWS_AS(traffic::FcdReplay((dir / "f.xml").string(), deck, 20.0, {(dir / "t.rou.xml").string()}), core::Error);
   CHECK_THROWS_AS(traffic::FcdReplay((dir / "f.xml").string(), deck, 10.0), core::Error);  // no sidecar: no sizes
 }
+
+TEST_CASE("FCD errors name file and line; timesteps must increase", "[traffic]") {
+  const auto dir = tt::freshDir("fcdbad");
+  const auto deck = traffic::bridgeGeometry({core::LaneShape{"e_0", "e", {{0, 0}, {100, 0}}, 3.2}}, 0.0);
+  tt::writeFile(dir / "t.rou.xml", "<routes><vType id='car' length='4' width='2'/></routes>");
+  const std::vector<std::string> types{(dir / "t.rou.xml").string()};
+  const std::string f = (dir / "f.xml").string();
+  tt::writeFile(f, "<fcd-export>\n<timestep time='1.0'>\n<vehicle id='v' x='5o' y='0' angle='90' type='car'/>\n</timestep>\n</fcd-export>");
+  CHECK_THROWS_WITH(traffic::FcdReplay(f, deck, 0.0, types), "fcd: " + f + ":3: x '5o' is not a number");
+  tt::writeFile(f, "<fcd-export>\n<timestep time='1.0'/>\n<timestep time='2.0'/>\n<timestep time='1.5'/>\n</fcd-export>");
+  CHECK_THROWS_WITH(traffic::FcdReplay(f, deck, 0.0, types),
+                    "fcd: " + f + ":4: timestep 1.5 s does not follow 2.000000 s (timesteps must increase)");
+}
