@@ -5,6 +5,7 @@
 #include "traffic/xml_scan.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -67,7 +68,8 @@ std::string vehicleSizesPath(const std::string& fcd) { return fcd + ".vtypes.xml
 FcdReplay::FcdReplay(const std::string& fcd, const core::BridgeGeometry& deck, double warmup_s,
                      std::vector<std::string> type_files)
     : path_(fcd), warmup_(warmup_s) {
-  if (type_files.empty()) type_files.push_back(vehicleSizesPath(fcd));
+  // The sidecar is read when it is there: a plain FCD file of SUMO's default type needs none.
+  if (type_files.empty() && std::filesystem::exists(vehicleSizesPath(fcd))) type_files.push_back(vehicleSizesPath(fcd));
   const auto sizes = readVehicleSizes(type_files);
   const std::string text = readTextFile(fcd, "fcd");
   XmlScanner scan(text);

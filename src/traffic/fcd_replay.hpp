@@ -34,7 +34,8 @@ class FcdReplay final : public TrafficSource {
 public:
   /// Replays `fcd` over `deck`; time 0 is the state after `warmup_s` simulated seconds. SUMO stamps
   /// a step's output with the time the step began, so that is FCD time warmup_s - step. Sizes from
-  /// `type_files`, or the sidecar when the list is empty. Throws core::Error("fcd", ...) for an
+  /// `type_files`, or the sidecar when the list is empty and the sidecar exists (else SUMO's default
+  /// type only). Throws core::Error("fcd", ...) for an
   /// unreadable or malformed file, a vehicle type without a size, or a recording that does not
   /// reach `warmup_s`.
   FcdReplay(const std::string& fcd, const core::BridgeGeometry& deck, double warmup_s,

@@ -44,3 +44,15 @@ TEST_CASE("FCD errors name file and line; timesteps must increase", "[traffic]")
   CHECK_THROWS_WITH(traffic::FcdReplay(f, deck, 0.0, types),
                     "fcd: " + f + ":4: timestep 1.5 s does not follow 2.000000 s (timesteps must increase)");
 }
+
+TEST_CASE("a plain FCD file of SUMO's default type replays with no sidecar; a named type file must exist", "[traffic]") {
+  const auto dir = tt::freshDir("fcdplain");
+  const auto deck = traffic::bridgeGeometry({core::LaneShape{"e_0", "e", {{0, 0}, {100, 0}}, 3.2}}, 0.0);
+  const std::string f = (dir / "plain.xml").string();
+  tt::writeFile(f, "<fcd-export><timestep time='0.0'><vehicle id='v' x='50' y='0' angle='90' type='DEFAULT_VEHTYPE'/>"
+                   "</timestep><timestep time='1.0'/></fcd-export>");
+  traffic::FcdReplay replay(f, deck, 1.0);
+  REQUIRE(replay.footprints().size() == 1);
+  CHECK(replay.footprints()[0].box.length == 5.0);
+  CHECK_THROWS_AS(traffic::FcdReplay(f, deck, 1.0, {(dir / "missing.rou.xml").string()}), core::Error);
+}
