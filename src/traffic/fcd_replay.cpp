@@ -5,6 +5,7 @@
 #include "traffic/xml_scan.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -67,18 +68,31 @@ std::string vehicleSizesPath(const std::string& fcd) { return fcd + ".vtypes.xml
 FcdReplay::FcdReplay(const std::string& fcd, const core::BridgeGeometry& deck, double warmup_s,
                      std::vector<std::string> type_files)
     : path_(fcd), warmup_(warmup_s) {
-  if (type_files.empty()) type_files.push_back(vehicleSizesPath(fcd));
+  // The sidecar is read when it is there: a plain FCD file of SUMO's default type needs none.
+  if (type_files.empty() && std::filesystem::exists(vehicleSizesPath(fcd))) type_files.push_back(vehicleSizesPath(fcd));
   const auto sizes = readVehicleSizes(type_files);
   const std::string text = readTextFile(fcd, "fcd");
   XmlScanner scan(text);
   XmlTag tag;
+  const auto here = [&] { return fcd + ":" + std::to_string(scan.line()) + ": "; };
+  const auto number = [&](std::string_view text, const char* key) {
+    try {
+      return parseNumber(text, key, "fcd");
+    } catch (const core::Error&) {
+      throw core::Error("fcd", here() + key + " '" + std::string(text) + "' is not a number");
+    }
+  };
   try {
     while (scan.next(tag)) {
       if (tag.closing) continue;
       if (tag.name == "timestep") {
         const auto t = tag.attr("time");
-        if (!t) throw core::Error("fcd", "line " + std::to_string(scan.line()) + ": <timestep> without time");
-        frames_.push_back({parseNumber(*t, "time", "fcd"), {}});
+        if (!t) throw core::Error("fcd", here() + "<timestep> without time");
+        const double time = number(*t, "time");
+        if (!frames_.empty() && !(time > frames_.back().time))
+          throw core::Error("fcd", here() + "timestep " + std::string(*t) + " s does not follow " +
+                                       std::to_string(frames_.back().time) + " s (timesteps must increase)");
+        frames_.push_back({time, {}});
       } else if (tag.name == "vehicle" && !frames_.empty()) {
         Footprint f;
         f.id = xmlUnescape(tag.attr("id").value_or(""));
@@ -88,8 +102,8 @@ FcdReplay::FcdReplay(const std::string& fcd, const core::BridgeGeometry& deck, d
           throw core::Error("fcd", "vehicle type '" + f.type + "' has no size: give the route file that defines it");
         const auto num = [&](const char* key) {
           const auto v = tag.attr(key);
-          if (!v) throw core::Error("fcd", "line " + std::to_string(scan.line()) + ": vehicle without " + key);
-          return parseNumber(*v, key, "fcd");
+          if (!v) throw core::Error("fcd", here() + "vehicle without " + key);
+          return number(*v, key);
         };
         f.box = footprintFromSumo(num("x"), num("y"), num("angle"), size->second.length, size->second.width, deck.frame);
         f.speed_mps = tag.attr("speed") ? num("speed") : 0.0;
@@ -112,7 +126,7 @@ void FcdReplay::advance(double seconds) {
   size_t i = current_;
   while (i < frames_.size() && frames_[i].time < target - 0.5 * step_) ++i;
   if (i == frames_.size())
-    throw core::Error("fcd", "'" + path_ + "' ends at " + std::to_string(frames_.back().time + step_ - warmup_) +
+    throw RecordingEnded("fcd", "'" + path_ + "' ends at " + std::to_string(frames_.back().time + step_ - warmup_) +
                                  " s after warm-up, the run needs " + std::to_string(target + step_ - warmup_) + " s");
   current_ = i;
 }

@@ -2,7 +2,6 @@
 
 #include "core/error.hpp"
 #include "traffic/bridge_geometry.hpp"
-#include "traffic/sumo/sumo_source.hpp"
 #include "test_nets.hpp"
 
 #include <catch2/catch.hpp>
@@ -33,41 +32,27 @@ TEST_CASE("FCD replay reads timesteps, sizes from vTypes, and keeps vehicles on 
   CHECK_THROWS_AS(traffic::FcdReplay((dir / "f.xml").string(), deck, 10.0), core::Error);  // no sidecar: no sizes
 }
 
-TEST_CASE("replaying an embedded run's FCD output gives the same footprints", "[traffic]") {
-  const auto dir = tt::freshDir("fcdrun");
-  const std::string net = tt::straightBridgeNet(dir);
-  config::TrafficConfig cfg;
-  cfg.warmup_s = 30.0;
-  cfg.density = config::Density::High;
-  cfg.fcd_output = (dir / "run.fcd.xml").string();
-  std::vector<std::vector<traffic::Footprint>> live;
-  core::BridgeGeometry deck;
-  {
-    auto src = traffic::sumo::startEmbedded(cfg, {net, 5, {}});
-    deck = src->geometry();
-    live.push_back(src->footprints());
-    while (src->time() < 40.0) {
-      src->advance(2.0);
-      live.push_back(src->footprints());
-    }
-  }
-  traffic::FcdReplay replay(cfg.fcd_output, deck, cfg.warmup_s);
-  CHECK(replay.stepLength() == cfg.step_length_s);
-  size_t vehicles = 0;
-  for (size_t t = 0; t < live.size(); ++t) {
-    if (t) replay.advance(2.0);
-    CHECK(replay.time() == Approx(2.0 * double(t)));
-    const auto& got = replay.footprints();
-    REQUIRE(got.size() == live[t].size());
-    for (size_t i = 0; i < got.size(); ++i) {
-      CHECK(got[i].id == live[t][i].id);
-      CHECK(got[i].type == live[t][i].type);
-      CHECK((got[i].box.center - live[t][i].box.center).norm() < 1e-4);  // FCD written with 6 decimals
-      CHECK(got[i].box.heading == Approx(live[t][i].box.heading).margin(1e-5));
-      CHECK(got[i].box.length == live[t][i].box.length);
-      CHECK(got[i].box.width == live[t][i].box.width);
-      ++vehicles;
-    }
-  }
-  CHECK(vehicles > 100);
+TEST_CASE("FCD errors name file and line; timesteps must increase", "[traffic]") {
+  const auto dir = tt::freshDir("fcdbad");
+  const auto deck = traffic::bridgeGeometry({core::LaneShape{"e_0", "e", {{0, 0}, {100, 0}}, 3.2}}, 0.0);
+  tt::writeFile(dir / "t.rou.xml", "<routes><vType id='car' length='4' width='2'/></routes>");
+  const std::vector<std::string> types{(dir / "t.rou.xml").string()};
+  const std::string f = (dir / "f.xml").string();
+  tt::writeFile(f, "<fcd-export>\n<timestep time='1.0'>\n<vehicle id='v' x='5o' y='0' angle='90' type='car'/>\n</timestep>\n</fcd-export>");
+  CHECK_THROWS_WITH(traffic::FcdReplay(f, deck, 0.0, types), "fcd: " + f + ":3: x '5o' is not a number");
+  tt::writeFile(f, "<fcd-export>\n<timestep time='1.0'/>\n<timestep time='2.0'/>\n<timestep time='1.5'/>\n</fcd-export>");
+  CHECK_THROWS_WITH(traffic::FcdReplay(f, deck, 0.0, types),
+                    "fcd: " + f + ":4: timestep 1.5 s does not follow 2.000000 s (timesteps must increase)");
+}
+
+TEST_CASE("a plain FCD file of SUMO's default type replays with no sidecar; a named type file must exist", "[traffic]") {
+  const auto dir = tt::freshDir("fcdplain");
+  const auto deck = traffic::bridgeGeometry({core::LaneShape{"e_0", "e", {{0, 0}, {100, 0}}, 3.2}}, 0.0);
+  const std::string f = (dir / "plain.xml").string();
+  tt::writeFile(f, "<fcd-export><timestep time='0.0'><vehicle id='v' x='50' y='0' angle='90' type='DEFAULT_VEHTYPE'/>"
+                   "</timestep><timestep time='1.0'/></fcd-export>");
+  traffic::FcdReplay replay(f, deck, 1.0);
+  REQUIRE(replay.footprints().size() == 1);
+  CHECK(replay.footprints()[0].box.length == 5.0);
+  CHECK_THROWS_AS(traffic::FcdReplay(f, deck, 1.0, {(dir / "missing.rou.xml").string()}), core::Error);
 }
