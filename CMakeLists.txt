@@ -33,6 +33,7 @@ set(SHM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(src)
 add_subdirectory(apps)
+add_subdirectory(python)  # the shm_traffic Python package
 
 if(SHM_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

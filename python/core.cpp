@@ -1,0 +1,276 @@
+// shm_traffic._core: the C++ inspection env, the PPO trainer and trained policies for Python
+// (pybind11). The Gymnasium-facing classes live in shm_traffic/*.py; this module only moves data:
+// observations leave as numpy arrays that own the env's own buffer (no copy), actions and masks
+// as plain ints and int8 arrays. The GIL is released while C++ steps, trains or acts, so Python
+// threads can run envs side by side (each env is used by one thread at a time).
+
+#include "config/settings.hpp"
+#include "core/error.hpp"
+#include "detect/detector.hpp"
+#include "experiment/env_factory.hpp"
+#include "rl/policy.hpp"
+#include "rl/trainer.hpp"
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <memory>
+
+namespace py = pybind11;
+using namespace shm;
+
+namespace {
+
+const char* kShippedPolicy = SHM_SOURCE_DIR "/models/ppo_bridge.shmnn";
+const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
+
+// A float vector handed to numpy without a copy: the array keeps the moved Eigen buffer alive.
+py::array_t<float> toNumpy(rl::Observation&& v) {
+  auto* owned = new rl::Observation(std::move(v));
+  py::capsule free(owned, [](void* p) { delete static_cast<rl::Observation*>(p); });
+  return py::array_t<float>({owned->size()}, {sizeof(float)}, owned->data(), free);
+}
+
+py::array_t<std::int8_t> maskArray(const rl::ActionMask& mask) {
+  py::array_t<std::int8_t> a(py::ssize_t(mask.size()));
+  auto m = a.mutable_unchecked<1>();
+  for (size_t i = 0; i < mask.size(); ++i) m(py::ssize_t(i)) = mask[i] ? 1 : 0;
+  return a;
+}
+
+// Settings from a YAML file (empty: defaults) and "key=value" overrides, each named in errors.
+config::Settings settingsOf(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
+  std::vector<config::Override> o;
+  for (const auto& [k, v] : kv) o.push_back({k, v, k + "="});
+  return config::loadSettings(config, o);
+}
+
+std::string netOf(const std::string& net, const config::Settings& s) {
+  return !net.empty() ? net : !s.net.empty() ? s.net : kDefaultNet;
+}
+
+py::dict metricsDict(const env::EpisodeMetrics& m) {
+  py::dict d;
+  d["episode_reward"] = m.total_reward;
+  d["completion_time_s"] = m.completion_time_s;
+  d["steps"] = m.steps;
+  d["moves"] = m.moves;
+  d["pauses"] = m.pauses;
+  d["forced_pauses"] = m.forced_pauses;
+  d["skips"] = m.skips;
+  d["revisits"] = m.revisits;
+  d["cracks_total"] = m.cracks_total;
+  d["cracks_detected"] = m.cracks_detected;
+  d["detections"] = m.detections;
+  d["false_detections"] = m.false_detections;
+  d["coverage"] = m.coverage;
+  d["mean_vehicles_on_deck"] = m.mean_vehicles_on_deck;
+  d["mean_occupancy"] = m.mean_occupancy;
+  d["completed"] = m.completed;
+  d["truncated"] = m.truncated;
+  return d;
+}
+
+// One inspection env built as the apps build theirs (experiment::makeEnv).
+class CoreEnv {
+public:
+  CoreEnv(const std::string& net, const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv,
+          const std::string& traffic_mode, std::uint64_t traffic_seed) {
+    settings_ = settingsOf(config, kv);
+    net_ = netOf(net, settings_);
+    experiment::EnvOptions opts;
+    opts.traffic = experiment::parseTrafficMode(traffic_mode);
+    opts.traffic_seed = traffic_seed;
+    py::gil_scoped_release release;
+    bundle_ = experiment::makeEnv(settings_, net_, opts);
+  }
+
+  py::array_t<float> reset(std::uint64_t seed) {
+    rl::Observation o;
+    {
+      py::gil_scoped_release release;
+      o = env().reset(seed);
+    }
+    return toNumpy(std::move(o));
+  }
+
+  py::tuple step(int action) {
+    if (action < 0 || action >= env().numActions())
+      throw core::Error("env", "action " + std::to_string(action) + " is outside [0, " +
+                                   std::to_string(env().numActions() - 1) + "]");
+    rl::StepResult r;
+    {
+      py::gil_scoped_release release;
+      r = env().step(action);
+    }
+    py::dict info;
+    for (const auto& [k, v] : r.info) info[py::str(k)] = v;
+    return py::make_tuple(toNumpy(std::move(r.observation)), r.reward, r.terminated, r.truncated, info);
+  }
+
+  py::array_t<std::int8_t> actionMask() const { return maskArray(env().actionMask()); }
+
+  // The camera frame under the UAV as RGB (the camera is grey: the level in all three channels).
+  py::array_t<std::uint8_t> frame() const {
+    const deck::Image& img = env().frame().image;
+    py::array_t<std::uint8_t> a({img.height, img.width, 3});
+    auto m = a.mutable_unchecked<3>();
+    for (int r = 0; r < img.height; ++r)
+      for (int c = 0; c < img.width; ++c)
+        for (int ch = 0; ch < 3; ++ch) m(r, c, ch) = img.at(r, c, img.channels == 3 ? ch : 0);
+    return a;
+  }
+
+  // `steps` steps of uniform valid actions in C++ alone (reset on each end), for measuring what the
+  // binding costs against the same env: wall seconds.
+  double runSteps(long steps, std::uint64_t seed) {
+    py::gil_scoped_release release;
+    core::Rng rng(seed);
+    rl::RandomPolicy policy;
+    const auto t0 = std::chrono::steady_clock::now();
+    rl::Observation obs = env().reset(seed);
+    for (long i = 0; i < steps; ++i) {
+      const rl::StepResult r = env().step(policy.act(obs, env().actionMask(), rng));
+      obs = (r.terminated || r.truncated) ? env().reset(seed + std::uint64_t(i) + 1) : r.observation;
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  py::dict metrics() const { return metricsDict(env().metrics()); }
+  py::dict describe() const {
+    py::dict d;
+    const deck::DeckModel& deck = env().deck();
+    d["net"] = net_;
+    d["grid_cols"] = deck.grid.cols;
+    d["grid_rows"] = deck.grid.rows;
+    d["cell_m"] = deck.grid.cell_m;
+    d["surveyable_cells"] = deck.surveyableCount();
+    d["max_steps"] = settings_.env.max_steps;
+    d["frame_px"] = settings_.camera.frame_px;
+    d["hidden"] = settings_.ppo.hidden;
+    return d;
+  }
+  int observationSize() const { return env().observationSize(); }
+  int numActions() const { return env().numActions(); }
+  env::InspectionEnv& env() const { return *bundle_.env; }
+
+private:
+  config::Settings settings_;
+  std::string net_;
+  experiment::EnvBundle bundle_;
+};
+
+// A trained actor-critic flying greedily (the shm_cosim --policy ppo way) or sampling.
+class CorePolicy {
+public:
+  CorePolicy(const std::string& path, int obs_size, int num_actions, const std::vector<int>& hidden, bool greedy,
+             std::uint64_t seed)
+      : policy_(rl::loadPolicy(path.empty() ? kShippedPolicy : path, obs_size, num_actions, hidden), greedy),
+        rng_(seed) {}
+
+  int act(py::array_t<float, py::array::c_style | py::array::forcecast> obs, py::array_t<std::int8_t> mask) {
+    if (obs.ndim() != 1) throw core::Error("policy", "observation must be one-dimensional");
+    const Eigen::Map<const rl::Observation> o(obs.data(), obs.shape(0));
+    rl::ActionMask m(size_t(mask.size()));
+    for (py::ssize_t i = 0; i < mask.size(); ++i) m[size_t(i)] = mask.data()[i] != 0;
+    py::gil_scoped_release release;
+    return policy_.act(o, m, rng_);
+  }
+
+private:
+  rl::PpoPolicy policy_;
+  core::Rng rng_;
+};
+
+py::dict train(const std::string& net, const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv,
+               std::int64_t steps, const std::string& out_dir, const std::string& traffic_mode, int eval_episodes,
+               bool resume, const std::function<bool(py::dict)>& callback) {
+  const config::Settings settings = settingsOf(config, kv);
+  experiment::EnvOptions opts;
+  opts.traffic = experiment::parseTrafficMode(traffic_mode);
+  opts.traffic_seed = settings.seed;
+  rl::TrainOptions t;
+  t.steps = steps;
+  t.seed = settings.seed;
+  t.out_dir = out_dir;
+  t.resume = resume;
+  t.eval_episodes = eval_episodes;
+  t.info_columns = {"completion_time_s", "episode_reward"};
+  t.eval_max_steps = long(settings.env.max_steps) + 1;
+  rl::TrainCallback cb;
+  if (callback)
+    cb = [&](const rl::UpdateLog& log) {
+      py::gil_scoped_acquire gil;
+      py::dict d;
+      d["update"] = log.update;
+      d["total_updates"] = log.total_updates;
+      d["steps"] = log.steps;
+      d["mean_reward"] = log.mean_reward;
+      d["mean_length"] = log.mean_length;
+      d["steps_per_second"] = log.steps_per_second;
+      if (log.evaluated) d["eval_mean_reward"] = log.eval.mean_reward;
+      return callback(d);
+    };
+  rl::TrainResult r;
+  {
+    py::gil_scoped_release release;
+    experiment::EnvBundle bundle = experiment::makeEnv(settings, netOf(net, settings), opts);
+    r = rl::train(*bundle.env, settings.ppo, t, cb);
+  }
+  py::dict d;
+  d["steps"] = r.steps;
+  d["updates"] = r.updates;
+  d["stopped"] = r.stopped;
+  d["policy_path"] = r.policy_path;
+  d["checkpoint_path"] = r.checkpoint_path;
+  d["curve_path"] = r.curve_path;
+  if (!r.last_eval.episodes.empty()) d["eval_mean_reward"] = r.last_eval.mean_reward;
+  return d;
+}
+
+// Observation and action sizes of the env `config` and `kv` describe, without building it (no SUMO).
+std::pair<int, int> spaceSizes(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
+  const config::Settings s = settingsOf(config, kv);
+  return {env::ObservationLayout{s.env.obs_window, s.env.obs_coarse}.size(), env::kNumActions};
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "C++ core of shm_traffic: the inspection env, the PPO trainer, trained policies";
+  // core::Error is bad input (a key, value, file or action): Python's ValueError.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const core::Error& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  m.attr("shipped_policy") = kShippedPolicy;
+  m.attr("default_net") = kDefaultNet;
+  m.def("set_image_threads", &detect::setImageThreads, py::arg("threads"),
+        "Threads OpenCV may use per image (1 = one core per env, as shm_train uses)");
+  py::class_<CoreEnv>(m, "CoreEnv")
+      .def(py::init<const std::string&, const std::string&, const std::vector<std::pair<std::string, std::string>>&,
+                    const std::string&, std::uint64_t>(),
+           py::arg("net"), py::arg("config"), py::arg("overrides"), py::arg("traffic_mode"), py::arg("traffic_seed"))
+      .def("reset", &CoreEnv::reset, py::arg("seed"))
+      .def("step", &CoreEnv::step, py::arg("action"))
+      .def("action_mask", &CoreEnv::actionMask)
+      .def("frame", &CoreEnv::frame)
+      .def("metrics", &CoreEnv::metrics)
+      .def("run_steps", &CoreEnv::runSteps, py::arg("steps"), py::arg("seed"))
+      .def("describe", &CoreEnv::describe)
+      .def_property_readonly("observation_size", &CoreEnv::observationSize)
+      .def_property_readonly("num_actions", &CoreEnv::numActions);
+  py::class_<CorePolicy>(m, "CorePolicy")
+      .def(py::init<const std::string&, int, int, const std::vector<int>&, bool, std::uint64_t>(), py::arg("path"),
+           py::arg("observation_size"), py::arg("num_actions"), py::arg("hidden"), py::arg("greedy"), py::arg("seed"))
+      .def("act", &CorePolicy::act, py::arg("obs"), py::arg("mask"));
+  m.def("space_sizes", &spaceSizes, py::arg("config"), py::arg("overrides"));
+  m.def("train", &train, py::arg("net"), py::arg("config"), py::arg("overrides"), py::arg("steps"), py::arg("out_dir"),
+        py::arg("traffic_mode"), py::arg("eval_episodes"), py::arg("resume"), py::arg("callback"));
+}

@@ -1,0 +1,131 @@
+"""BridgeInspectionEnv: the paper's UAV bridge-deck inspection MDP under SUMO traffic, Gymnasium API.
+
+One step: the UAV moves one cell (up, down, left, right) or pauses (Alg. 1); SUMO advances by the
+step's duration; the camera frame is rendered and the detector reports cracks. The observation is a
+float32 vector in [0, 1] (the C++ env's layout); ``info["action_mask"]`` is Alg. 1's mask, int8, one per
+action; the step that ends an episode carries the episode's metrics in its info.
+"""
+import numpy as np
+
+from . import _core
+from .spaces import HAVE_GYMNASIUM, Box, Discrete, gymnasium
+
+_Base = gymnasium.Env if HAVE_GYMNASIUM else object
+
+DENSITIES = ("none", "low", "medium", "high")
+DETECTORS = ("canny", "cnn")
+TRAFFIC_MODES = ("per-episode", "recorded", "continuing")
+
+
+def _yaml(value):
+    """A Python value as the YAML text the config reader parses."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_yaml(v) for v in value) + "]"
+    return str(value)
+
+
+def config_overrides(density="high", cars=-1, cracks=5, false_cracks=0, detector="canny", incidents=0, **overrides):
+    """The config key/value pairs of the env's keyword arguments.
+
+    ``overrides`` are further config keys with ``__`` for the dots (``env__max_steps=500`` sets
+    ``env.max_steps``). Values are checked by the C++ config reader, which names key, value and range.
+    """
+    if incidents:
+        raise ValueError(f"incidents={incidents!r}: lane-blocking incidents are not supported by the "
+                         "C++ env yet; use incidents=0")
+    if density not in DENSITIES:
+        raise ValueError(f"density={density!r}: must be one of {', '.join(DENSITIES)}")
+    if detector not in DETECTORS:
+        raise ValueError(f"detector={detector!r}: must be one of {', '.join(DETECTORS)}")
+    kv = [("traffic.density", density), ("traffic.fixed_count", cars), ("cracks.count", cracks),
+          ("cracks.false_count", false_cracks), ("detect.detector", detector)]
+    kv += [(k.replace("__", "."), v) for k, v in overrides.items()]
+    return [(k, _yaml(v)) for k, v in kv]
+
+
+class BridgeInspectionEnv(_Base):
+    """The inspection env; see the module docstring.
+
+    ``net``: a SUMO .net.xml (default: the shipped 800 m x 600 m bridge). ``cars`` >= 0 keeps exactly
+    that many vehicles on the deck (paper: 2), -1 uses ``density``. ``config``: a YAML file as for
+    shm_cosim. ``traffic_mode``: "per-episode" (a fresh SUMO run per episode, the main job's way),
+    "recorded" (one run recorded once and replayed; SUMO leaves the loop) or "continuing".
+    libsumo holds one simulation per process: one live env per process (VectorEnv uses workers).
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
+
+    def __init__(self, net=None, density="high", cars=-1, cracks=5, false_cracks=0, detector="canny",
+                 incidents=0, config=None, render_mode=None, traffic_mode="per-episode", **overrides):
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode={render_mode!r}: must be None or 'rgb_array'")
+        if traffic_mode not in TRAFFIC_MODES:
+            raise ValueError(f"traffic_mode={traffic_mode!r}: must be one of {', '.join(TRAFFIC_MODES)}")
+        kv = config_overrides(density, cars, cracks, false_cracks, detector, incidents, **overrides)
+        self.render_mode = render_mode
+        self._core = _core.CoreEnv(net or "", config or "", kv, traffic_mode, 1)
+        self._n_obs = self._core.observation_size
+        # Every observation entry is a share or a flag: in [0, 1] (env/observation.hpp).
+        self.observation_space = Box(low=0.0, high=1.0, shape=(self._n_obs,), dtype=np.float32)
+        self.action_space = Discrete(self._core.num_actions)
+        self._rng = np.random.default_rng()
+        self._started = False
+        self._done = False
+
+    @property
+    def deck(self):
+        """Grid size, cell side, surveyable cells, step limit and net of this env."""
+        return self._core.describe()
+
+    def _episode_seed(self, seed):
+        if HAVE_GYMNASIUM:
+            super().reset(seed=seed)
+            rng = self.np_random
+        else:
+            if seed is not None or not self._started:
+                self._rng = np.random.default_rng(seed)
+            rng = self._rng
+        self._started = True
+        # The C++ env is deterministic per episode seed; the seeded generator picks them in turn.
+        return int(rng.integers(0, 2**63))
+
+    def reset(self, seed=None, options=None):
+        """Starts an episode: (observation, info). The same ``seed`` replays the same episodes."""
+        obs = self._core.reset(self._episode_seed(seed))
+        self._done = False
+        return obs, {"action_mask": self._core.action_mask()}
+
+    def step(self, action):
+        """(observation, reward, terminated, truncated, info); terminated once the survey is complete."""
+        if not self._started:
+            raise RuntimeError("step() before reset()")
+        if self._done:
+            raise RuntimeError("step() after the episode ended: call reset()")
+        if not self.action_space.contains(action):
+            raise ValueError(f"action {action!r} is not in {self.action_space}")
+        obs, reward, terminated, truncated, info = self._core.step(int(action))
+        info["action_mask"] = self._core.action_mask()
+        if terminated or truncated:
+            self._done = True
+            info["episode"] = self._core.metrics()
+        return obs, float(reward), bool(terminated), bool(truncated), info
+
+    def action_masks(self):
+        """The current mask (int8), the name sb3-contrib's MaskablePPO looks for."""
+        return self._core.action_mask()
+
+    def metrics(self):
+        """The episode's figures so far (as in summary.json)."""
+        return self._core.metrics()
+
+    def render(self):
+        """The camera frame under the UAV, HxWx3 uint8, for render_mode="rgb_array"; else None."""
+        if self.render_mode != "rgb_array":
+            return None
+        return self._core.frame()
+
+    def close(self):
+        """Ends the env's SUMO run; the env cannot be used afterwards."""
+        self._core = None

@@ -1,0 +1,191 @@
+"""VectorEnv: n BridgeInspectionEnvs stepped together, Gymnasium's vector API.
+
+libsumo holds one simulation per process and is not thread-safe, so every sub-env lives in a worker
+process of its own; observations, rewards, end flags and masks come back through shared memory
+(one batched numpy array each, written in place by the workers), the per-env info through a pipe.
+Autoreset follows Gymnasium's default, next-step: the step after a sub-env's episode ended resets it
+(its action is ignored) and returns the new episode's first observation with reward 0. ``info`` is
+Gymnasium's batched dict: per key an array over the envs and a boolean "_key" array saying which
+envs set it. A worker that dies raises one RuntimeError naming it and its exit code.
+"""
+import multiprocessing as mp
+import traceback
+from multiprocessing import resource_tracker, shared_memory
+
+import numpy as np
+
+from . import _core
+from .env import BridgeInspectionEnv, config_overrides
+from .spaces import HAVE_GYMNASIUM, Box, Discrete, gymnasium
+
+_Base = gymnasium.vector.VectorEnv if HAVE_GYMNASIUM else object
+
+
+def _env_settings(kwargs):
+    """The keyword arguments that are config settings (not net, config, render or traffic mode)."""
+    return {k: v for k, v in kwargs.items() if k not in ("net", "config", "render_mode", "traffic_mode")}
+
+
+def _worker(index, kwargs, names, shapes, pipe):
+    shms = [shared_memory.SharedMemory(name=n) for n in names]
+    for m in shms:  # the parent owns and unlinks them (Python < 3.13 would track them here too)
+        resource_tracker.unregister(m._name, "shared_memory")
+    obs, rew, term, trunc, mask = (np.ndarray(s, dtype=d, buffer=m.buf) for m, (s, d) in zip(shms, shapes))
+    try:
+        env = BridgeInspectionEnv(**kwargs)
+        pipe.send(("ready", None))
+        while True:
+            cmd, arg = pipe.recv()
+            if cmd == "reset":
+                o, info = env.reset(seed=arg)
+                r, te, tr = 0.0, False, False
+            elif cmd == "step":
+                o, r, te, tr, info = env.step(arg)
+            else:
+                break
+            obs[index] = o
+            rew[index], term[index], trunc[index] = r, te, tr
+            mask[index] = info.pop("action_mask")
+            pipe.send(("ok", info))
+        env.close()
+    except KeyboardInterrupt:
+        pass
+    except Exception as e:  # reported to the parent as one error
+        pipe.send(("error", f"{type(e).__name__}: {e}\n{traceback.format_exc()}"))
+    finally:
+        del obs, rew, term, trunc, mask
+        for m in shms:
+            m.close()
+        pipe.close()
+
+
+class VectorEnv(_Base):
+    """``n`` sub-envs built with ``BridgeInspectionEnv(**kwargs)``, each in its own worker process.
+
+    ``reset(seed=s)`` seeds sub-env i with s + i (Gymnasium's convention for an int seed).
+    """
+
+    metadata = {"autoreset_mode": "NextStep"}
+
+    def __init__(self, n, **kwargs):
+        if int(n) < 1:
+            raise ValueError(f"n={n!r}: needs at least one env")
+        if kwargs.get("render_mode") not in (None,):
+            raise ValueError("VectorEnv renders nothing: leave render_mode unset")
+        self.num_envs = int(n)
+        # Sizes (and the settings' validity) from the config alone: no SUMO in this process.
+        n_obs, n_act = _core.space_sizes(kwargs.get("config") or "", config_overrides(**_env_settings(kwargs)))
+        self.single_observation_space = Box(0.0, 1.0, shape=(n_obs,), dtype=np.float32)
+        self.single_action_space = Discrete(n_act)
+        self.observation_space = Box(0.0, 1.0, shape=(self.num_envs, n_obs), dtype=np.float32)
+        if HAVE_GYMNASIUM:
+            self.action_space = gymnasium.spaces.MultiDiscrete(np.full(self.num_envs, n_act))
+            mode = getattr(gymnasium.vector, "AutoresetMode", None)  # gymnasium >= 1.0 names the mode
+            if mode is not None:
+                self.metadata = {"autoreset_mode": mode.NEXT_STEP}
+        self._shapes = [((self.num_envs, n_obs), np.float32), ((self.num_envs,), np.float64),
+                        ((self.num_envs,), np.bool_), ((self.num_envs,), np.bool_),
+                        ((self.num_envs, n_act), np.int8)]
+        self._shms = [shared_memory.SharedMemory(create=True, size=max(1, int(np.prod(s)) * np.dtype(d).itemsize))
+                      for s, d in self._shapes]
+        self._obs, self._rew, self._term, self._trunc, self._mask = (
+            np.ndarray(s, dtype=d, buffer=m.buf) for m, (s, d) in zip(self._shms, self._shapes))
+        ctx = mp.get_context("spawn")  # a fresh interpreter: nothing of the parent's SUMO state
+        self._pipes, self._procs = [], []
+        self._closed = False
+        for i in range(self.num_envs):
+            parent, child = ctx.Pipe()
+            p = ctx.Process(target=_worker, args=(i, kwargs, [m.name for m in self._shms], self._shapes, child),
+                            daemon=True, name=f"shm_traffic-env-{i}")
+            p.start()
+            child.close()
+            self._pipes.append(parent)
+            self._procs.append(p)
+        for i in range(self.num_envs):
+            self._receive(i)
+        self._ended = np.zeros(self.num_envs, dtype=bool)
+
+    def _receive(self, i):
+        try:
+            status, payload = self._pipes[i].recv()
+        except (EOFError, ConnectionError):
+            self._procs[i].join(timeout=5)
+            code = self._procs[i].exitcode
+            self.close()
+            raise RuntimeError(f"shm_traffic.VectorEnv: worker {i} (pid {self._procs[i].pid}) died "
+                               f"with exit code {code}") from None
+        if status == "error":
+            self.close()
+            raise RuntimeError(f"shm_traffic.VectorEnv: worker {i} failed: {payload}")
+        return payload
+
+    def _send(self, i, message):
+        try:
+            self._pipes[i].send(message)
+        except (BrokenPipeError, ConnectionError):
+            self._receive(i)  # raises, naming the dead worker
+
+    def _batched_infos(self, infos):
+        out = {}
+        for i, info in enumerate(infos):
+            for k, v in info.items():
+                if k not in out:
+                    sample = np.asarray(v)
+                    kind = sample.dtype if sample.dtype != object and sample.shape == () else object
+                    out[k] = np.zeros(self.num_envs, dtype=kind)
+                    out["_" + k] = np.zeros(self.num_envs, dtype=bool)
+                out[k][i] = v
+                out["_" + k][i] = True
+        out["action_mask"] = self._mask.copy()
+        out["_action_mask"] = np.ones(self.num_envs, dtype=bool)
+        return out
+
+    def reset(self, seed=None, options=None):
+        """Resets every sub-env: (observations (n, obs), batched info)."""
+        seeds = seed if isinstance(seed, (list, tuple)) else [None if seed is None else seed + i
+                                                               for i in range(self.num_envs)]
+        for i in range(self.num_envs):
+            self._send(i, ("reset", seeds[i]))
+        infos = [self._receive(i) for i in range(self.num_envs)]
+        self._ended[:] = False
+        return self._obs.copy(), self._batched_infos(infos)
+
+    def step(self, actions):
+        """One step of every sub-env: batched (obs, rewards, terminated, truncated, info)."""
+        actions = np.asarray(actions)
+        if actions.shape != (self.num_envs,):
+            raise ValueError(f"actions must have shape ({self.num_envs},), got {actions.shape}")
+        for i in range(self.num_envs):
+            self._send(i, ("reset", None) if self._ended[i] else ("step", int(actions[i])))
+        infos = [self._receive(i) for i in range(self.num_envs)]
+        self._ended = self._term | self._trunc
+        return self._obs.copy(), self._rew.copy(), self._term.copy(), self._trunc.copy(), self._batched_infos(infos)
+
+    def action_masks(self):
+        """The current masks, (n, actions) int8."""
+        return self._mask.copy()
+
+    def close(self, **kwargs):
+        if getattr(self, "_closed", True):
+            return
+        self._closed = True
+        for pipe, proc in zip(self._pipes, self._procs):
+            try:
+                if proc.is_alive():
+                    pipe.send(("close", None))
+            except (BrokenPipeError, ConnectionError, OSError):
+                pass
+        for proc in self._procs:
+            proc.join(timeout=10)
+            if proc.is_alive():
+                proc.terminate()
+                proc.join()
+        for pipe in self._pipes:
+            pipe.close()
+        del self._obs, self._rew, self._term, self._trunc, self._mask
+        for m in self._shms:
+            m.close()
+            m.unlink()
+
+    def __del__(self):
+        self.close()

@@ -1,0 +1,7 @@
+# The Python package's tests, by Debian's interpreter against the package in build/python.
+foreach(name test_env test_spaces test_vector test_training)
+  add_test(NAME python:${name} COMMAND /usr/bin/python3 -m unittest -v ${name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python:${name} PROPERTIES LABELS python
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SUMO_HOME=/usr/share/sumo")
+endforeach()

@@ -1,0 +1,148 @@
+"""BridgeInspectionEnv against Gymnasium's Env contract (gymnasium.farama.org, Env API):
+reset(seed, options) -> (obs, info), step -> (obs, reward, terminated, truncated, info), the same
+seed replays the same episode, observations lie in observation_space, masks are int8 per action."""
+import unittest
+
+import numpy as np
+
+import shm_traffic
+from small import SMALL
+
+
+def rollout(env, seed, steps=15):
+    obs, info = env.reset(seed=seed)
+    out = [obs.copy()]
+    rng = np.random.default_rng(0)
+    for _ in range(steps):
+        a = int(rng.choice(np.flatnonzero(info["action_mask"])))
+        obs, r, term, trunc, info = env.step(a)
+        out += [obs.copy(), r]
+        if term or trunc:
+            break
+    return out
+
+
+class EnvContract(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.env = shm_traffic.BridgeInspectionEnv(render_mode="rgb_array", **SMALL)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.env.close()
+
+    def test_spaces(self):
+        space = self.env.observation_space
+        self.assertEqual(space.dtype, np.float32)
+        self.assertEqual(len(space.shape), 1)
+        self.assertTrue(np.all(space.low == 0.0) and np.all(space.high == 1.0))
+        self.assertEqual(self.env.action_space.n, 5)
+
+    def test_reset_and_step_types(self):
+        obs, info = self.env.reset(seed=1, options=None)
+        self.assertIsInstance(obs, np.ndarray)
+        self.assertEqual(obs.dtype, np.float32)
+        self.assertEqual(obs.shape, self.env.observation_space.shape)
+        self.assertTrue(self.env.observation_space.contains(obs))
+        self.assertIsInstance(info, dict)
+        mask = info["action_mask"]
+        self.assertEqual((mask.dtype, mask.shape), (np.int8, (5,)))
+        self.assertTrue(set(np.unique(mask)) <= {0, 1} and mask.sum() >= 1)
+        a = self.env.action_space.sample(mask=mask)
+        self.assertEqual(mask[a], 1)
+        obs, reward, terminated, truncated, info = self.env.step(a)
+        self.assertEqual(obs.dtype, np.float32)
+        self.assertTrue(self.env.observation_space.contains(obs))
+        self.assertIsInstance(reward, float)
+        self.assertIsInstance(terminated, bool)
+        self.assertIsInstance(truncated, bool)
+        self.assertIn("action_mask", info)
+
+    def test_observation_owns_its_memory(self):
+        obs, _ = self.env.reset(seed=2)
+        kept = obs.copy()
+        self.env.step(int(np.flatnonzero(self.env.action_masks())[0]))
+        np.testing.assert_array_equal(obs, kept)  # a later step does not write into an earlier observation
+
+    def test_same_seed_same_episode(self):
+        a, b = rollout(self.env, 7), rollout(self.env, 7)
+        self.assertEqual(len(a), len(b))
+        for x, y in zip(a, b):
+            np.testing.assert_array_equal(x, y)
+        self.env.reset(seed=7)
+        frame7 = self.env.render()
+        self.env.reset(seed=8)
+        self.assertFalse(np.array_equal(frame7, self.env.render()))  # another seed, another deck
+
+    def test_unseeded_reset_continues_the_seeded_stream(self):
+        self.env.reset(seed=3)
+        self.env.reset()
+        first = self.env.render()
+        self.env.reset(seed=3)
+        self.env.reset()
+        np.testing.assert_array_equal(first, self.env.render())
+
+    def test_render_is_an_rgb_frame(self):
+        self.env.reset(seed=4)
+        frame = self.env.render()
+        self.assertEqual((frame.dtype, frame.ndim, frame.shape[2]), (np.uint8, 3, 3))
+        self.assertEqual(frame.shape[:2], (64, 64))
+        quiet = shm_traffic.BridgeInspectionEnv(**SMALL)
+        quiet.reset(seed=4)
+        self.assertIsNone(quiet.render())
+        quiet.close()
+
+    def test_masked_action_is_refused(self):
+        _, info = self.env.reset(seed=5)
+        banned = np.flatnonzero(info["action_mask"] == 0)
+        self.assertGreater(banned.size, 0)  # at the base corner two moves leave the deck
+        with self.assertRaises(ValueError):
+            self.env.step(int(banned[0]))
+        with self.assertRaises(ValueError):
+            self.env.step(7)
+
+    def test_final_step_carries_the_episode_metrics(self):
+        _, info = self.env.reset(seed=6)
+        for step in range(1000):
+            obs, r, term, trunc, info = self.env.step(int(np.flatnonzero(info["action_mask"])[0]))
+            if term or trunc:
+                break
+            self.assertNotIn("episode", info)
+        self.assertTrue(trunc)  # 40 steps cannot survey the deck
+        self.assertEqual(info["episode"]["steps"], 40)
+        self.assertIn("completion_time_s", info["episode"])
+        with self.assertRaises(RuntimeError):
+            self.env.step(0)
+
+
+class EnvArguments(unittest.TestCase):
+    def test_unsupported_and_bad_values_are_named(self):
+        with self.assertRaisesRegex(ValueError, "incidents"):
+            shm_traffic.BridgeInspectionEnv(incidents=1, **SMALL)
+        with self.assertRaisesRegex(ValueError, "density"):
+            shm_traffic.BridgeInspectionEnv(density="rush", **SMALL)
+        with self.assertRaisesRegex(ValueError, "cracks.count"):
+            shm_traffic.BridgeInspectionEnv(cracks=-3, **SMALL)
+        with self.assertRaisesRegex(ValueError, "max_steps"):
+            shm_traffic.BridgeInspectionEnv(env__max_stepz=3, traffic__backend="none")
+
+    def test_settings_reach_the_env(self):
+        env = shm_traffic.BridgeInspectionEnv(cracks=0, env__max_steps=2, traffic__backend="none", camera__frame_px=64)
+        env.reset(seed=0)
+        env.step(int(np.flatnonzero(env.action_masks())[0]))
+        _, _, _, trunc, info = env.step(int(np.flatnonzero(env.action_masks())[0]))
+        self.assertTrue(trunc)
+        self.assertEqual(info["episode"]["cracks_total"], 0)
+        env.close()
+
+    def test_gymnasium_when_installed(self):
+        if not shm_traffic.HAVE_GYMNASIUM:
+            self.skipTest("gymnasium is not installed")
+        import gymnasium
+        env = gymnasium.make("shm_traffic/BridgeInspection-v0", **SMALL)
+        self.assertIsInstance(env.unwrapped, gymnasium.Env)
+        env.close()
+
+
+if __name__ == "__main__":
+    unittest.main()
