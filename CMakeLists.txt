@@ -38,6 +38,9 @@ set(SHM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(src)
 add_subdirectory(apps)
+if(TARGET shm_experiment)  # the shm_traffic Python package flies the experiment env
+  add_subdirectory(python)
+endif()
 
 if(SHM_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
