@@ -10,9 +10,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SHM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (halting on error)" OFF)
+option(SHM_FUZZ "Build the libFuzzer targets of tests/fuzz (Clang; implies the sanitizers)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ShmHelpers)
+include(Sanitizers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

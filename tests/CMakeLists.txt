@@ -2,7 +2,7 @@ add_library(shm_catch_main STATIC catch_main.cpp)
 target_link_libraries(shm_catch_main PUBLIC Catch2::Catch2)
 
 # Tests mirror src/: one folder per module, tagged [module].
-foreach(module core config traffic deck nn detect rl dist env experiment apps)
+foreach(module core config traffic deck nn detect rl dist env experiment apps fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -455,7 +455,7 @@ private:
     if constexpr (Api::traci) {
       for (const auto& [id, res] : Api::POI::getContextSubscriptionResults(kPoi)) {
         const auto& pos = static_cast<const libsumo::TraCIPosition&>(*res.at(libsumo::VAR_POSITION));
-        const auto dbl = [&](int var) { return static_cast<const libsumo::TraCIDouble&>(*res.at(var)).value; };
+        const auto dbl = [&res = res](int var) { return static_cast<const libsumo::TraCIDouble&>(*res.at(var)).value; };
         const std::string& type = static_cast<const libsumo::TraCIString&>(*res.at(libsumo::VAR_TYPE)).value;
         const double speed = dbl(libsumo::VAR_SPEED);
         add(id, pos.x, pos.y, dbl(libsumo::VAR_ANGLE), type, speed);

@@ -1,0 +1,121 @@
+# SHM-Traffic default run. Every key is optional: a missing key keeps the value shown here.
+# Units are in each comment; "Table I/II/III", "Sec." and "Alg." refer to the SHM-Traffic paper.
+seed: 1                        # master seed; every random stream derives from it
+net: ""                        # SUMO net; empty = sumo_scenarios/bridge/bridge.net.xml
+
+traffic:
+  density: high                # none | low | medium | high (flows per lane and direction below)
+  flow_per_lane_vph:           # veh/h per lane and direction. 1,800 is near a freeway lane's capacity
+    none: 0                    # (HCM 2010: about 2,000-2,400 pc/h/ln); 900 busy daytime; 300 light night traffic
+    low: 300
+    medium: 900
+    high: 1800
+  vehicle_mix:                 # share of each SUMO vehicle class (SUMO 1.15 default sizes)
+    passenger: 0.80            # 5.0 m x 1.8 m
+    van: 0.10                  # vClass delivery, 6.5 m x 2.16 m
+    truck: 0.07                # 7.1 m x 2.4 m
+    bus: 0.03                  # 12.0 m x 2.5 m
+  fixed_count: -1              # vehicles kept on the deck at every step; -1 = use density (paper Sec. V-A: 2 cars)
+  step_length_s: 0.5           # SUMO step, s
+  warmup_s: 300                # simulated s before the survey starts, so the deck is at steady state
+  max_speed_mps: 27.78         # vehicles' maximum speed, m/s (100 km/h)
+  backend: libsumo             # libsumo (embedded) | traci (separate sumo process) | fcd (replay) | none
+  gui: false                   # with backend traci: show the run in sumo-gui
+  fcd_input: ""                # SUMO FCD XML to replay when backend is fcd
+  fcd_output: ""               # if set, SUMO writes its FCD output here
+  bridge_edges: []             # bridge edge ids; empty = edges typed or tagged bridge, else all edges
+  shoulder_m: 1.0              # deck margin around the lane polygons, m
+  occupancy_resolution_m: 0.5  # deck raster pixel for occupancy, m
+  port: 0                      # TraCI port; 0 = a free loopback port
+
+deck:
+  cell_size_m: 0               # survey grid cell side, m; 0 = the camera footprint (uav.scan_range_m)
+  resolution_m: 0              # deck texture pixel, m; 0 = the camera's ground sample distance (100 m / 512 px)
+  coverage_resolution_m: 0.5   # coverage raster pixel, m
+  paper_length_m: 800          # Table I: bridge length, m (the shipped bridge is built to it)
+  paper_breadth_m: 600         # Table I: bridge breadth, m
+
+uav:
+  altitude_m: 50               # Table I: height of the UAV, m
+  scan_range_m: 100            # Table I: scanning range, the camera footprint's side on the deck, m
+  max_speed_mps: 25            # Table I: maximum speed, m/s
+  count: 1                     # Sec. V-A: 1 UAV starting at the base
+
+camera:
+  frame_px: 512                # frame side, pixels
+  noise_sigma: 2.0             # sensor noise, grey levels of 255
+  motion_blur_px: 0            # blur along the flight direction, pixels; 0 = off
+  fov_deg: 0                   # full field of view, deg; 0 = from scan range and altitude (Table I: 90 deg)
+
+cracks:
+  count: 5                     # Sec. V-A: 5 real cracks by default (Tables IV/V use 10)
+  max_length_m: 20             # Table I: maximum crack length ("height"), m
+  min_length_m: 2              # shortest crack, m
+  max_width_m: 1               # Table I: maximum crack width, m
+  min_width_m: 0.1             # narrowest crack, m
+  fork_min_deg: 20             # forked cracks: branch angle to the stem, deg (project choice)
+  fork_max_deg: 70
+  min_separation_m: 5          # clearance between any two features, m
+  false_count: 0               # Tables IV/V: false cracks 0, 1, 2 or 5
+
+env:
+  reward:                      # Sec. IV-C
+    move: -1                   # r_m, every step
+    pause: 0                   # r_p, when pausing
+    revisit: -1                # r_v, entering an already surveyed cell
+    crack: 10                  # r_c, per newly detected crack
+    new_location: 5            # r_nl, entering a new cell
+    end: 20                    # r_e, survey complete
+    scale: 1                   # > 0, multiplies the reward the learner receives; metrics stay unscaled
+  pause_limit: 200             # Alg. 1 delta: pauses before a cell is skipped and queued for a revisit
+  cell_complete_fraction: 0.98 # share of a cell's deck pixels seen unoccluded to complete it
+  max_steps: 5000              # episode truncation, steps
+  mask_vehicles: true          # drop detections on vehicles (body and shadow)
+  vehicle_mask_margin_m: 0.5   # margin around a vehicle's drawn body and shadow when masking, m
+  dedupe_radius_m: 2.0         # a detection this close to an earlier one is the same crack, m
+  obs_window: 5                # egocentric window of the observation, cells (odd)
+  obs_coarse: 4                # side of the pooled map of unfinished work, blocks
+
+detect:
+  detector: canny              # canny | cnn (Table III)
+  match_tolerance_m: 2.0       # detection-to-ground-truth match distance, m
+  canny:                       # Sec. III-B-1
+    gaussian_sigma_px: 1.4     # smoothing, pixels
+    low_threshold: 40          # hysteresis thresholds on the gradient, 0-255 scale
+    high_threshold: 100
+    close_px: 3                # morphological closing kernel, pixels
+    min_area_px: 30            # smallest component kept, pixels
+    score_threshold: 0.6       # Sec. III-B-1: edge evaluation threshold >= 0.6
+    # Edge evaluation (project choices; the paper names only the threshold): a weighted geometric
+    # mean of elongation, length, contrast and continuity, each in [0, 1].
+    blackhat_px: 15            # black-hat window, pixels: dark structures narrower than this are contrast
+    reference_contrast: 20     # mean black-hat grey level (0-255) where the contrast factor saturates
+    reference_length_px: 40    # major-axis extent, pixels, where the length factor saturates
+    continuity_bins: 8         # pieces along the major axis checked for darkness
+    weight_elongation: 0.3     # exponents of the four factors
+    weight_length: 0.2
+    weight_contrast: 0.3
+    weight_continuity: 0.2
+  cnn:                         # Sec. III-B-2
+    model: ""                  # weights file; empty = the shipped model
+    tile_px: 64                # input tile side, pixels
+    threshold: 0.5             # crack probability to report a tile
+    backend: opencv_dnn        # opencv_dnn (measured 1.5x faster) | eigen: same probabilities
+
+ppo:                           # Table II; unnamed pieces follow Stable-Baselines3 / CleanRL
+  hidden: [256, 256]           # two hidden layers, ReLU
+  buffer: 3072                 # rollout steps per update ("relay memory size")
+  minibatch: 768
+  learning_rate: 1.0e-4
+  anneal_lr: false             # linear decay to 0
+  gamma: 0.99
+  clip: 0.2
+  epochs: 20
+  gae_lambda: 0.95             # SB3 default
+  entropy_coef: 0.0            # SB3 default
+  value_coef: 0.5              # SB3 default
+  value_clip: 0.0              # 0 = no value clipping
+  max_grad_norm: 0.5           # global gradient-norm clip (SB3)
+  adam_eps: 1.0e-5             # CleanRL
+  target_kl: 0.0               # early stop of an update; 0 = off
+  total_episodes: 5.0e5        # Table II

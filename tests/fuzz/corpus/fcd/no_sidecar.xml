@@ -1,0 +1,1 @@
+<fcd-export><!-- no sidecar --><timestep time="0"><vehicle id="v" x="1" y="1" angle="0" type="DEFAULT_VEHTYPE"/></timestep><timestep time="0.1"/></fcd-export>

@@ -1,0 +1,1 @@
+<?xml version="1.0"?><!DOCTYPE net><net><edge id="e&#x41;&#66;" type="bri&amp;dge" from="j&lt;1" to='j2'/><edge id=":i" function="internal"/><edge function="normal" id="x"></edge><!-- c --></net>

@@ -1,0 +1,1 @@
+<routes><vType id="car"/></routes>
