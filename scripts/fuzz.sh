@@ -29,6 +29,7 @@ cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 # image's size before decoding it (issue 13, hostile images), and the fuzzer would stop at the first.
 export OPENCV_IO_MAX_IMAGE_PIXELS=4194304
 export ASAN_OPTIONS=detect_leaks=1
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp"
 export UBSAN_OPTIONS=print_stacktrace=1
 status=0
 for t in "${targets[@]}"; do
