@@ -81,8 +81,8 @@ public:
     out.clear();
     // The results are a map by vehicle id: already ordered by id.
     for (const auto& [id, res] : POI::getContextSubscriptionResults(kPoi)) {
-      const auto dbl = [&](int var) { return static_cast<const libsumo::TraCIDouble&>(*res.at(var)).value; };
-      const auto str = [&](int var) { return static_cast<const libsumo::TraCIString&>(*res.at(var)).value; };
+      const auto dbl = [&res = res](int var) { return static_cast<const libsumo::TraCIDouble&>(*res.at(var)).value; };
+      const auto str = [&res = res](int var) { return static_cast<const libsumo::TraCIString&>(*res.at(var)).value; };
       const auto& pos = static_cast<const libsumo::TraCIPosition&>(*res.at(libsumo::VAR_POSITION));
       VehicleState v;
       v.id = id;
