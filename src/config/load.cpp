@@ -1,6 +1,8 @@
-// YAML -> Settings. Each section reader lists its keys with the allowed range once; this is
-// the only place values are checked, so downstream code trusts the structs.
+// YAML -> Settings. Each section's rules list its keys with the allowed range once, over a
+// template reader: Reader applies them while reading YAML (errors name file:line or the flag),
+// Checker to settings built in code (config::validate). Downstream code trusts the structs.
 
+#include "config/checker.hpp"
 #include "config/reader.hpp"
 #include "config/settings.hpp"
 
@@ -19,15 +21,16 @@ const std::vector<std::string> kDensities = {"none", "low", "medium", "high"};
 const std::vector<std::string> kBackends = {"libsumo", "traci", "fcd", "none"};
 const std::vector<std::string> kDetectors = {"canny", "cnn"};
 
-void read(Reader r, TrafficConfig& t) {
+template <typename R>
+void read(R r, TrafficConfig& t) {
   r.choice("density", t.density, kDensities);
-  Reader flow = r.child("flow_per_lane_vph");
+  auto flow = r.child("flow_per_lane_vph");
   for (size_t i = 0; i < kDensities.size(); ++i) flow.number(kDensities[i], t.flow_per_lane_vph[i], 0, 3600);
   flow.finish();
   for (size_t i = 1; i < kDensities.size(); ++i)
     if (t.flow_per_lane_vph[i] < t.flow_per_lane_vph[i - 1])
       flow.fail(kDensities[i], "must not be below " + kDensities[i - 1] + "'s flow");
-  Reader mix = r.child("vehicle_mix");
+  auto mix = r.child("vehicle_mix");
   mix.number("passenger", t.mix.passenger, 0, 1);
   mix.number("van", t.mix.van, 0, 1);
   mix.number("truck", t.mix.truck, 0, 1);
@@ -51,7 +54,8 @@ void read(Reader r, TrafficConfig& t) {
   r.finish();
 }
 
-void read(Reader r, DeckConfig& d) {
+template <typename R>
+void read(R r, DeckConfig& d) {
   r.number("cell_size_m", d.cell_size_m, 0.0, 10000.0);
   r.number("resolution_m", d.resolution_m, 0.0, 10.0);
   r.number("coverage_resolution_m", d.coverage_resolution_m, 0.0, 10.0, true);
@@ -60,7 +64,8 @@ void read(Reader r, DeckConfig& d) {
   r.finish();
 }
 
-void read(Reader r, UavConfig& u) {
+template <typename R>
+void read(R r, UavConfig& u) {
   r.number("altitude_m", u.altitude_m, 0.0, 1000.0, true);
   r.number("scan_range_m", u.scan_range_m, 0.0, 10000.0, true);
   r.number("max_speed_mps", u.max_speed_mps, 0.0, 200.0, true);
@@ -68,7 +73,8 @@ void read(Reader r, UavConfig& u) {
   r.finish();
 }
 
-void read(Reader r, CameraConfig& c) {
+template <typename R>
+void read(R r, CameraConfig& c) {
   r.integer("frame_px", c.frame_px, 16, 4096);
   r.number("noise_sigma", c.noise_sigma, 0.0, 100.0);
   r.number("motion_blur_px", c.motion_blur_px, 0.0, 100.0);
@@ -76,7 +82,8 @@ void read(Reader r, CameraConfig& c) {
   r.finish();
 }
 
-void read(Reader r, CrackConfig& c) {
+template <typename R>
+void read(R r, CrackConfig& c) {
   r.integer("count", c.count, 0, 1000);
   r.number("max_length_m", c.max_length_m, 0.0, 1000.0, true);
   r.number("min_length_m", c.min_length_m, 0.0, 1000.0, true);
@@ -92,8 +99,9 @@ void read(Reader r, CrackConfig& c) {
   r.finish();
 }
 
-void read(Reader r, EnvConfig& e) {
-  Reader w = r.child("reward");
+template <typename R>
+void read(R r, EnvConfig& e) {
+  auto w = r.child("reward");
   w.number("move", e.reward.move, -kInf, kInf);
   w.number("pause", e.reward.pause, -kInf, kInf);
   w.number("revisit", e.reward.revisit, -kInf, kInf);
@@ -114,10 +122,11 @@ void read(Reader r, EnvConfig& e) {
   r.finish();
 }
 
-void read(Reader r, DetectConfig& d) {
+template <typename R>
+void read(R r, DetectConfig& d) {
   r.choice("detector", d.kind, kDetectors);
   r.number("match_tolerance_m", d.match_tolerance_m, 0.0, 1000.0, true);
-  Reader c = r.child("canny");
+  auto c = r.child("canny");
   c.number("gaussian_sigma_px", d.canny.gaussian_sigma_px, 0.0, 20.0);
   c.number("low_threshold", d.canny.low_threshold, 0.0, 1000.0);
   c.number("high_threshold", d.canny.high_threshold, 0.0, 1000.0);
@@ -134,7 +143,7 @@ void read(Reader r, DetectConfig& d) {
   c.number("weight_contrast", d.canny.weight_contrast, 0.0, 100.0);
   c.number("weight_continuity", d.canny.weight_continuity, 0.0, 100.0);
   c.finish();
-  Reader n = r.child("cnn");
+  auto n = r.child("cnn");
   n.string("model", d.cnn.model);
   n.integer("tile_px", d.cnn.tile_px, 8, 1024);
   n.number("threshold", d.cnn.threshold, 0.0, 1.0, true, true);
@@ -164,7 +173,8 @@ void read(Reader r, PpoConfig& p) {
   r.finish();
 }
 
-void read(Reader r, LimitsConfig& l) {
+template <typename R>
+void read(R r, LimitsConfig& l) {
   r.number("max_raster_mb", l.max_raster_mb, 0.0, kInf, true);
   r.number("max_grid_cells", l.max_grid_cells, 1.0, double(kMaxInt));
   r.number("max_image_mb", l.max_image_mb, 0.0, kInf, true);
@@ -253,6 +263,25 @@ Settings loadSettings(const std::string& path, const std::vector<Override>& over
   text << in.rdbuf();
   return parseSettings(text.str(), path, overrides);
 }
+
+namespace {
+
+template <typename Section>
+void check(const Section& section, const char* key, const std::string& origin) {
+  Section copy = section;  // the rules take the reader's out-parameters; checking changes nothing
+  read(Checker(key, origin), copy);
+}
+
+}  // namespace
+
+void validate(const TrafficConfig& t, const std::string& origin) { check(t, "traffic", origin); }
+void validate(const DeckConfig& d, const std::string& origin) { check(d, "deck", origin); }
+void validate(const UavConfig& u, const std::string& origin) { check(u, "uav", origin); }
+void validate(const CameraConfig& c, const std::string& origin) { check(c, "camera", origin); }
+void validate(const CrackConfig& c, const std::string& origin) { check(c, "cracks", origin); }
+void validate(const EnvConfig& e, const std::string& origin) { check(e, "env", origin); }
+void validate(const DetectConfig& d, const std::string& origin) { check(d, "detect", origin); }
+void validate(const LimitsConfig& l, const std::string& origin) { check(l, "limits", origin); }
 
 const char* toString(Density d) { return kDensities[size_t(d)].c_str(); }
 const char* toString(TrafficBackend b) { return kBackends[size_t(b)].c_str(); }

@@ -1,5 +1,7 @@
 #include "config/reader.hpp"
 
+#include "config/checker.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -63,12 +65,7 @@ void Reader::number(const std::string& key, double& out, double lo, double hi, b
   } catch (const YAML::Exception&) {
     fail(key, "= '" + n.Scalar() + "' is not a number");
   }
-  const bool ok = std::isfinite(v) && (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
-  if (!ok) {
-    std::ostringstream s;
-    s << "= " << n.Scalar() << " is out of range " << (loOpen ? "(" : "[") << lo << ", " << hi << (hiOpen ? ")" : "]");
-    fail(key, s.str());
-  }
+  if (!inRange(v, lo, hi, loOpen, hiOpen)) fail(key, "= " + n.Scalar() + " is out of range " + rangeText(lo, hi, loOpen, hiOpen));
   out = v;
 }
 

@@ -41,6 +41,19 @@ struct Override {
 /// the closest known key), a wrong type or an out-of-range value. An empty path means defaults.
 Settings loadSettings(const std::string& path, const std::vector<Override>& overrides = {});
 
+/// The rules loading applies to one section, for settings built or changed in code: throws
+/// core::Error("config", "<origin>: <full key> = <value> ...") for the first value out of its
+/// range or against a rule with another key of the section, worded as at load. (PPO settings are
+/// checked by their own module.)
+void validate(const TrafficConfig& traffic, const std::string& origin = "settings");
+void validate(const DeckConfig& deck, const std::string& origin = "settings");
+void validate(const UavConfig& uav, const std::string& origin = "settings");
+void validate(const CameraConfig& camera, const std::string& origin = "settings");
+void validate(const CrackConfig& cracks, const std::string& origin = "settings");
+void validate(const EnvConfig& env, const std::string& origin = "settings");
+void validate(const DetectConfig& detect, const std::string& origin = "settings");
+void validate(const LimitsConfig& limits, const std::string& origin = "settings");
+
 /// Parses YAML text (for tests and inline configs); `origin` names it in messages.
 Settings parseSettings(const std::string& yaml, const std::string& origin = "<inline>",
                        const std::vector<Override>& overrides = {});

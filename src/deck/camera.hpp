@@ -26,8 +26,8 @@ double footprintSide(double altitude_m, double fov_rad);
 double fieldOfView(double footprint_m, double altitude_m);
 
 /// The camera from the configs: field of view from camera.fov_deg, or when that is 0 from the
-/// scan range at the altitude; GSD = footprint / frame_px. Throws core::Error("camera", ...) on
-/// a non-positive altitude, frame size or field of view >= 180 deg.
+/// scan range at the altitude; GSD = footprint / frame_px. The settings follow their config
+/// rules (loaded, or checked with config::validate).
 Camera makeCamera(const config::UavConfig& uav, const config::CameraConfig& cam);
 
 /// The footprint centred under the UAV at `centre` (deck coordinates): axis-aligned, since the

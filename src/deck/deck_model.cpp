@@ -1,5 +1,7 @@
 #include "deck/deck_model.hpp"
 
+#include "deck/camera.hpp"
+
 #include "core/error.hpp"
 #include "core/size_limit.hpp"
 
@@ -20,16 +22,9 @@ bool DeckModel::onDeck(const core::Vec2& p) const {
   return std::any_of(geometry.area.begin(), geometry.area.end(), [&](const core::Polygon& a) { return core::contains(a, p); });
 }
 
-DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m,
-                         const config::LimitsConfig& limits) {
-  if (!(geometry.length > 0.0 && geometry.breadth > 0.0) || geometry.area.empty())
-    throw core::Error("deck", "bridge geometry has no deck area (length " + std::to_string(geometry.length) +
-                                  " m, breadth " + std::to_string(geometry.breadth) + " m)");
+Grid surveyGrid(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m,
+                const config::LimitsConfig& limits) {
   const double cell = deck.cell_size_m > 0.0 ? deck.cell_size_m : footprint_m;
-  if (!(cell > 0.0)) throw core::Error("deck", "cell size must be positive, got " + std::to_string(cell));
-  if (!(deck.coverage_resolution_m > 0.0))
-    throw core::Error("deck", "deck.coverage_resolution_m must be positive, got " + std::to_string(deck.coverage_resolution_m));
-
   // A deck a hair longer than whole cells (float noise from the net) gets no sliver column.
   const double cols = core::countAlong(geometry.length, cell, 1e-6), rows = core::countAlong(geometry.breadth, cell, 1e-6);
   std::ostringstream by;
@@ -37,12 +32,25 @@ DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::Dec
   by << (deck.cell_size_m > 0.0 ? "deck.cell_size_m" : "the camera footprint (uav.scan_range_m, or camera.fov_deg at uav.altitude_m)")
      << " = " << cell << " m on the " << geometry.length << " x " << geometry.breadth << " m deck";
   core::requireWithin({"deck", "survey grid", by.str(), cols, rows, 0.0, limits.max_grid_cells, "limits.max_grid_cells"});
-  core::requireDeckRaster(geometry, deck.coverage_resolution_m, sizeof(std::uint8_t), limits.max_raster_mb, "deck",
-                          "coverage raster", "deck.coverage_resolution_m");
+  return {cell, int(cols), int(rows)};
+}
+
+Grid surveyGrid(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, const config::UavConfig& uav,
+                const config::CameraConfig& camera, const config::LimitsConfig& limits) {
+  return surveyGrid(geometry, deck, makeCamera(uav, camera).footprint_m, limits);
+}
+
+DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m,
+                         const config::LimitsConfig& limits) {
+  if (!(geometry.length > 0.0 && geometry.breadth > 0.0) || geometry.area.empty())
+    throw core::Error("deck", "bridge geometry has no deck area (length " + std::to_string(geometry.length) +
+                                  " m, breadth " + std::to_string(geometry.breadth) + " m)");
 
   DeckModel m;
   m.geometry = geometry;
-  m.grid = {cell, int(cols), int(rows)};
+  m.grid = surveyGrid(geometry, deck, footprint_m, limits);
+  core::requireDeckRaster(geometry, deck.coverage_resolution_m, sizeof(std::uint8_t), limits.max_raster_mb, "deck",
+                          "coverage raster", "deck.coverage_resolution_m");
   m.mask = core::deckAreaMask(geometry, deck.coverage_resolution_m);
   if (core::countSet(m.mask) == 0) throw core::Error("deck", "deck area covers no pixel at the coverage resolution");
 

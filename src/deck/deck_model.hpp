@@ -48,11 +48,20 @@ struct DeckModel {
   bool onDeck(const core::Vec2& p) const;
 };
 
-/// Builds the deck model. The cell side is deck.cell_size_m, or the camera footprint
-/// `footprint_m` when that is 0 (paper: 100 m cells, 8 x 6 on the 800 x 600 m deck); cells
-/// cover [0, length] x [0, breadth] from the deck origin. Throws core::Error("deck", ...) for
-/// a geometry without extent or area, a non-positive cell size or coverage resolution, or a grid
-/// or coverage raster over `limits` (limits.max_grid_cells, limits.max_raster_mb).
+/// The survey grid over `geometry`: square cells of deck.cell_size_m, or of the camera footprint
+/// `footprint_m` when that is 0, from the deck origin over [0, length] x [0, breadth]. Throws
+/// core::Error("deck", ...) naming the keys when it would exceed limits.max_grid_cells.
+Grid surveyGrid(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m,
+                const config::LimitsConfig& limits = {});
+/// The same with the footprint of the configured camera (makeCamera): what the env flies, also
+/// when camera.fov_deg sets the footprint instead of uav.scan_range_m.
+Grid surveyGrid(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, const config::UavConfig& uav,
+                const config::CameraConfig& camera, const config::LimitsConfig& limits);
+
+/// Builds the deck model on surveyGrid (paper: 100 m cells, 8 x 6 on the 800 x 600 m deck).
+/// `deck` follows its config rules (config::validate) and `footprint_m` > 0. Throws
+/// core::Error("deck", ...) for a geometry without extent or area, or a grid or coverage raster
+/// over `limits` (limits.max_grid_cells, limits.max_raster_mb).
 DeckModel buildDeckModel(const core::BridgeGeometry& geometry, const config::DeckConfig& deck, double footprint_m,
                          const config::LimitsConfig& limits = {});
 

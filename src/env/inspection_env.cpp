@@ -18,22 +18,29 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-void validate(const config::Settings& s) {
-  const config::EnvConfig& e = s.env;
-  if (e.pause_limit < 0) throw core::Error("env", "env.pause_limit " + std::to_string(e.pause_limit) + " must be >= 0");
-  if (e.max_steps <= 0) throw core::Error("env", "env.max_steps " + std::to_string(e.max_steps) + " must be > 0");
-  if (!(e.cell_complete_fraction > 0.0 && e.cell_complete_fraction <= 1.0))
-    throw core::Error("env", "env.cell_complete_fraction " + std::to_string(e.cell_complete_fraction) + " must be in (0, 1]");
-  if (!(e.vehicle_mask_margin_m >= 0.0)) throw core::Error("env", "env.vehicle_mask_margin_m must be >= 0");
-  if (!(e.dedupe_radius_m >= 0.0)) throw core::Error("env", "env.dedupe_radius_m must be >= 0");
-  if (!(s.uav.max_speed_mps > 0.0)) throw core::Error("env", "uav.max_speed_mps must be > 0");
+// The env's sections, and the two keys it takes from the traffic and detect sections, checked
+// by those sections' own rules.
+const EnvSpec& validated(const EnvSpec& s) {
+  config::validate(s.uav);
+  config::validate(s.camera);
+  config::validate(s.deck);
+  config::validate(s.cracks);
+  config::validate(s.env);
+  config::validate(s.limits);
+  config::TrafficConfig traffic;
+  traffic.occupancy_resolution_m = s.occupancy_resolution_m;
+  config::validate(traffic);
+  config::DetectConfig detect;
+  detect.match_tolerance_m = s.match_tolerance_m;
+  config::validate(detect);
+  return s;
 }
 
 // The occupancy rasters' size comes from traffic.occupancy_resolution_m: checked before they exist.
-traffic::Occupancy checkedOccupancy(const core::BridgeGeometry& geometry, const config::Settings& s) {
-  core::requireDeckRaster(geometry, s.traffic.occupancy_resolution_m, sizeof(std::uint8_t), s.limits.max_raster_mb, "env",
+traffic::Occupancy checkedOccupancy(const core::BridgeGeometry& geometry, const EnvSpec& s) {
+  core::requireDeckRaster(geometry, s.occupancy_resolution_m, sizeof(std::uint8_t), s.limits.max_raster_mb, "env",
                           "occupancy raster", "traffic.occupancy_resolution_m");
-  return traffic::Occupancy(geometry, s.traffic.occupancy_resolution_m);
+  return traffic::Occupancy(geometry, s.occupancy_resolution_m);
 }
 
 }  // namespace
@@ -59,18 +66,25 @@ std::vector<char> flyableCells(const deck::DeckModel& model) {
   return std::vector<char>(size_t(g.count()), 1);
 }
 
+EnvSpec EnvSpec::of(const config::Settings& s) {
+  return {s.uav, s.camera, s.deck, s.cracks, s.env, s.detect.match_tolerance_m, s.traffic.occupancy_resolution_m, s.limits};
+}
+
 InspectionEnv::InspectionEnv(const config::Settings& settings, const core::BridgeGeometry& geometry,
                              TrafficFactory traffic, std::shared_ptr<const detect::Detector> detector)
-    : settings_((validate(settings), settings)),
-      camera_(deck::makeCamera(settings.uav, settings.camera)),
-      deck_(deck::buildDeckModel(geometry, settings.deck, camera_.footprint_m, settings.limits)),
+    : InspectionEnv(EnvSpec::of(settings), geometry, std::move(traffic), std::move(detector)) {}
+
+InspectionEnv::InspectionEnv(const EnvSpec& spec, const core::BridgeGeometry& geometry, TrafficFactory traffic,
+                             std::shared_ptr<const detect::Detector> detector)
+    : spec_(validated(spec)),
+      camera_(deck::makeCamera(spec.uav, spec.camera)),
+      deck_(deck::buildDeckModel(geometry, spec.deck, camera_.footprint_m, spec.limits)),
       flyable_(flyableCells(deck_)),
-      layout_{settings.env.obs_window, settings.env.obs_coarse},
-      texture_res_(deck::textureResolution(settings.deck, camera_)),
+      layout_{spec.env.obs_window, spec.env.obs_coarse},
+      texture_res_(deck::textureResolution(spec.deck, camera_)),
       factory_(std::move(traffic)),
       detector_(std::move(detector)),
-      occupancy_(checkedOccupancy(geometry, settings)) {
-  layout_.validate();
+      occupancy_(checkedOccupancy(geometry, spec)) {
   if (!factory_) throw core::Error("env", "no traffic factory given");
   if (!detector_) throw core::Error("env", "no detector given");
 }
@@ -79,10 +93,10 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   core::Rng rng(seed);
   core::Rng features = rng.split();
   model_.seed = seed;
-  model_.truth = deck::placeFeatures(deck_, settings_.cracks, features);
+  model_.truth = deck::placeFeatures(deck_, spec_.cracks, features);
   renderer_.reset();  // it refers to the old texture
-  model_.texture = deck::renderDeckTexture(deck_, model_.truth, texture_res_, rng.next(), settings_.limits);
-  renderer_ = std::make_unique<deck::FrameRenderer>(model_.texture, camera_, settings_.camera);
+  model_.texture = deck::renderDeckTexture(deck_, model_.truth, texture_res_, rng.next(), spec_.limits);
+  renderer_ = std::make_unique<deck::FrameRenderer>(model_.texture, camera_, spec_.camera);
   traffic_.reset();  // libsumo runs one simulation per process: end the old one first
   traffic_ = factory_(rng.next());
   if (!traffic_) throw core::Error("env", "the traffic factory returned no source");
@@ -98,10 +112,10 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   state_.queued.assign(n, 0);
   state_.traffic.assign(n, 0);
   state_.coverage = std::make_unique<deck::Coverage>(deck_);
-  state_.detections = DetectionLog(settings_.env.dedupe_radius_m);
+  state_.detections = DetectionLog(spec_.env.dedupe_radius_m);
   state_.metrics.begin(int(model_.truth.cracks.size()));
   for (size_t i = 0; i < n; ++i)
-    state_.complete[i] = state_.coverage->cellComplete(deck_.grid.cell(int(i)), settings_.env.cell_complete_fraction);
+    state_.complete[i] = state_.coverage->cellComplete(deck_.grid.cell(int(i)), spec_.env.cell_complete_fraction);
   state_.visited[size_t(deck_.grid.index(deck_.base))] = 1;
   state_.path = {deck_.base};
   last_ = StepRecord{};
@@ -127,13 +141,13 @@ int InspectionEnv::observe(const core::Vec2& motion) {
 
   // Vehicles are not cracks (env.mask_vehicles): the detector is blind over each vehicle's body,
   // windows and shadow and a margin round them, and what it still reports on them is dropped.
-  const bool mask = settings_.env.mask_vehicles;
+  const bool mask = spec_.env.mask_vehicles;
   if (mask) {
     if (hidden_.width != frame_.image.width || hidden_.height != frame_.image.height)
       hidden_ = core::Mask(frame_.image.width, frame_.image.height, frame_.gsd_m);
     hidden_.resolution = frame_.gsd_m;
     std::fill(hidden_.data.begin(), hidden_.data.end(), 0);
-    deck::markDrawnExtents(hidden_, views_, frame_.origin, frame_.gsd_m, settings_.env.vehicle_mask_margin_m);
+    deck::markDrawnExtents(hidden_, views_, frame_.origin, frame_.gsd_m, spec_.env.vehicle_mask_margin_m);
   }
   std::vector<detect::Detection> found =
       detector_->detect(frame_.image, mask ? &hidden_ : nullptr, detect::FrameGeometry::of(frame_));
@@ -148,7 +162,7 @@ int InspectionEnv::observe(const core::Vec2& motion) {
     std::vector<detect::Detection> chosen;
     for (size_t i : fresh) chosen.push_back(std::move(found[i]));
     const detect::MatchResult m =
-        detect::matchDetections(chosen, model_.truth, occluders_, settings_.detect.match_tolerance_m);
+        detect::matchDetections(chosen, model_.truth, occluders_, spec_.match_tolerance_m);
     const double time = traffic_->time() - state_.start_time_s;
     for (size_t k = 0; k < chosen.size(); ++k) {
       const deck::Cell c = g.cellOf(chosen[k].region.center);
@@ -168,7 +182,7 @@ int InspectionEnv::observe(const core::Vec2& motion) {
   for (int r = r0; r <= r1; ++r)
     for (int c = c0; c <= c1; ++c) {
       const size_t i = size_t(g.index({c, r}));
-      if (state_.complete[i] || !state_.coverage->cellComplete({c, r}, settings_.env.cell_complete_fraction)) continue;
+      if (state_.complete[i] || !state_.coverage->cellComplete({c, r}, spec_.env.cell_complete_fraction)) continue;
       state_.complete[i] = 1;
       state_.queued[i] = 0;
       std::erase(state_.revisit_queue, int(i));
@@ -201,7 +215,7 @@ rl::ActionMask InspectionEnv::actionMask() const {
     can_move = can_move || mask[size_t(a)];
   }
   // A one-cell deck has no move: pausing is then the only action left.
-  mask[size_t(Action::Pause)] = !can_move || mustPause(cellStatus(), settings_.env.pause_limit);
+  mask[size_t(Action::Pause)] = !can_move || mustPause(cellStatus(), spec_.env.pause_limit);
   return mask;
 }
 
@@ -216,14 +230,14 @@ rl::StepResult InspectionEnv::step(int action) {
                                  " at cell (" + std::to_string(state_.uav.col) + ", " + std::to_string(state_.uav.row) + ")");
   const auto t0 = Clock::now();
   const deck::Grid& g = deck_.grid;
-  const config::EnvConfig& cfg = settings_.env;
+  const config::EnvConfig& cfg = spec_.env;
   const size_t here = size_t(g.index(state_.uav));
   const Control ctl = applyPauseRule(requested, cellStatus(), cfg.pause_limit);
   if (ctl.skip && !state_.queued[here]) {
     state_.queued[here] = 1;
     state_.revisit_queue.push_back(int(here));
   }
-  const double dt = stepDuration(ctl.action, g.cell_m, settings_.uav.max_speed_mps, traffic_->stepLength());
+  const double dt = stepDuration(ctl.action, g.cell_m, spec_.uav.max_speed_mps, traffic_->stepLength());
   const auto t1 = Clock::now();
   traffic_->advance(dt);
   const auto t2 = Clock::now();
@@ -302,7 +316,7 @@ rl::Observation InspectionEnv::observation() const {
   s.queued = &state_.queued;
   s.uav = state_.uav;
   s.pauses = state_.pauses;
-  s.pause_limit = settings_.env.pause_limit;
+  s.pause_limit = spec_.env.pause_limit;
   s.coverage = state_.coverage ? state_.coverage->fraction() : 0.0;
   return encodeObservation(layout_, s);
 }

@@ -44,11 +44,31 @@ struct PhaseTimes {
   long steps = 0;
 };
 
+/// What the env needs of a run's settings (EnvPool style: an env is made from its spec alone),
+/// checked once by the constructor against the config rules (config::validate).
+struct EnvSpec {
+  config::UavConfig uav;
+  config::CameraConfig camera;
+  config::DeckConfig deck;
+  config::CrackConfig cracks;
+  config::EnvConfig env;
+  double match_tolerance_m = config::DetectConfig{}.match_tolerance_m;  ///< detect.match_tolerance_m, m
+  double occupancy_resolution_m = config::TrafficConfig{}.occupancy_resolution_m;  ///< traffic.occupancy_resolution_m, m
+  config::LimitsConfig limits;
+
+  /// The env's part of `settings`.
+  static EnvSpec of(const config::Settings& settings);
+};
+
 class InspectionEnv final : public rl::Env {
 public:
-  /// The deck of `geometry` surveyed under `settings` (uav, camera, deck, cracks, env, detect,
-  /// traffic.occupancy_resolution_m). `traffic` gives each episode's source; `detector` is flown
-  /// in every episode. Throws core::Error("env", ...) on an invalid setting.
+  /// The deck of `geometry` surveyed under `spec`. `traffic` gives each episode's source;
+  /// `detector` is flown in every episode. Throws core::Error("config", ...) naming the key when
+  /// a setting breaks its config rule, core::Error("deck"/"env", ...) when a grid or raster
+  /// would exceed its limit.
+  InspectionEnv(const EnvSpec& spec, const core::BridgeGeometry& geometry, TrafficFactory traffic,
+                std::shared_ptr<const detect::Detector> detector);
+  /// The env of the settings' EnvSpec::of.
   InspectionEnv(const config::Settings& settings, const core::BridgeGeometry& geometry, TrafficFactory traffic,
                 std::shared_ptr<const detect::Detector> detector);
 
@@ -67,7 +87,7 @@ public:
   /// The figures of the episode so far.
   EpisodeMetrics metrics() const;
 
-  const config::Settings& settings() const { return settings_; }
+  const EnvSpec& spec() const { return spec_; }
   const deck::DeckModel& deck() const { return deck_; }
   const deck::Camera& camera() const { return camera_; }
   /// Per cell: the UAV may fly there (surveyable cells, or every cell when those are not connected).
@@ -96,7 +116,7 @@ private:
   CellStatus cellStatus() const;  // of the UAV's cell, as the pause rule sees it
   rl::StepResult result(double reward) const;
 
-  config::Settings settings_;
+  EnvSpec spec_;
   deck::Camera camera_;
   deck::DeckModel deck_;
   std::vector<char> flyable_;

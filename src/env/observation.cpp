@@ -1,16 +1,8 @@
 #include "env/observation.hpp"
 
-#include "core/error.hpp"
-
 #include <algorithm>
 
 namespace shm::env {
-
-void ObservationLayout::validate() const {
-  if (window <= 0 || window % 2 == 0)
-    throw core::Error("env", "env.obs_window " + std::to_string(window) + " must be odd and > 0");
-  if (coarse <= 0) throw core::Error("env", "env.obs_coarse " + std::to_string(coarse) + " must be > 0");
-}
 
 Eigen::VectorXf encodeObservation(const ObservationLayout& layout, const GridState& s) {
   const deck::Grid& g = *s.grid;

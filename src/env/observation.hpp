@@ -24,13 +24,11 @@ inline constexpr int kScalarFeatures = 5;
 
 /// Sizes of the observation parts (env.obs_window, env.obs_coarse).
 struct ObservationLayout {
-  int window = 5;  ///< odd window side, cells
+  int window = 5;  ///< odd window side, cells (env.obs_window; its rules are config::validate)
   int coarse = 4;  ///< pooled map side, blocks
 
   /// Total length: 5 w^2 + 5 + k^2.
   int size() const { return kWindowChannels * window * window + kScalarFeatures + coarse * coarse; }
-  /// Throws core::Error("env", ...) for an even or non-positive window or a non-positive map side.
-  void validate() const;
 };
 
 /// The per-cell state the encoder reads, each vector indexed by grid index (Grid::index).

@@ -3,6 +3,7 @@
 #include "config/settings.hpp"
 #include "core/error.hpp"
 
+#include <limits>
 #include <string>
 
 using namespace shm::config;
@@ -82,6 +83,51 @@ TEST_CASE("size limits are read and must be positive", "[config]") {
   CHECK(s.limits.max_image_mb == 1.5);
   CHECK_THAT(errorOf("limits:\n  max_raster_mb: 0\n"), Contains("limits.max_raster_mb"));
   CHECK_THAT(errorOf("limits:\n  max_grid_cells: 1e12\n"), Contains("limits.max_grid_cells"));
+}
+
+TEST_CASE("validate applies the load rules to settings built in code", "[config]") {
+  auto errorOfCheck = [](const auto& section) {
+    try {
+      validate(section, "test");
+    } catch (const shm::core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(errorOfCheck(Settings{}.env).empty());
+  // Observation windows: odd and > 0, a pooled map of at least one block.
+  EnvConfig e;
+  e.obs_window = 4;
+  CHECK(errorOfCheck(e) == "config: test: env.obs_window = 4 must be odd");
+  e.obs_window = 0;
+  CHECK_THAT(errorOfCheck(e), Contains("env.obs_window = 0 is out of range [1, 99]"));
+  e = {};
+  e.obs_coarse = 0;
+  CHECK_THAT(errorOfCheck(e), Contains("env.obs_coarse"));
+  e = {};
+  e.cell_complete_fraction = 1.5;
+  CHECK_THAT(errorOfCheck(e), Contains("env.cell_complete_fraction = 1.5 is out of range (0, 1]"));
+  // Cameras: a field of view below 180 deg, a positive altitude.
+  CameraConfig cam;
+  cam.fov_deg = 180.0;
+  CHECK_THAT(errorOfCheck(cam), Contains("camera.fov_deg = 180 is out of range [0, 180)"));
+  UavConfig uav;
+  uav.altitude_m = 0.0;
+  CHECK_THAT(errorOfCheck(uav), Contains("uav.altitude_m"));
+  uav = {};
+  uav.scan_range_m = std::numeric_limits<double>::infinity();
+  CHECK_THAT(errorOfCheck(uav), Contains("uav.scan_range_m = inf"));
+  // Rules across keys hold as at load.
+  CrackConfig c;
+  c.min_length_m = 30.0;
+  CHECK_THAT(errorOfCheck(c), Contains("cracks.min_length_m must not exceed cracks.max_length_m"));
+  TrafficConfig t;
+  t.backend = TrafficBackend::Fcd;
+  CHECK_THAT(errorOfCheck(t), Contains("traffic.fcd_input must name a file"));
+  t.fcd_input = "a.xml";
+  CHECK(errorOfCheck(t).empty());
+  // The same condition gives the same words from a file, apart from where it was found.
+  CHECK_THAT(errorOf("env:\n  obs_window: 4\n"), Contains("env.obs_window = 4 must be odd"));
 }
 
 TEST_CASE("a YAML syntax error names the line", "[config]") {

@@ -28,13 +28,3 @@ TEST_CASE("footprint follows the altitude for a configured field of view", "[dec
   CHECK(b.width == Approx(c.footprint_m));
   CHECK(b.center == core::Vec2(10, 20));
 }
-
-TEST_CASE("impossible cameras are refused", "[deck]") {
-  config::UavConfig uav;
-  config::CameraConfig cam;
-  cam.fov_deg = 180.0;
-  CHECK_THROWS_AS(makeCamera(uav, cam), core::Error);
-  cam.fov_deg = 0.0;
-  uav.altitude_m = 0.0;
-  CHECK_THROWS_AS(makeCamera(uav, cam), core::Error);
-}

@@ -4,6 +4,8 @@
 #include "deck/deck_model.hpp"
 #include "fixture.hpp"
 
+#include <cmath>
+
 using namespace shm;
 using namespace shm::deck;
 
@@ -77,4 +79,21 @@ TEST_CASE("a survey grid or coverage raster over its limit is one error naming t
   CHECK_THROWS_WITH(buildDeckModel(g, dc, 100.0, tight), Catch::Contains("48 cells"));
   tight.max_grid_cells = 48;
   CHECK(buildDeckModel(g, dc, 100.0, tight).grid.count() == 48);
+}
+
+TEST_CASE("the survey grid follows the camera footprint, also when camera.fov_deg sets it", "[deck]") {
+  const core::BridgeGeometry g = test::rectangleDeck(800, 600);
+  config::UavConfig uav;
+  config::CameraConfig cam;
+  CHECK(surveyGrid(g, config::DeckConfig{}, uav, cam, {}).cols == 8);  // 100 m scan range
+  cam.fov_deg = 2.0 * std::atan(0.5) * 180.0 / M_PI;  // a 50 m footprint from 50 m, whatever uav.scan_range_m says
+  const Grid grid = surveyGrid(g, config::DeckConfig{}, uav, cam, {});
+  CHECK(grid.cell_m == Approx(50.0));
+  CHECK(grid.cols == 16);
+  CHECK(grid.rows == 12);
+  config::DeckConfig dc;
+  dc.cell_size_m = 200.0;
+  CHECK(surveyGrid(g, dc, uav, cam, {}).count() == 12);
+  dc.coverage_resolution_m = 2.0;
+  CHECK(buildDeckModel(g, dc, 50.0).grid.count() == surveyGrid(g, dc, 50.0).count());
 }

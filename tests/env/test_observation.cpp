@@ -107,10 +107,3 @@ TEST_CASE("a coarse map larger than the grid leaves empty blocks at zero", "[env
   const Eigen::VectorXf map = encodeObservation({1, 4}, w.at({0, 0})).tail(16);
   CHECK(map.sum() == Approx(2.0));  // two blocks hold one unfinished cell each
 }
-
-TEST_CASE("even or empty windows are refused", "[env]") {
-  CHECK_THROWS_AS((ObservationLayout{4, 4}.validate()), core::Error);
-  CHECK_THROWS_AS((ObservationLayout{0, 4}.validate()), core::Error);
-  CHECK_THROWS_AS((ObservationLayout{3, 0}.validate()), core::Error);
-  CHECK_NOTHROW((ObservationLayout{1, 1}.validate()));
-}
