@@ -1,8 +1,8 @@
 #include "core/bridge.hpp"
 
+#include "core/number_text.hpp"
 #include "core/size_limit.hpp"
 
-#include <sstream>
 
 namespace shm::core {
 
@@ -21,10 +21,9 @@ Mask deckAreaMask(const BridgeGeometry& g, double resolution) {
 
 void requireDeckRaster(const BridgeGeometry& g, double resolution, double bytes_per_px, double max_mb,
                        const std::string& where, const std::string& what, const std::string& key) {
-  std::ostringstream by;
-  by.precision(6);
-  by << key << " = " << resolution << " m on the " << g.length << " x " << g.breadth << " m deck";
-  requireWithin({where, what, by.str(), countAlong(g.length, resolution, kSlack), countAlong(g.breadth, resolution, kSlack),
+  const std::string by = key + " = " + significant(resolution, 6) + " m on the " + significant(g.length, 6) + " x " +
+                         significant(g.breadth, 6) + " m deck";
+  requireWithin({where, what, by, countAlong(g.length, resolution, kSlack), countAlong(g.breadth, resolution, kSlack),
                  bytes_per_px, max_mb, "limits.max_raster_mb"});
 }
 

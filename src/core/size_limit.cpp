@@ -1,11 +1,11 @@
 #include "core/size_limit.hpp"
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <sstream>
 
 namespace shm::core {
 
@@ -14,13 +14,7 @@ double countAlong(double extent, double step, double slack) { return std::max(1.
 namespace {
 
 // Whole counts print whole (80000, not 8e+04) while they fit a 64-bit integer.
-std::string whole(double v) {
-  if (v < 9e18) return std::to_string(static_cast<long long>(v));
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+std::string whole(double v) { return v < 9e18 ? std::to_string(static_cast<long long>(v)) : significant(v, 3); }
 
 }  // namespace
 
@@ -30,14 +24,11 @@ void requireWithin(const SizeCheck& c) {
   const double size = bytes ? elements * c.bytes_per_element / 1e6 : elements;
   // The int bound holds whatever the limit: every raster and grid indexes its sides with int.
   if (size <= c.limit && c.cols <= INT_MAX && c.rows <= INT_MAX) return;
-  std::ostringstream s;
-  s.precision(3);
-  s << c.produced_by << " give a " << c.what << " of " << whole(c.cols) << " x " << whole(c.rows);
-  if (bytes) s << " (" << size << " MB)";
-  else s << " (" << whole(size) << " cells)";
-  if (size <= c.limit) s << ", more than " << INT_MAX << " along a side";
-  else s << ", over " << c.limit_key << " = " << c.limit;
-  throw Error(c.where, s.str());
+  std::string s = c.produced_by + " give a " + c.what + " of " + whole(c.cols) + " x " + whole(c.rows);
+  s += bytes ? " (" + significant(size, 3) + " MB)" : " (" + whole(size) + " cells)";
+  if (size <= c.limit) s += ", more than " + std::to_string(INT_MAX) + " along a side";
+  else s += ", over " + c.limit_key + " = " + significant(c.limit, 3);
+  throw Error(c.where, s);
 }
 
 }  // namespace shm::core

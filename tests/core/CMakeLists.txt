@@ -1,1 +1,1 @@
-shm_add_test(test_core SOURCES test_bridge.cpp test_geometry.cpp test_raster.cpp test_rng.cpp test_size_limit.cpp DEPS shm::core)
+shm_add_test(test_core SOURCES test_bridge.cpp test_geometry.cpp test_raster.cpp test_rng.cpp test_size_limit.cpp test_number_text.cpp test_atomic_file.cpp DEPS shm::core)
