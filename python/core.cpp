@@ -130,8 +130,8 @@ public:
     py::gil_scoped_release release;
     core::Rng rng(seed);
     rl::RandomPolicy policy;
+    rl::Observation obs = env().reset(seed);  // outside the clock, as the Python side resets before timing
     const auto t0 = std::chrono::steady_clock::now();
-    rl::Observation obs = env().reset(seed);
     for (long i = 0; i < steps; ++i) {
       const rl::StepResult r = env().step(policy.act(obs, env().actionMask(), rng));
       obs = (r.terminated || r.truncated) ? env().reset(seed + std::uint64_t(i) + 1) : r.observation;

@@ -10,7 +10,7 @@ envs set it. A worker that dies raises one RuntimeError naming it and its exit c
 """
 import multiprocessing as mp
 import traceback
-from multiprocessing import resource_tracker, shared_memory
+from multiprocessing import shared_memory
 
 import numpy as np
 
@@ -28,8 +28,6 @@ def _env_settings(kwargs):
 
 def _worker(index, kwargs, names, shapes, pipe):
     shms = [shared_memory.SharedMemory(name=n) for n in names]
-    for m in shms:  # the parent owns and unlinks them (Python < 3.13 would track them here too)
-        resource_tracker.unregister(m._name, "shared_memory")
     obs, rew, term, trunc, mask = (np.ndarray(s, dtype=d, buffer=m.buf) for m, (s, d) in zip(shms, shapes))
     try:
         env = BridgeInspectionEnv(**kwargs)
