@@ -8,6 +8,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The Python module (python/) links the project's static libraries into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(SHM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SHM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (halting on error)" OFF)

@@ -25,8 +25,3 @@ set(SHM_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION
 install(TARGETS shm_python_core LIBRARY DESTINATION ${SHM_PYTHON_INSTALL_DIR}/shm_traffic)
 list(TRANSFORM SHM_PYTHON_SOURCES PREPEND ${SHM_PYTHON_DIR}/)
 install(FILES ${SHM_PYTHON_SOURCES} DESTINATION ${SHM_PYTHON_INSTALL_DIR}/shm_traffic)
-
-# The module links the project's static libraries into a shared object: they need -fPIC.
-foreach(module core config geo traffic deck nn detect rl env experiment)
-  set_target_properties(shm_${module} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-endforeach()

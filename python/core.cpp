@@ -9,6 +9,7 @@
 #include "detect/detector.hpp"
 #include "experiment/env_factory.hpp"
 #include "rl/policy.hpp"
+#include "rl/policy_file.hpp"
 #include "rl/trainer.hpp"
 
 #include <pybind11/functional.h>

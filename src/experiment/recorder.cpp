@@ -112,13 +112,13 @@ void Recorder::commit() {
 }
 
 void writeCrackMap(OutputDir& dir, const std::string& name, const env::InspectionEnv& env,
-                   const env::EpisodeResult& result, const std::string& net) {
+                   const env::EpisodeResult& result, const std::string& net, const config::GeoConfig& geo) {
   const traffic::NetLocation loc = traffic::readNetLocation(net);
   const env::EpisodeState& st = env.state();
   deck::writeCrackMap(dir.stageDir(name).string(), env.deck(), env.episode().texture, env.episode().truth,
                       env::crackMapDetections(result.detections), result.path,
                       deck::surveyCells(env.deck(), st.complete, st.queued, result.cells),
-                      geo::GeoReference::forNet(loc.proj_parameter, loc.net_offset_m, env.settings().geo));
+                      geo::GeoReference::forNet(loc.proj_parameter, loc.net_offset_m, geo));
 }
 
 }  // namespace shm::experiment

@@ -39,8 +39,8 @@ private:
 
 /// Writes the crack map of the env's last episode (`result`) into the staged folder `name` of `dir`:
 /// crack_map.png, detections.csv, detections.geojson, survey.geojson and a crop per detection. The
-/// GeoJSON is placed by the projection of `net` (the env's net), else by the config's geo section.
+/// GeoJSON is placed by the projection of `net` (the env's net), else by `geo`.
 void writeCrackMap(OutputDir& dir, const std::string& name, const env::InspectionEnv& env,
-                   const env::EpisodeResult& result, const std::string& net);
+                   const env::EpisodeResult& result, const std::string& net, const config::GeoConfig& geo);
 
 }  // namespace shm::experiment

@@ -72,7 +72,7 @@ nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, Ou
     };
     // The crack map of each cell's first episode, as the UAV reports it to the base.
     auto onEnv = [&](const env::InspectionEnv& e, const env::EpisodeResult& r, int index) {
-      if (index == 0) writeCrackMap(dir, name + "/crack_map", e, r, specs[i].net);
+      if (index == 0) writeCrackMap(dir, name + "/crack_map", e, r, specs[i].net, specs[i].settings.geo);
     };
     const CellResult r = runCell(specs[i], onEpisode, onEnv, onFrame);
     local.push_back({{"cell", i}, {"summary", summaryJson(r)}, {"csv", episodesCsvRows(r)}});
