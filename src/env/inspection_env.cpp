@@ -36,13 +36,6 @@ const EnvSpec& validated(const EnvSpec& s) {
   return s;
 }
 
-// The occupancy rasters' size comes from traffic.occupancy_resolution_m: checked before they exist.
-traffic::Occupancy checkedOccupancy(const core::BridgeGeometry& geometry, const EnvSpec& s) {
-  core::requireDeckRaster(geometry, s.occupancy_resolution_m, sizeof(std::uint8_t), s.limits.max_raster_mb, "env",
-                          "occupancy raster", "traffic.occupancy_resolution_m");
-  return traffic::Occupancy(geometry, s.occupancy_resolution_m);
-}
-
 }  // namespace
 
 std::vector<char> flyableCells(const deck::DeckModel& model) {
@@ -84,7 +77,7 @@ InspectionEnv::InspectionEnv(const EnvSpec& spec, const core::BridgeGeometry& ge
       texture_res_(deck::textureResolution(spec.deck, camera_)),
       factory_(std::move(traffic)),
       detector_(std::move(detector)),
-      occupancy_(checkedOccupancy(geometry, spec)) {
+      occupancy_(traffic::checkedOccupancy(geometry, spec.occupancy_resolution_m, spec.limits.max_raster_mb, "env")) {
   if (!factory_) throw core::Error("env", "no traffic factory given");
   if (!detector_) throw core::Error("env", "no detector given");
 }

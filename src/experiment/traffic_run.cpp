@@ -1,6 +1,7 @@
 #include "experiment/traffic_run.hpp"
 
 #include "core/progress.hpp"
+#include "deck/deck_model.hpp"
 #include "traffic/occupancy.hpp"
 #include "traffic/traffic.hpp"
 
@@ -12,11 +13,13 @@ namespace shm::experiment {
 TrafficRunStats runTraffic(const config::Settings& s, const std::string& net, double duration_s, bool showProgress) {
   const auto wallStart = std::chrono::steady_clock::now();
   traffic::Traffic traffic = traffic::makeTraffic(s.traffic, {net, s.seed, {}});
-  traffic::Occupancy occ(traffic.geometry, s.traffic.occupancy_resolution_m);
-
-  const double cell = s.deck.cell_size_m > 0 ? s.deck.cell_size_m : s.uav.scan_range_m;
-  const int cols = std::max(1, int(std::ceil(traffic.geometry.length / cell)));
-  const int rows = std::max(1, int(std::ceil(traffic.geometry.breadth / cell)));
+  traffic::Occupancy occ =
+      traffic::checkedOccupancy(traffic.geometry, s.traffic.occupancy_resolution_m, s.limits.max_raster_mb, "traffic");
+  // The grid the env would survey, so s_t here counts the cells the UAV flies.
+  const deck::Grid grid = deck::surveyGrid(traffic.geometry, s.deck, s.uav, s.camera, s.limits);
+  const double cell = grid.cell_m;
+  const int cols = grid.cols;
+  const int rows = grid.rows;
 
   TrafficRunStats r;
   r.net = net;

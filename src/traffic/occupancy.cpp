@@ -10,6 +10,13 @@ Occupancy::Occupancy(const core::BridgeGeometry& deck, double resolution_m)
     : deck_(core::deckAreaMask(deck, resolution_m)), occupied_(deck_.width, deck_.height, resolution_m),
       deckPixels_(core::countSet(deck_)) {}
 
+Occupancy checkedOccupancy(const core::BridgeGeometry& deck, double resolution_m, double max_raster_mb,
+                           const std::string& where) {
+  core::requireDeckRaster(deck, resolution_m, sizeof(std::uint8_t), max_raster_mb, where, "occupancy raster",
+                          "traffic.occupancy_resolution_m");
+  return Occupancy(deck, resolution_m);
+}
+
 void Occupancy::update(const std::vector<Footprint>& footprints) {
   for (std::uint32_t i : set_) occupied_.data[i] = 0;
   set_.clear();

@@ -9,6 +9,7 @@
 #include "traffic/traffic_source.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace shm::traffic {
@@ -61,5 +62,10 @@ private:
   double vehicles_ = 0.0;
   double occupancy_ = 0.0;
 };
+
+/// Occupancy at `resolution_m` (traffic.occupancy_resolution_m), its raster size checked first
+/// against `max_raster_mb` (limits.max_raster_mb): core::Error(where, ...) names the keys.
+Occupancy checkedOccupancy(const core::BridgeGeometry& deck, double resolution_m, double max_raster_mb,
+                           const std::string& where);
 
 }  // namespace shm::traffic

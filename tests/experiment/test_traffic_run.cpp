@@ -35,3 +35,20 @@ TEST_CASE("a fixed-count run keeps exactly that many vehicles on the deck", "[ex
   CHECK(r.max_vehicles_on_deck == 2);
   CHECK(r.mean_vehicles_on_deck == Approx(2.0));
 }
+
+TEST_CASE("a traffic run checks its grid and occupancy raster against the limits before it counts", "[experiment]") {
+  using Catch::Matchers::Contains;
+  config::Settings s;
+  s.traffic.warmup_s = 1;
+  s.traffic.density = config::Density::None;
+  SECTION("a footprint too small for the deck gives a grid over limits.max_grid_cells") {
+    s.uav.scan_range_m = 0.01;
+    CHECK_THROWS_WITH(experiment::runTraffic(s, kBridge, 1.0, false),
+                      Contains("uav.scan_range_m") && Contains("limits.max_grid_cells"));
+  }
+  SECTION("a resolution too fine for the deck gives a raster over limits.max_raster_mb") {
+    s.traffic.occupancy_resolution_m = 1e-4;
+    CHECK_THROWS_WITH(experiment::runTraffic(s, kBridge, 1.0, false),
+                      Contains("traffic.occupancy_resolution_m") && Contains("limits.max_raster_mb"));
+  }
+}
