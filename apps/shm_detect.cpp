@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     }
     // Every path is read before anything is printed, so a bad file fails the run cleanly.
     std::vector<deck::Image> loaded;
-    for (const std::string& p : images) loaded.push_back(detect::loadSample(p));
+    for (const std::string& p : images) loaded.push_back(detect::loadSample(p, 0, settings.limits.max_image_mb));
     for (size_t i = 0; i < images.size(); ++i) {
       const detect::Verdict v = det.classify(loaded[i]);
       nlohmann::json j{{"image", images[i]}, {"crack", v.crack}, {"confidence", v.confidence}, {"detector", det.name()}};
