@@ -2,12 +2,12 @@
 // faster than TraCI), one simulation per process, which libsumo itself reports (isLoaded).
 #include <libsumo/libsumo.h>
 
+#include "core/number_text.hpp"
 #include "traffic/sumo/deck_search.hpp"
 #include "traffic/sumo/sumo_client.hpp"
 
 #include <algorithm>
 #include <set>
-#include <sstream>
 
 namespace shm::traffic::sumo {
 namespace {
@@ -57,7 +57,7 @@ public:
   Size typeSize(const std::string& type) override { return {VehicleType::getLength(type), VehicleType::getWidth(type)}; }
   Size vehicleSize(const std::string& id) override { return {Vehicle::getLength(id), Vehicle::getWidth(id)}; }
   void addVehicle(const std::string& id, const std::string& route, const std::string& type, int lane, double pos_m) override {
-    Vehicle::add(id, route, type, "now", std::to_string(lane), num(pos_m), "max");
+    Vehicle::add(id, route, type, "now", std::to_string(lane), core::significant(pos_m, 12), "max");
   }
   void moveVehicle(const std::string& id, const std::string& lane, double pos_m) override { Vehicle::moveTo(id, lane, pos_m); }
 
@@ -113,13 +113,6 @@ public:
   }
 
 private:
-  static std::string num(double v) {
-    std::ostringstream s;
-    s.precision(12);
-    s << v;
-    return s.str();
-  }
-
   std::vector<LaneGeom> lanes_;
   std::vector<Candidate> candidates_;
   std::set<std::string> parked_;

@@ -1,6 +1,7 @@
 #include "traffic/sumo/sumo_source.hpp"
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "traffic/bridge_geometry.hpp"
 #include "traffic/fcd_replay.hpp"
 #include "traffic/net_file.hpp"
@@ -15,17 +16,9 @@
 #include <iostream>
 #include <map>
 #include <optional>
-#include <sstream>
 
 namespace shm::traffic::sumo {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
 
 /// A temporary folder removed with its contents when the owner goes.
 class TempDir {
@@ -68,7 +61,7 @@ public:
 
   void advance(double seconds) override {
     stepBy(stepsFor(seconds, step_));
-    if (fixed_) fixed_->check(footprints_.size(), "at t = " + num(time()) + " s");  // no message to format per step otherwise
+    if (fixed_) fixed_->check(footprints_.size(), "at t = " + core::significant(time(), 12) + " s");  // no message to format per step otherwise
   }
   double time() const override { return double(steps_ - warmupSteps_) * step_; }
   const std::vector<Footprint>& footprints() const override { return footprints_; }
@@ -109,7 +102,7 @@ private:
     }
     std::string joined;
     for (const auto& f : routeFiles) joined += (joined.empty() ? "" : ",") + f;
-    std::vector<std::string> args{"-n", run.net, "-r", joined, "--step-length", num(step_),
+    std::vector<std::string> args{"-n", run.net, "-r", joined, "--step-length", core::significant(step_, 12),
                                   "--seed", std::to_string(run.seed % 2147483648ULL), "--begin", "0"};
     args.insert(args.end(), quietOptions().begin(), quietOptions().end());
     if (!cfg.fcd_output.empty()) args.insert(args.end(), {"--fcd-output", cfg.fcd_output, "--precision", "6"});
@@ -163,7 +156,7 @@ private:
     } catch (const std::exception& e) {
       // A SUMO that died or broke the connection: say which client and which step, once.
       throw core::Error("traffic", std::string(client_->name()) + ": SUMO step " + std::to_string(steps_) + " (t = " +
-                                       num(double(steps_) * step_) + " s): " + firstLine(e.what()));
+                                       core::significant(double(steps_) * step_, 12) + " s): " + firstLine(e.what()));
     }
   }
 

@@ -2,11 +2,11 @@
 // port; every call is a socket round trip, so vehicles come from one context subscription.
 #include <libsumo/libtraci.h>
 
+#include "core/number_text.hpp"
 #include "traffic/sumo/deck_search.hpp"
 #include "traffic/sumo/sumo_client.hpp"
 
 #include <csignal>
-#include <sstream>
 
 namespace shm::traffic::sumo {
 namespace {
@@ -58,10 +58,7 @@ public:
   Size typeSize(const std::string& type) override { return {VehicleType::getLength(type), VehicleType::getWidth(type)}; }
   Size vehicleSize(const std::string& id) override { return {Vehicle::getLength(id), Vehicle::getWidth(id)}; }
   void addVehicle(const std::string& id, const std::string& route, const std::string& type, int lane, double pos_m) override {
-    std::ostringstream pos;
-    pos.precision(12);
-    pos << pos_m;
-    Vehicle::add(id, route, type, "now", std::to_string(lane), pos.str(), "max");
+    Vehicle::add(id, route, type, "now", std::to_string(lane), core::significant(pos_m, 12), "max");
   }
   void moveVehicle(const std::string& id, const std::string& lane, double pos_m) override { Vehicle::moveTo(id, lane, pos_m); }
 
