@@ -127,3 +127,9 @@ limits:                        # largest size a setting may produce; each is an 
   max_grid_cells: 1.0e6        # survey grid cells (paper: 8 x 6 = 48); every step pools all of them
   max_image_mb: 64             # one decoded image read from disk (dataset, shm_detect), MB of RGB; checked from
                                # the PNG/JPEG header before decoding (a 4096 x 4096 photo is 50 MB)
+
+geo:                           # where a net without a projection lies, for the crack maps' WGS84 GeoJSON; a net
+                               # with <location projParameter=...> (every OSM import) uses its own projection
+  origin_lon_deg: 0            # deg, longitude of net point (0, 0); the shipped bridges lie nowhere, and (0, 0)
+  origin_lat_deg: 0            # deg, latitude;  is GIS's usual sign of "not geo-referenced"
+  heading_deg: 0               # deg clockwise from north of the net's +y axis; 0 keeps x east, y north
