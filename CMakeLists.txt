@@ -43,7 +43,9 @@ set(SHM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(src)
 add_subdirectory(apps)
-if(TARGET shm_experiment)  # the shm_traffic Python package flies the experiment env
+# The shm_traffic Python package flies the experiment env. Not sanitized: Python would need the
+# sanitizer runtime preloaded.
+if(TARGET shm_experiment AND NOT SHM_SANITIZE)
   add_subdirectory(python)
 endif()
 

@@ -18,12 +18,35 @@ function(shm_set_warnings target)
 endfunction()
 
 # shm_add_test(NAME SOURCES ... DEPS ...)
-# One Catch2 executable per test file group; each TEST_CASE becomes a CTest test.
+# One Catch2 executable per test file group; each TEST_CASE becomes a CTest test. Cases tagged
+# [slow] or [train] (live-traffic sweeps, training runs) get the CTest label `slow`, so a pass can
+# leave them out with `ctest -LE slow`: Catch2 2 passes no tags to CTest, so they are discovered
+# apart, and the rest only when some case is not tagged (an empty discovery warns).
 function(shm_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} shm_catch_main)
   target_compile_definitions(${name} PRIVATE SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   shm_set_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+  set(cases 0)
+  set(slow 0)
+  foreach(src ${ARG_SOURCES})
+    file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${src} text)
+    string(REPLACE ";" "," text "${text}")  # a CMake list separator inside a case name
+    string(REGEX MATCHALL "\nTEST_CASE\\(" all "${text}")
+    string(REGEX MATCHALL "\nTEST_CASE\\([^\n]*\\[(slow|train)\\]" tagged "${text}")
+    list(LENGTH all n)
+    list(LENGTH tagged k)
+    math(EXPR cases "${cases} + ${n}")
+    math(EXPR slow "${slow} + ${k}")
+  endforeach()
+  set(env ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+  if(slow EQUAL 0)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES ${env})
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" TEST_SPEC "[slow],[train]" PROPERTIES ${env} LABELS slow)
+    if(cases GREATER slow)
+      catch_discover_tests(${name} TEST_PREFIX "${name}:" TEST_SPEC "~[slow]~[train]" PROPERTIES ${env})
+    endif()
+  endif()
 endfunction()

@@ -6,6 +6,9 @@ foreach(module core config geo traffic deck nn detect rl dist env experiment app
   if(NOT SHM_WITH_SUMO AND module MATCHES "^(experiment|apps|python)$")
     continue()  # they run live traffic
   endif()
+  if(module STREQUAL "python" AND NOT TARGET shm_python_core)
+    continue()  # the package is not built (sanitized builds)
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
