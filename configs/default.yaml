@@ -27,6 +27,9 @@ traffic:
   shoulder_m: 1.0              # deck margin around the lane polygons, m
   occupancy_resolution_m: 0.5  # deck raster pixel for occupancy, m
   port: 0                      # TraCI port; 0 = a free loopback port
+  step_timeout_s: 60           # s SUMO may take per step (start, route loading: 10 steps) before the run ends as
+                               # hung, one line and exit 2; 0 = no limit. A step of a large city net takes well
+                               # under 1 s, loading it tens of seconds; 60 s is a SUMO that stopped answering
 
 deck:
   cell_size_m: 0               # survey grid cell side, m; 0 = the camera footprint (uav.scan_range_m)

@@ -51,6 +51,7 @@ void read(R r, TrafficConfig& t) {
   r.number("shoulder_m", t.shoulder_m, 0.0, 50.0);
   r.number("occupancy_resolution_m", t.occupancy_resolution_m, 0.0, 10.0, true);
   r.integer("port", t.port, 0, 65535);
+  r.number("step_timeout_s", t.step_timeout_s, 0.0, 86400.0);
   r.finish();
 }
 

@@ -37,6 +37,9 @@ struct TrafficConfig {
   double shoulder_m = 1.0;                     ///< deck margin added around the lane polygons, m
   double occupancy_resolution_m = 0.5;         ///< deck raster pixel size for occupancy, m
   int port = 0;                                ///< TraCI port; 0 = pick a free loopback port
+  /// s SUMO may take per step asked (start and route loading count 10 steps) before the run ends
+  /// as hung; 0 = no limit
+  double step_timeout_s = 60.0;
 };
 
 /// Lower-case name of a density, as on the command line.

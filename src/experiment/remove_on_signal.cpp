@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 
@@ -50,9 +51,13 @@ void removeContents(int dir) {
   }
 }
 
-extern "C" void onSignal(int sig) {
+extern "C" void removeRegistered() {
   for (Slot& s : g_slots)
     if (s.state.load(std::memory_order_acquire) == kReady) removeTreeSignalSafe(s.path);
+}
+
+extern "C" void onSignal(int sig) {
+  removeRegistered();
   for (size_t i = 0; i < std::size(kSignals); ++i)
     if (kSignals[i] == sig) sigaction(sig, &g_previous[i], nullptr);
   raise(sig);
@@ -68,6 +73,8 @@ void install() {
     if (g_previous[i].sa_handler == SIG_IGN) continue;  // e.g. SIGHUP under nohup stays ignored
     sigaction(kSignals[i], &sa, nullptr);
   }
+  // A hung SUMO ends the process by std::quick_exit (traffic/sumo/step_watchdog.hpp).
+  std::at_quick_exit(removeRegistered);
 }
 
 }  // namespace

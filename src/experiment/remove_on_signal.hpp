@@ -2,9 +2,10 @@
 // Paths a run must not leave behind if it is interrupted: the staging folder of --out and a partial
 // video. While a RemoveOnSignal lives, SIGINT, SIGTERM or SIGHUP first removes its path (a file or a
 // whole folder tree), then the signal takes its previous course, so the shell still sees the run
-// ended by that signal. The handler uses only system calls that are safe in a signal handler, on
-// paths copied when they were registered. SIGKILL cannot be caught: OutputDir cleans what a killed
-// run left on the next run into the same --out.
+// ended by that signal; std::quick_exit (a hung SUMO) removes them too. The handler uses only
+// system calls that are safe in a signal handler, on paths copied when they were registered.
+// SIGKILL cannot be caught: OutputDir cleans what a killed run left on the next run into the same
+// --out.
 
 #include <filesystem>
 

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <string>
 
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -263,5 +265,64 @@ TEST_CASE("without --policy the shipped PPO policy flies, and settings it does n
   CHECK_THAT(r.err, Catch::Matchers::Contains("ppo_bridge.shmnn"));
   CHECK_THAT(r.err, Catch::Matchers::Contains("--policy lawnmower"));
   CHECK_FALSE(fs::exists(dir / "out2"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a TraCI SUMO that never answers or never listens, or a taken port, ends as one line, exit 2, no --out",
+          "[apps]") {
+  fs::path dir = scratch("traci_faults");
+  fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  // A `sumo` that opens the TraCI port it is given, accepts, reads and never answers; it ends when
+  // the client goes.
+  std::ofstream(bin / "sumo") << "#!/usr/bin/python3\n"
+                                 "import socket, sys\n"
+                                 "port = int(sys.argv[sys.argv.index('--remote-port') + 1])\n"
+                                 "s = socket.socket()\n"
+                                 "s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)\n"
+                                 "s.bind(('127.0.0.1', port))\n"
+                                 "s.listen(1)\n"
+                                 "c, _ = s.accept()\n"
+                                 "while c.recv(4096):\n"
+                                 "    pass\n";
+  fs::permissions(bin / "sumo", fs::perms::owner_all);
+  std::ofstream(dir / "timeout.yaml") << "traffic:\n  step_timeout_s: 0.2\n";
+  Result r = shm::test::runTool("env PATH=" + bin.string() + ":$PATH " + std::string(SHM_COSIM),
+                                "--traci --config " + (dir / "timeout.yaml").string() + " --duration 5 --out " +
+                                    (dir / "out").string());
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("TraCI: SUMO gave no answer while starting within 2 s (traffic.step_timeout_s: 0.2 s per step)"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+  CHECK(entriesStarting(dir, ".out.staging-") == 0);
+
+  // A `sumo` that ends before it opens its port: nothing listening.
+  fs::create_directories(dir / "bin_dead");
+  std::ofstream(dir / "bin_dead" / "sumo") << "#!/bin/sh\nexit 1\n";
+  fs::permissions(dir / "bin_dead" / "sumo", fs::perms::owner_all);
+  r = shm::test::runTool("env PATH=" + (dir / "bin_dead").string() + ":$PATH " + std::string(SHM_COSIM),
+                         "--traci --duration 5 --out " + (dir / "out").string());
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("SUMO could not load"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+
+  // A port something else holds.
+  const int taker = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(bind(taker, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0);
+  REQUIRE(listen(taker, 1) == 0);
+  socklen_t len = sizeof addr;
+  getsockname(taker, reinterpret_cast<sockaddr*>(&addr), &len);
+  const std::string port = std::to_string(ntohs(addr.sin_port));
+  std::ofstream(dir / "port.yaml") << "traffic:\n  port: " << port << "\n";
+  r = run("--traci --config " + (dir / "port.yaml").string() + " --duration 5 --out " + (dir / "out").string());
+  close(taker);
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("traffic.port = " + port + " cannot be opened"));
+  CHECK_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }

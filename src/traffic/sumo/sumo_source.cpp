@@ -7,6 +7,7 @@
 #include "traffic/net_file.hpp"
 #include "traffic/sumo/fixed_count.hpp"
 #include "traffic/sumo/net_reader.hpp"
+#include "traffic/sumo/step_watchdog.hpp"
 #include "traffic/sumo/sumo_call.hpp"
 #include "traffic/sumo/sumo_client.hpp"
 
@@ -44,7 +45,7 @@ class Source final : public SumoSource {
 public:
   Source(std::unique_ptr<SumoClient> client, const config::TrafficConfig& cfg, const TrafficRun& run,
          const std::string& binary)
-      : client_(std::move(client)), step_(cfg.step_length_s) {
+      : client_(std::move(client)), step_(cfg.step_length_s), watchdog_(cfg.step_timeout_s) {
     if (!(step_ > 0.0)) throw core::Error("traffic", "step length must be > 0 s");
     if (client_->running())
       throw core::Error("traffic", std::string("a ") + client_->name() +
@@ -80,7 +81,7 @@ private:
     std::vector<std::string> cmd{binary, "-n", run.net};
     cmd.insert(cmd.end(), quietOptions().begin(), quietOptions().end());
     sumoCall("SUMO could not load " + run.net, [&] {
-      client_->start(cmd);
+      watchdog_.guard(client_->name(), StepWatchdog::kStart, 0.0, StepWatchdog::kLoadSteps, [&] { client_->start(cmd); });
       return 0;
     });
     open_ = true;
@@ -108,7 +109,7 @@ private:
     if (!cfg.fcd_output.empty()) args.insert(args.end(), {"--fcd-output", cfg.fcd_output, "--precision", "6"});
     if (fixed_) args.insert(args.end(), {"--collision.action", "none", "--time-to-teleport", "-1"});
     sumoCall("SUMO could not load the routes", [&] {
-      client_->load(args);
+      watchdog_.guard(client_->name(), StepWatchdog::kLoad, 0.0, StepWatchdog::kLoadSteps, [&] { client_->load(args); });
       return 0;
     });
     if (!cfg.fcd_output.empty()) writeSizes(vehicleSizesPath(cfg.fcd_output));
@@ -143,13 +144,17 @@ private:
         for (long i = 0; i < n; ++i) {
           fixed_->keep(*client_, near_, step_, length);
           ++steps_;
-          client_->step(1, double(steps_) * step_);
-          refresh();
+          watchdog_.guard(client_->name(), steps_, double(steps_) * step_, 1, [&] {
+            client_->step(1, double(steps_) * step_);
+            refresh();
+          });
         }
       } else {
         steps_ += n;
-        client_->step(n, double(steps_) * step_);
-        refresh();
+        watchdog_.guard(client_->name(), steps_, double(steps_) * step_, n, [&] {
+          client_->step(n, double(steps_) * step_);
+          refresh();
+        });
       }
     } catch (const core::Error&) {
       throw;
@@ -211,6 +216,7 @@ private:
   std::vector<Footprint> footprints_;
   std::map<std::string, Size> sizes_;
   bool widen_ = false;
+  StepWatchdog watchdog_;           ///< ends the run when SUMO stops answering
 };
 
 // libtraci prints "Could not connect ... Retrying" on stdout while SUMO opens its port; that is
@@ -234,6 +240,7 @@ std::unique_ptr<SumoSource> startEmbedded(const config::TrafficConfig& cfg, cons
 
 std::unique_ptr<SumoSource> startTraci(const config::TrafficConfig& cfg, const TrafficRun& run) {
   checkNetFile(run.net);
+  checkPortFree(cfg.port);
   // sumo-gui with no display would die at start with X11 noise and leave the socket unanswered.
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
