@@ -115,6 +115,7 @@ TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& op
   const auto interrupted = [&opts] { return opts.interrupt && opts.interrupt->load(); };
   const std::function<double()> clock = opts.clock ? opts.clock : steadySeconds;
   double last_checkpoint_s = clock();
+  double iteration_start_s = last_checkpoint_s;
   const auto checkpoint = [&](const Collector& state) {
     const std::vector<std::string> states = ranks.gatherStates(state);
     if (root) saveCheckpoint(res.checkpoint_path, ppo, opts.seed, updates, states);
@@ -159,7 +160,12 @@ TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& op
     bool go_on = true, due = false;
     if (root) {
       go_on = (!callback || callback(log)) && !interrupted();
-      due = opts.checkpoint_every_s > 0 && clock() - last_checkpoint_s >= opts.checkpoint_every_s;
+      // Due when the next update, taking as long as this one, would end past the interval: a kill
+      // then loses at most checkpoint_every_s, not that plus one (possibly long) update.
+      const double now_s = clock();
+      const double iteration_s = now_s - iteration_start_s;
+      iteration_start_s = now_s;
+      due = opts.checkpoint_every_s > 0 && now_s - last_checkpoint_s + iteration_s >= opts.checkpoint_every_s;
     }
     const std::array<bool, 2> decided = ranks.rootFlags<2>({go_on, due});
     go_on = decided[0];

@@ -10,8 +10,9 @@
 // checkpoint.shmnn and ends with the same files as an uninterrupted run (timing columns aside).
 //
 // Checkpoints are written at the end, on a stop, every checkpoint_every steps and every
-// checkpoint_every_s seconds of wall time (checked after each update), so a killed run loses at most
-// that much work plus one update. An interrupt (a flag a signal handler sets) is looked at after each
+// checkpoint_every_s seconds of wall time (checked after each update, one update early when the
+// next would end past the interval), so a killed run loses at most that much work while updates
+// take about as long as the last one. An interrupt (a flag a signal handler sets) is looked at after each
 // rollout and after each update: after a rollout the checkpoint holds the state before it (the
 // resumed run collects that rollout again, drawing the same numbers; during the first rollout there
 // is nothing to keep and no checkpoint is written), after an update the state after it. Where a

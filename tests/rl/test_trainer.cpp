@@ -189,7 +189,8 @@ TEST_CASE("checkpoints follow the wall clock as well as the steps, and the end",
     return true;
   });
   CHECK(r.updates == 8);
-  CHECK(written == std::vector<std::int64_t>{3, 6});  // at 300 s and 600 s
+  // At 200, 400 and 600 s: waiting for 300 s would leave 300 s of work for a kill to lose.
+  CHECK(written == std::vector<std::int64_t>{2, 4, 6});
   CHECK(slurp(d / "checkpoint.shmnn") != last);           // and at the end
   CHECK(slurp(whole / "checkpoint.shmnn") == slurp(d / "checkpoint.shmnn"));
 
