@@ -1,0 +1,156 @@
+#!/usr/bin/env bash
+# Hostile input and faults, as a new user would try them: each row runs one command and checks its
+# exit code, that a failure says exactly one line on stderr, and that nothing is left in --out or
+# beside it (no staging folder). Prints one line per row and a count; exits 1 if any row failed.
+#   bash scripts/hostile.sh [BUILD_DIR]        (default build/; the tools must be built)
+# Rows marked [matrix] are the cases of issue 13's list; the others are extra cases.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+B="${1:-build}/apps"
+export SUMO_HOME=/usr/share/sumo
+T=$(mktemp -d /tmp/shm_hostile.XXXXXX)
+trap 'rm -rf "$T"' EXIT
+O="$T/out"            # every row's --out
+rows=0
+held=0
+failed=()
+
+# row KIND EXPECTED_CODE COMMAND...   (KIND: matrix | extra)
+row() {
+  local kind=$1 want=$2
+  shift 2
+  rows=$((rows + 1))
+  rm -rf "$O" "$T"/.out.staging-*
+  local err code
+  if declare -F "$1" >/dev/null; then err=$("$@" 2>&1 >/dev/null); else err=$(timeout 600 "$@" 2>&1 >/dev/null); fi
+  code=$?
+  local lines
+  lines=$(printf '%s' "$err" | grep -c '' || true)
+  local why=""
+  [ "$code" -eq "$want" ] || why="exit $code, expected $want"
+  if [ "$want" -ne 0 ] && [ "$lines" -ne 1 ]; then why="${why:+$why; }$lines lines on stderr"; fi
+  if [ "$want" -ne 0 ] && [ -e "$O" ]; then why="${why:+$why; }--out exists"; fi
+  if compgen -G "$T/.out.staging-*" >/dev/null; then why="${why:+$why; }staging folder left"; fi
+  local shown="${*#"$B/"}"
+  shown="${shown//$PATH/\$PATH}"
+  if [ -z "$why" ]; then
+    held=$((held + 1))
+    printf 'ok   [%s] %s\n       %s\n' "$kind" "${shown//$T/T}" "$(printf '%s' "$err" | tail -1 | cut -c1-160)"
+  else
+    failed+=("$shown")
+    printf 'FAIL [%s] %s: %s\n       %s\n' "$kind" "${shown//$T/T}" "$why" "$(printf '%s' "$err" | tail -3 | tr '\n' ' ' | cut -c1-300)"
+  fi
+}
+
+yaml() { printf '%b' "$2" > "$T/$1.yaml"; echo "$T/$1.yaml"; }
+C="$B/shm_cosim --quiet"
+D="--duration 1 --out $O"
+NOTRAFFIC='traffic:\n  backend: none\n  density: none\n'
+
+# 1. Values the validator allows that once crashed or ran out of memory.
+row matrix 2 $C --config "$(yaml scan "uav:\n  scan_range_m: 0.01\n")" --cracks 1 --episodes 1 --out "$O"
+row matrix 2 $C --config "$(yaml cell "deck:\n  cell_size_m: 0.01\n")" --cracks 1 --episodes 1 --out "$O"
+row matrix 2 $C --config "$(yaml cov "${NOTRAFFIC}deck:\n  coverage_resolution_m: 1e-6\n")" --cracks 1 --out "$O"
+row matrix 2 $C --config "$(yaml occ "traffic:\n  occupancy_resolution_m: 1e-4\n")" $D
+row extra 2 $C --config "$(yaml res "deck:\n  resolution_m: 1e-5\n")" --cracks 1 --episodes 1 --out "$O"
+row extra 0 $C --config "$(yaml alt "uav:\n  altitude_m: 1e-9\n")" --cracks 1 --episodes 1 --out "$O"  # legal: runs
+row extra 2 $C --config "$(yaml limit "limits:\n  max_raster_mb: 0\n")" $D
+
+# 2. SUMO that cannot run: no display for sumo-gui, a port that is taken, a SUMO that never answers.
+row matrix 2 env -u DISPLAY -u WAYLAND_DISPLAY $C --gui $D
+/usr/bin/python3 -c 'import socket,time,sys; s=socket.socket(); s.bind(("127.0.0.1",0)); s.listen(1); print(s.getsockname()[1], flush=True); time.sleep(600)' > "$T/port" &
+taker=$!
+while [ ! -s "$T/port" ]; do sleep 0.1; done
+row extra 2 $C --traci --config "$(yaml port "traffic:\n  port: $(cat "$T/port")\n")" $D
+kill "$taker"
+mkdir -p "$T/bin"
+cat > "$T/bin/sumo" <<'EOF'
+#!/usr/bin/python3
+import socket, sys
+port = int(sys.argv[sys.argv.index('--remote-port') + 1])
+s = socket.socket()
+s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+s.bind(('127.0.0.1', port))
+s.listen(1)
+c, _ = s.accept()
+while c.recv(4096):
+    pass
+EOF
+chmod +x "$T/bin/sumo"
+row matrix 2 env PATH="$T/bin:$PATH" $C --traci --config "$(yaml hang "traffic:\n  step_timeout_s: 0.3\n")" $D
+row extra 2 $C --config "$(yaml timeout "traffic:\n  step_timeout_s: -1\n")" $D
+
+# A TraCI SUMO killed mid-run.
+dead_sumo() {
+  $C --density high --episodes 20 --traci --out "$O" 2>"$T/dead.err" >/dev/null &
+  local pid=$! port="" sumo=""
+  # libtraci starts sumo through a shell, so it is no child of the run: find it by its TraCI port.
+  while [ -z "$sumo" ] && kill -0 "$pid" 2>/dev/null; do
+    sleep 0.5
+    port=$(ss -tnp 2>/dev/null | grep "pid=$pid," | awk '{print $5}' | sed 's/.*://' | head -1)
+    [ -n "$port" ] && sumo=$(pgrep -f -- "--remote-port $port\$" || true)
+  done
+  sleep 2
+  [ -n "$sumo" ] && kill -9 $sumo
+  wait "$pid"
+  local code=$?
+  cat "$T/dead.err" >&2
+  return $code
+}
+row matrix 2 dead_sumo
+
+# 3. Flags and configs that would ignore the user, never end, or wrap around.
+row matrix 2 $C --config "$T" $D
+row matrix 2 $B/shm_detect --config "$T" README.md
+row matrix 2 $C --duration inf --out "$O"
+row matrix 2 $C --duration nan --out "$O"
+row matrix 2 $C --seed -1 $D
+row matrix 2 $C --config "$(yaml dup "traffic:\n  density: low\n  density: high\n")" $D
+row extra 2 $C --config "$(yaml empty "")" --episodes 0 --out "$O"
+row extra 2 $C --config /dev/null/x $D
+row extra 2 $C --config "$(yaml bin "\x00\x01\xff\xfe{{[[")" $D
+row extra 2 $C --config "$(yaml deep "$(printf '[%.0s' $(seq 1 5000))")" $D
+row extra 2 $C --net "$T" $D
+row extra 2 $C --net /dev/zero $D
+row extra 2 $C --episodes 99999999999 --out "$O"
+touch "$T/file"
+row extra 2 $C --density high --out "$T/file/x" --duration 1
+
+# 4. Files: FCD replay, recording into a read-only folder.
+printf '<fcd-export>\n<timestep time="1">\n<vehicle id="a" x="zz" y="0" angle="0" speed="1"/>\n</timestep>\n</fcd-export>\n' > "$T/badnum.xml"
+printf '<fcd-export>\n<timestep time="2"/>\n<timestep time="1"/>\n</fcd-export>\n' > "$T/order.xml"
+row matrix 2 $C --config "$(yaml fcd1 "traffic:\n  backend: fcd\n  fcd_input: $T/badnum.xml\n")" $D
+row matrix 2 $C --config "$(yaml fcd2 "traffic:\n  backend: fcd\n  fcd_input: $T/order.xml\n")" $D
+row extra 2 $C --config "$(yaml fcd3 "traffic:\n  backend: fcd\n  fcd_input: $T/missing.xml\n")" $D
+# A folder no one may write into; /proc also holds for root, whom permissions do not stop.
+mkdir -p "$T/ro"
+chmod 555 "$T/ro"
+ro="$T/ro"
+[ "$(id -u)" -eq 0 ] && ro=/proc
+row matrix 2 $C --record "$ro/v.mp4" --config "$(yaml none "$NOTRAFFIC")" --cracks 1 --episodes 1 --out "$O"
+row extra 2 $C --record "$T/file/v.mp4" --config "$T/none.yaml" --cracks 1 --episodes 1 --out "$O"
+row extra 2 $C --record "$T/v.avi" --episodes 1 --out "$O"
+
+# 5. Images: a 32000 x 32000 PNG (1 MB on disk), a symlink, a folder as an image.
+/usr/bin/python3 - "$T/huge.png" <<'EOF'
+import struct, sys, zlib
+w = h = 32000
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+z = zlib.compressobj(9)
+raw = b''.join(z.compress(b'\0' + bytes(w)) for _ in range(h)) + z.flush()
+open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 8, 0, 0, 0, 0)) +
+                              chunk(b'IDAT', raw) + chunk(b'IEND', b''))
+EOF
+ln -s "$T/huge.png" "$T/link.png"
+row matrix 2 $B/shm_detect --quiet "$T/huge.png"
+row extra 2 $B/shm_detect --quiet "$T/link.png"
+row extra 2 $B/shm_detect --quiet "$T"
+row extra 2 $B/shm_detect --quiet "$T/hang.yaml"
+
+# 6. Training: a bad resume, a bad flag.
+row extra 2 $B/shm_train --quiet --resume "$T/nothing"
+row extra 2 $B/shm_train --quiet --steps -5 --out "$O"
+row extra 2 $B/shm_train --quiet --checkpoint-every-s -1 --steps 10 --out "$O"
+
+echo "$held of $rows rows held"
+[ ${#failed[@]} -eq 0 ]
