@@ -11,8 +11,6 @@ using core::Vec2;
 
 namespace {
 
-constexpr double kCrackTone = 28.0;   // grey of an open crack's shadowed inside, 0-255
-constexpr double kCrackAlpha = 0.9;
 constexpr double kStepM = 0.25;       // spine sampling step: a jag every ~1.3 texture pixels
 constexpr double kTipFraction = 0.2;  // width at the tips relative to the widest point
 

@@ -14,6 +14,9 @@
 
 namespace shm::deck {
 
+inline constexpr double kCrackTone = 28.0;  ///< grey of an open crack's shadowed inside, 0-255
+inline constexpr double kCrackAlpha = 0.9;  ///< opacity of a crack at least one pixel wide
+
 enum class CrackKind { Straight, Forked, Parabolic, SShaped, FreeCurve };
 
 /// "straight", "forked", "parabolic", "s_shaped", "free_curve".

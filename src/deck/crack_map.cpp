@@ -277,7 +277,8 @@ std::string surveyGeoJson(const DeckModel& model, const std::vector<SurveyCell>&
 
 void writeCrackMap(const std::string& dir, const DeckModel& model, const DeckTexture& texture, const GroundTruth& truth,
                    const std::vector<Detection>& detections, const Polyline& uav_path,
-                   const std::vector<SurveyCell>& cells, const geo::GeoReference& geo) {
+                   const std::vector<SurveyCell>& cells, const geo::GeoReference& geo,
+                   const std::vector<MissRow>& misses) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "crops", ec);
@@ -286,6 +287,7 @@ void writeCrackMap(const std::string& dir, const DeckModel& model, const DeckTex
   writeText(fs::path(dir) / "detections.csv", detectionsCsv(detections, model.geometry.frame));
   writeText(fs::path(dir) / "detections.geojson", detectionsGeoJson(detections, model.geometry.frame, geo));
   writeText(fs::path(dir) / "survey.geojson", surveyGeoJson(model, cells, uav_path, geo));
+  writeText(fs::path(dir) / "misses.csv", missesCsv(misses));
   for (size_t i = 0; i < detections.size(); ++i)
     writePng((fs::path(dir) / cropName(i)).string(), detectionCrop(texture, detections[i]));
 }

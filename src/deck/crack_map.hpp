@@ -10,6 +10,7 @@
 #include "deck/deck_model.hpp"
 #include "deck/ground_truth.hpp"
 #include "deck/image.hpp"
+#include "deck/misses.hpp"
 #include "deck/surface.hpp"
 #include "geo/geo_reference.hpp"
 
@@ -72,10 +73,12 @@ std::string surveyGeoJson(const DeckModel& model, const std::vector<SurveyCell>&
 /// File name of detection `i`'s crop inside the crack map directory: "crops/detection_0007.png".
 std::string cropName(size_t i);
 
-/// Writes crack_map.png, detections.csv, detections.geojson, survey.geojson and crops/ into `dir`
-/// (created if missing). Throws core::Error("deck", ...) naming the file that cannot be written.
+/// Writes crack_map.png, detections.csv, detections.geojson, survey.geojson, misses.csv (the real
+/// cracks not found and why, missesCsv) and crops/ into `dir` (created if missing). Throws
+/// core::Error("deck", ...) naming the file that cannot be written.
 void writeCrackMap(const std::string& dir, const DeckModel& model, const DeckTexture& texture, const GroundTruth& truth,
                    const std::vector<Detection>& detections, const core::Polyline& uav_path,
-                   const std::vector<SurveyCell>& cells, const geo::GeoReference& geo);
+                   const std::vector<SurveyCell>& cells, const geo::GeoReference& geo,
+                   const std::vector<MissRow>& misses);
 
 }  // namespace shm::deck

@@ -15,7 +15,6 @@ using core::Vec2;
 
 namespace {
 
-constexpr double kConcrete = 150.0;   // mean grey of weathered concrete
 constexpr double kGround = 55.0;      // mean grey of the ground or water beside the deck
 constexpr double kPaintTone = 232.0;  // lane paint
 constexpr double kDash = 3.0, kGap = 9.0;           // m, lane dashes (3 m line, 9 m gap)
@@ -174,7 +173,7 @@ DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, 
       // Aggregate speckle: 3 % of pixels show a stone, light or dark.
       double stone = 0.0;
       if (((hsh >> 8) & 0xFFFF) < 0.03 * 65536) stone = ((hsh >> 24) & 1 ? 1.0 : -1.0) * (18.0 + double((hsh >> 32) & 0x1F));
-      const double v = deck[c] ? kConcrete + row[c] + grain + stone : kGround + 0.5 * row[c] + grain;
+      const double v = deck[c] ? kConcreteGrey + row[c] + grain + stone : kGround + 0.5 * row[c] + grain;
       out[c] = std::uint8_t(std::clamp(v, 0.0, 255.0));
     }
   }

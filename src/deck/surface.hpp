@@ -17,6 +17,8 @@
 
 namespace shm::deck {
 
+inline constexpr double kConcreteGrey = 150.0;  ///< mean grey of weathered concrete, 0-255
+
 struct DeckTexture {
   core::Raster<std::uint8_t> grey;  ///< deck frame, row 0 at deck y = 0, `grey.resolution` m/px
   core::Mask on_deck;               ///< same size: 1 on the deck area

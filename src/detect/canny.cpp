@@ -153,22 +153,38 @@ std::vector<Candidate> cannyCandidates(const deck::Image& image, const core::Mas
   return out;
 }
 
+namespace {
+
+Detection region(const Candidate& c, const FrameGeometry& where) {
+  Detection d;
+  const core::Vec2 u(std::cos(c.angle), std::sin(c.angle));
+  const core::Vec2 centre = where.toDeck(c.centre_row, c.centre_col);
+  d.region = core::OrientedBox{centre, c.length_px * where.m_per_px, c.width_px * where.m_per_px, c.angle};
+  d.axis = {centre - u * (0.5 * d.region.length), centre + u * (0.5 * d.region.length)};
+  d.confidence = c.score;
+  d.area_px = c.area_px;
+  return d;
+}
+
+}  // namespace
+
 std::vector<Detection> CannyDetector::detect(const deck::Image& frame, const core::Mask* occlusion,
                                              const FrameGeometry& where) const {
   std::vector<Detection> out;
   constexpr int kMargin = 4;  // crop margin, pixels: enough context for a second look
   for (const Candidate& c : cannyCandidates(frame, occlusion, cfg_)) {
     if (c.score < cfg_.score_threshold) break;  // sorted best first
-    Detection d;
-    const core::Vec2 u(std::cos(c.angle), std::sin(c.angle));
-    const core::Vec2 centre = where.toDeck(c.centre_row, c.centre_col);
-    d.region = core::OrientedBox{centre, c.length_px * where.m_per_px, c.width_px * where.m_per_px, c.angle};
-    d.axis = {centre - u * (0.5 * d.region.length), centre + u * (0.5 * d.region.length)};
-    d.confidence = c.score;
-    d.area_px = c.area_px;
+    Detection d = region(c, where);
     d.crop = cropImage(frame, c.row0 - kMargin, c.col0 - kMargin, c.row1 + kMargin, c.col1 + kMargin);
     out.push_back(std::move(d));
   }
+  return out;
+}
+
+std::vector<Detection> CannyDetector::candidates(const deck::Image& frame, const core::Mask* occlusion,
+                                                 const FrameGeometry& where) const {
+  std::vector<Detection> out;
+  for (const Candidate& c : cannyCandidates(frame, occlusion, cfg_)) out.push_back(region(c, where));
   return out;
 }
 

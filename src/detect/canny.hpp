@@ -45,6 +45,9 @@ public:
   /// Candidates scoring at least cfg.score_threshold, as deck regions with confidence = score.
   std::vector<Detection> detect(const deck::Image& frame, const core::Mask* occlusion,
                                 const FrameGeometry& where) const override;
+  /// Every candidate of cannyCandidates as a deck region, scored under the threshold or not.
+  std::vector<Detection> candidates(const deck::Image& frame, const core::Mask* occlusion,
+                                    const FrameGeometry& where) const override;
   /// A crack when any candidate reaches the threshold; confidence = best score.
   Verdict classify(const deck::Image& image) const override;
   std::string name() const override { return "canny"; }

@@ -20,6 +20,13 @@ public:
   virtual std::vector<Detection> detect(const deck::Image& frame, const core::Mask* occlusion,
                                         const FrameGeometry& where) const = 0;
 
+  /// Every region the detector scored in `frame`, reported or not, with its score as confidence
+  /// and no crop, to explain what it missed. By default the regions detect() reports.
+  virtual std::vector<Detection> candidates(const deck::Image& frame, const core::Mask* occlusion,
+                                            const FrameGeometry& where) const {
+    return detect(frame, occlusion, where);
+  }
+
   /// Whole-image answer: does this image (any size, grey or RGB) show a crack?
   virtual Verdict classify(const deck::Image& image) const = 0;
 

@@ -107,6 +107,7 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   state_.coverage = std::make_unique<deck::Coverage>(deck_);
   state_.detections = DetectionLog(spec_.env.dedupe_radius_m);
   state_.metrics.begin(int(model_.truth.cracks.size()));
+  state_.metrics.trackMisses(model_.truth.cracks, camera_.gsd_m, spec_.camera.noise_sigma, spec_.match_tolerance_m);
   for (size_t i = 0; i < n; ++i)
     state_.complete[i] = state_.coverage->cellComplete(deck_.grid.cell(int(i)), spec_.env.cell_complete_fraction);
   state_.visited[size_t(deck_.grid.index(deck_.base))] = 1;
@@ -148,6 +149,10 @@ int InspectionEnv::observe(const core::Vec2& motion) {
     std::erase_if(found, [&](const detect::Detection& d) { return onVehicle(d, hidden_, frame_.origin, frame_.gsd_m); });
   last_.detections = int(found.size());
   const auto t3 = Clock::now();
+
+  state_.metrics.frame(frame_, mask ? hidden_ : frame_.occlusion, found, [&] {
+    return detector_->candidates(frame_.image, mask ? &hidden_ : nullptr, detect::FrameGeometry::of(frame_));
+  });
 
   occluders_ = deck::footprints(views_);
   const std::vector<size_t> fresh = state_.detections.fresh(found);

@@ -86,6 +86,8 @@ public:
   rl::Observation observation() const;
   /// The figures of the episode so far.
   EpisodeMetrics metrics() const;
+  /// The real cracks not found so far, each with why (deck/misses.hpp).
+  std::vector<deck::MissRow> misses() const { return state_.metrics.misses(); }
 
   const EnvSpec& spec() const { return spec_; }
   const deck::DeckModel& deck() const { return deck_; }

@@ -1,12 +1,17 @@
 #pragma once
 // Per-episode figures for summary.json and episodes.csv. The reward side uses what the detector
 // reported; the crack figures use the truth (each logged detection's match), which the UAV never
-// sees. Accumulated step by step by MetricsTracker, read at any time as a snapshot.
+// sees. Accumulated step by step by MetricsTracker, read at any time as a snapshot. Frame by
+// frame the tracker also gathers, per real crack, the evidence that explains a miss
+// (deck/misses.hpp).
 
+#include "deck/misses.hpp"
+#include "deck/renderer.hpp"
 #include "detect/matching.hpp"
 #include "env/rules.hpp"
 #include "traffic/occupancy.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace shm::env {
@@ -27,6 +32,8 @@ struct EpisodeMetrics {
   double coverage = 0.0;           ///< inspected share of the deck area
   double mean_vehicles_on_deck = 0.0;
   double mean_occupancy = 0.0;     ///< mean share of the deck area under vehicles
+  deck::MissCounts miss_reasons{}; ///< real cracks not found, per reason (deck::MissReason); they add up to
+                                   ///< cracks_total - cracks_detected once misses are tracked
   bool completed = false;          ///< every surveyable cell complete
   bool truncated = false;          ///< cut at env.max_steps
 };
@@ -42,12 +49,36 @@ public:
   /// Counts one logged detection by its match against the truth.
   void detection(const detect::Match& match);
 
+  /// Tracks why each of `cracks` (the episode's real cracks, deck coordinates) may be missed:
+  /// frames are `gsd_m` per pixel with `noise_sigma` grey levels of noise, and a report within
+  /// `tolerance_m` of a crack's spine is one of it (detect.match_tolerance_m).
+  void trackMisses(const std::vector<deck::Crack>& cracks, double gsd_m, double noise_sigma, double tolerance_m);
+  /// The evidence of one frame, before its detections are logged: for every crack not yet found
+  /// that the frame shows, how much of it is in view and not under `hidden` (frame-sized, non-zero
+  /// where the detector was blind), and the `reported` detections near it. `candidates` gives every
+  /// region the detector scored, reported or not; it is called at most once, only when a crack in
+  /// view has no report within the tolerance.
+  void frame(const deck::Frame& frame, const core::Mask& hidden, const std::vector<detect::Detection>& reported,
+             const std::function<std::vector<detect::Detection>()>& candidates);
+  /// One row per tracked real crack not found so far, with its reason.
+  std::vector<deck::MissRow> misses() const;
+
   /// The figures so far, with the episode's current time, coverage and end flags.
   EpisodeMetrics snapshot(double time_s, double coverage, bool completed, bool truncated) const;
 
 private:
+  struct Tracked {
+    std::vector<core::Polyline> spine;
+    std::vector<core::Vec2> samples;  // along the spine
+    core::Vec2 lo, hi;                // bounds of the samples
+    deck::MissRow row;                // the crack's figures and its evidence so far
+    bool resolvable = true;
+  };
+
   EpisodeMetrics m_;
   std::vector<char> found_;
+  std::vector<Tracked> tracked_;      // per real crack once trackMisses is called
+  double tolerance_m_ = 0.0;
   traffic::TrafficStats traffic_;
 };
 

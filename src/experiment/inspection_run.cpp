@@ -122,6 +122,12 @@ nlohmann::json summaryJson(const CellResult& r) {
     return t;
   };
   const double n = double(std::max<size_t>(1, r.episodes.size()));
+  const auto [recall, recallCi] = ci([](const env::EpisodeMetrics& m) {
+    return m.cracks_total > 0 ? double(m.cracks_detected) / m.cracks_total : 1.0;
+  });
+  nlohmann::json missReasons = nlohmann::json::object();  // per-episode means, as every count
+  for (int k = 0; k < deck::kMissReasonCount; ++k)
+    missReasons[deck::toString(deck::MissReason(k))] = sum([k](const env::EpisodeMetrics& m) { return m.miss_reasons[size_t(k)]; }) / n;
   return {{"density", config::toString(s.traffic.density)},
           {"cars", s.traffic.fixed_count},
           {"cracks", s.cracks.count},
@@ -141,6 +147,9 @@ nlohmann::json summaryJson(const CellResult& r) {
           {"cracks_total", sum([](const env::EpisodeMetrics& m) { return m.cracks_total; })},
           {"cracks_detected", sum([](const env::EpisodeMetrics& m) { return m.cracks_detected; })},
           {"false_detections", sum([](const env::EpisodeMetrics& m) { return m.false_detections; })},
+          {"detection_recall", recall},
+          {"detection_recall_ci95", recallCi},
+          {"miss_reasons", missReasons},
           {"coverage", sum([](const env::EpisodeMetrics& m) { return m.coverage; }) / n},
           {"pauses", sum([](const env::EpisodeMetrics& m) { return m.pauses; }) / n},
           {"skips", sum([](const env::EpisodeMetrics& m) { return m.skips; }) / n},

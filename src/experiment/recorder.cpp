@@ -118,7 +118,7 @@ void writeCrackMap(OutputDir& dir, const std::string& name, const env::Inspectio
   deck::writeCrackMap(dir.stageDir(name).string(), env.deck(), env.episode().texture, env.episode().truth,
                       env::crackMapDetections(result.detections), result.path,
                       deck::surveyCells(env.deck(), st.complete, st.queued, result.cells),
-                      geo::GeoReference::forNet(loc.proj_parameter, loc.net_offset_m, geo));
+                      geo::GeoReference::forNet(loc.proj_parameter, loc.net_offset_m, geo), env.misses());
 }
 
 }  // namespace shm::experiment

@@ -165,11 +165,13 @@ TEST_CASE("the crack map shows truth, detections and path, files are written", "
   const auto dir = std::filesystem::temp_directory_path() / "shm_deck_test_crack_map";
   std::filesystem::remove_all(dir);
   const std::vector<SurveyCell> cells = surveyCells(w.model, std::vector<char>(8, 1), std::vector<char>(8, 0), {{0, 0}, {3, 0}});
-  writeCrackMap(dir.string(), w.model, w.texture, w.truth, d, path, cells, austin());
+  const std::vector<MissRow> misses{{0, CrackKind::Forked, 6.0, 0.4, 2.0, {3, 0, 0.42, false, false}, MissReason::FrameBorder}};
+  writeCrackMap(dir.string(), w.model, w.texture, w.truth, d, path, cells, austin(), misses);
   CHECK(std::filesystem::exists(dir / "crack_map.png"));
   CHECK(std::filesystem::exists(dir / "crops" / "detection_0000.png"));
   CHECK(slurp(dir / "detections.csv") == detectionsCsv(d, w.model.geometry.frame));
   CHECK(slurp(dir / "detections.geojson") == detectionsGeoJson(d, w.model.geometry.frame, austin()));
   CHECK(slurp(dir / "survey.geojson") == surveyGeoJson(w.model, cells, path, austin()));
+  CHECK(slurp(dir / "misses.csv") == missesCsv(misses));
   std::filesystem::remove_all(dir);
 }

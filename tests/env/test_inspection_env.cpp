@@ -282,3 +282,22 @@ TEST_CASE("the detector's mask covers each vehicle's body, shadow and margin in 
   open.reset(1);
   CHECK(core::countSet(open.detectorMask()) == 0);
 }
+
+TEST_CASE("every real crack not found has one miss reason, and they add up to the misses", "[env]") {
+  config::Settings s = test::smallSettings();
+  s.cracks.count = 6;
+  s.cracks.min_width_m = 0.02;  // some far below a pixel
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(s, deck, test::laneTraffic(deck, 6), test::canny());
+  LawnmowerPolicy policy(env);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    runEpisode(env, policy, seed);
+    const EpisodeMetrics m = env.metrics();
+    const std::vector<deck::MissRow> misses = env.misses();
+    int reasons = 0;
+    for (int n : m.miss_reasons) reasons += n;
+    CHECK(int(misses.size()) == m.cracks_total - m.cracks_detected);
+    CHECK(reasons == m.cracks_total - m.cracks_detected);
+    for (const deck::MissRow& r : misses) CHECK(r.width_px == Approx(r.width_m / env.camera().gsd_m));
+  }
+}

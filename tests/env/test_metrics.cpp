@@ -1,5 +1,10 @@
 #include "env/metrics.hpp"
 
+#include "deck/camera.hpp"
+#include "deck/surface.hpp"
+#include "detect/canny.hpp"
+#include "fixture.hpp"
+
 #include <catch2/catch.hpp>
 
 using namespace shm;
@@ -58,4 +63,67 @@ TEST_CASE("mean vehicles and occupancy are averaged over the sampled frames", "[
   const EpisodeMetrics m = t.snapshot(0, 0, false, false);
   CHECK(m.mean_vehicles_on_deck == Approx(1.0));
   CHECK(m.mean_occupancy == Approx(0.5 * 16.0 / 200.0));
+}
+
+namespace {
+
+// A crack of `kind` `length` m long and `width` m wide, placed along +x from `at`.
+deck::Crack crackAt(const core::Vec2& at, double length, double width, std::uint64_t seed) {
+  config::CrackConfig cfg;
+  cfg.min_length_m = cfg.max_length_m = length;
+  cfg.min_width_m = cfg.max_width_m = width;
+  core::Rng rng(seed);
+  return deck::placed(deck::makeCrack(deck::CrackKind::Straight, cfg, rng), at, 0.0);
+}
+
+}  // namespace
+
+TEST_CASE("misses on a crafted deck: hidden under a parked truck, too narrow, scored low", "[env]") {
+  const config::Settings s = test::smallSettings();
+  const core::BridgeGeometry g = test::rectangleDeck(100, 60);
+  const deck::Camera cam = deck::makeCamera(s.uav, s.camera);
+  const deck::DeckModel model = deck::buildDeckModel(g, s.deck, cam.footprint_m);
+  deck::GroundTruth truth;
+  truth.cracks = {crackAt({27, 45}, 6.0, 0.4, 1),     // under the truck in every frame
+                  crackAt({47, 45}, 6.0, 0.002, 2),   // a hundredth of a pixel
+                  crackAt({67, 45}, 6.0, 0.4, 3)};    // plain to see; the detector is too strict for it
+  const deck::DeckTexture tex = deck::renderDeckTexture(model, truth, cam.gsd_m, 9);
+  const deck::FrameRenderer renderer(tex, cam, s.camera);
+  config::CannyConfig strict;
+  strict.score_threshold = 0.99;
+  const detect::CannyDetector canny(strict);
+  const deck::VehicleView truck{core::OrientedBox{core::Vec2(30, 45), 12.0, 8.0, 0.0}, deck::VehicleKind::Truck, 220};
+
+  MetricsTracker t;
+  t.begin(3);
+  t.trackMisses(truth.cracks, cam.gsd_m, s.camera.noise_sigma, s.detect.match_tolerance_m);
+  core::Rng noise(4);
+  deck::Frame f;
+  for (double x : {30.0, 30.0, 50.0, 70.0, 90.0}) {  // the first cell twice: a pause
+    renderer.render(core::Vec2(x, 45), {truck}, core::Vec2::Zero(), noise, f);
+    const detect::FrameGeometry where = detect::FrameGeometry::of(f);
+    const std::vector<detect::Detection> found = canny.detect(f.image, &f.occlusion, where);
+    t.frame(f, f.occlusion, found, [&] { return canny.candidates(f.image, &f.occlusion, where); });
+  }
+  const std::vector<deck::MissRow> misses = t.misses();
+  REQUIRE(misses.size() == 3);
+  CHECK(misses[0].reason == deck::MissReason::NeverSeen);
+  CHECK(misses[0].evidence.frames_unoccluded == 0);
+  CHECK(misses[1].reason == deck::MissReason::TooNarrow);
+  CHECK(misses[1].evidence.frames_unoccluded == 1);
+  CHECK(misses[1].width_px == Approx(0.002 / cam.gsd_m));
+  CHECK(misses[2].reason == deck::MissReason::UnderThreshold);
+  CHECK(misses[2].evidence.frames_whole == 1);
+  CHECK(misses[2].evidence.best_score > 0.3);
+  CHECK(misses[2].evidence.best_score < 0.99);
+  CHECK(misses[2].kind == deck::CrackKind::Straight);
+  CHECK(misses[2].length_m == Approx(6.0));
+  const EpisodeMetrics m = t.snapshot(0, 0, false, false);
+  CHECK(m.miss_reasons[size_t(deck::MissReason::NeverSeen)] == 1);
+  CHECK(m.miss_reasons[size_t(deck::MissReason::TooNarrow)] == 1);
+  CHECK(m.miss_reasons[size_t(deck::MissReason::UnderThreshold)] == 1);
+
+  // A found crack is no miss.
+  t.detection({detect::MatchKind::TrueCrack, 2, 0.0});
+  CHECK(t.misses().size() == 2);
 }

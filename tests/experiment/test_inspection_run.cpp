@@ -54,6 +54,11 @@ TEST_CASE("a cell's summary holds the contract's fields and the episodes' figure
   CHECK(j["pauses"].get<double>() == 0.0);
   CHECK(j["mean_vehicles_on_deck"].get<double>() == 0.0);
   CHECK(j["completed_fraction"].get<double>() == 1.0);
+  // Recall and the per-episode mean miss count per reason add up: found + missed = total.
+  double missed = 0;
+  for (const auto& [reason, n] : j["miss_reasons"].items()) missed += n.get<double>();
+  CHECK(j["miss_reasons"].size() == size_t(deck::kMissReasonCount));
+  CHECK(j["detection_recall"].get<double>() * 3.0 + missed == Approx(3.0));
   const double meanReward = (r.episodes[0].metrics.total_reward + r.episodes[1].metrics.total_reward) / 2;
   CHECK(j["mean_reward"].get<double>() == Approx(meanReward));
   // One CSV row per episode, as many columns as the header.
