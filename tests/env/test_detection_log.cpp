@@ -1,5 +1,10 @@
 #include "env/detection_log.hpp"
 
+#include "deck/camera.hpp"
+#include "deck/surface.hpp"
+#include "detect/canny.hpp"
+#include "fixture.hpp"
+
 #include <catch2/catch.hpp>
 
 using namespace shm;
@@ -47,5 +52,33 @@ TEST_CASE("a zero radius keeps every detection that does not overlap", "[env]") 
   log.add({along(0, 10, 0), {}, 0, 0.0});
   CHECK(log.fresh({along(0, 10, 1)}).size() == 1);
   CHECK(log.fresh({along(2, 8, 0)}).empty());
+  CHECK(log.size() == 1);
+}
+
+TEST_CASE("a crack across the border of two neighbouring frames is logged once", "[env]") {
+  const config::Settings s = test::smallSettings();
+  const core::BridgeGeometry g = test::rectangleDeck(100, 60);
+  const deck::Camera cam = deck::makeCamera(s.uav, s.camera);
+  const deck::DeckModel model = deck::buildDeckModel(g, s.deck, cam.footprint_m);
+  config::CrackConfig cfg;
+  cfg.min_length_m = cfg.max_length_m = 12.0;
+  cfg.min_width_m = cfg.max_width_m = 0.5;
+  core::Rng rng(3);
+  deck::GroundTruth truth;
+  truth.cracks = {deck::placed(deck::makeCrack(deck::CrackKind::Straight, cfg, rng), core::Vec2(34, 45), 0.0)};
+  const deck::DeckTexture tex = deck::renderDeckTexture(model, truth, cam.gsd_m, 5);
+  const deck::FrameRenderer renderer(tex, cam, s.camera);
+  const detect::CannyDetector canny{config::CannyConfig{}};
+
+  DetectionLog log(s.env.dedupe_radius_m);
+  core::Rng noise(6);
+  deck::Frame f;
+  for (double x : {30.0, 50.0}) {  // the frames meet at x = 40, the crack's middle
+    renderer.render(core::Vec2(x, 45), {}, core::Vec2::Zero(), noise, f);
+    const std::vector<detect::Detection> found = canny.detect(f.image, nullptr, detect::FrameGeometry::of(f));
+    const detect::MatchResult m = detect::matchDetections(found, truth, {}, s.detect.match_tolerance_m);
+    REQUIRE(m.cracks_detected == 1);  // each frame shows its half
+    for (size_t i : log.fresh(found)) log.add({found[i], {}, 0, 0.0});
+  }
   CHECK(log.size() == 1);
 }
