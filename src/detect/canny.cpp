@@ -48,7 +48,7 @@ std::vector<Candidate> cannyCandidates(const deck::Image& image, const core::Mas
   // Per-thread scratch images, reused between calls: freshly allocated ones are fresh pages from
   // the kernel, and faulting them in cost several times the image work itself on a 512 x 512 frame.
   thread_local struct {
-    cv::Mat smooth, dx, dy, edges, wide, blackhat, labels;
+    cv::Mat smooth, dx, dy, edges, wide, blackhat, rawBlackhat, labels;
   } scratch;
   cv::Mat& smooth = scratch.smooth;
   cv::Mat& dx = scratch.dx;
@@ -77,10 +77,18 @@ std::vector<Candidate> cannyCandidates(const deck::Image& image, const core::Mas
       edges.setTo(0, scratch.wide);
     }
   }
+  const int bh = std::max(3, cfg.blackhat_px | 1);
+  cv::morphologyEx(smooth, scratch.rawBlackhat, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(bh, bh)));
+  // Canny's edges lie on a crack's rim, where a crack wider than a few pixels is only half dark: an
+  // edge pixel's darkness is the darkest black-hat value within one pixel of it, the crack's own.
+  cv::dilate(scratch.rawBlackhat, blackhat, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  // Only the rims of dark structures can belong to a crack: the edges of paint lines, kerbs and
+  // shadows' bright sides would otherwise join a crack that touches them into one frame-long
+  // component whose contrast and continuity no longer describe the crack.
+  cv::compare(blackhat, 0.5 * cfg.reference_contrast, scratch.wide, cv::CMP_LT);
+  edges.setTo(0, scratch.wide);
   if (cfg.close_px > 1)
     cv::morphologyEx(edges, edges, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(cfg.close_px, cfg.close_px)));
-  const int bh = std::max(3, cfg.blackhat_px | 1);
-  cv::morphologyEx(smooth, blackhat, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(bh, bh)));
 
   // Labels without OpenCV's statistics (whose parallel pass is slow on one core); area, box,
   // moments and darkness come from one pass of our own.

@@ -50,20 +50,34 @@ TEST_CASE("Canny ignores a crack hidden under the occlusion mask", "[detect]") {
   CHECK(canny.detect(scene.frame.image, &scene.frame.occlusion, where).empty());
 }
 
-TEST_CASE("Canny's edge evaluation: a bright line has no contrast, a round blob no elongation", "[detect]") {
+TEST_CASE("Canny's edge evaluation: a bright line gives no candidate, a round blob no elongation", "[detect]") {
   deck::Image img(200, 200, 1, 150);
   for (int r = 98; r < 102; ++r)
-    for (int c = 20; c < 180; ++c) img.at(r, c) = 230;  // bright paint line
+    for (int c = 20; c < 180; ++c) img.at(r, c) = 230;  // bright paint line: its rims are not dark
   for (int r = 30; r < 60; ++r)
     for (int c = 30; c < 60; ++c)
-      if ((r - 45) * (r - 45) + (c - 45) * (c - 45) < 144) img.at(r, c) = 60;  // dark round stain
+      if ((r - 45) * (r - 45) + (c - 45) * (c - 45) < 36) img.at(r, c) = 60;  // small dark round stain
   const auto cands = detect::cannyCandidates(img, nullptr, config::CannyConfig{});
   REQUIRE(!cands.empty());
   for (const auto& c : cands) CHECK(c.score < 0.6);
-  const bool sawLine = std::any_of(cands.begin(), cands.end(), [](const auto& c) { return c.length_px > 100 && c.contrast < 0.2; });
+  const bool sawLine = std::any_of(cands.begin(), cands.end(), [](const auto& c) { return c.length_px > 100; });
   const bool sawBlob = std::any_of(cands.begin(), cands.end(), [](const auto& c) { return c.length_px < 40 && c.elongation < 0.3; });
-  CHECK(sawLine);
+  CHECK_FALSE(sawLine);
   CHECK(sawBlob);
+}
+
+TEST_CASE("Canny keeps a crack that crosses a paint line apart from the line", "[detect]") {
+  deck::Image img(200, 200, 1, 150);
+  for (int r = 98; r < 102; ++r)
+    for (int c = 0; c < 200; ++c) img.at(r, c) = 230;  // a paint line across the whole frame
+  for (int r = 60; r < 140; ++r)
+    for (int c = 99; c < 103; ++c)
+      if (r < 98 || r >= 102) img.at(r, c) = 70;  // a 4 px dark crack running up to it and on
+  const auto cands = detect::cannyCandidates(img, nullptr, config::CannyConfig{});
+  REQUIRE(!cands.empty());
+  const auto& best = cands.front();
+  CHECK(best.score >= 0.6);
+  CHECK(best.length_px < 100);  // the crack's own extent, not the frame-long line's
 }
 
 TEST_CASE("Canny reports a dark line as a crack", "[detect]") {
