@@ -17,14 +17,35 @@ namespace {
 
 constexpr double kSide = 100.0;  // m: the deck is one camera footprint
 
-core::BridgeGeometry fourLaneDeck() {
+constexpr double kLane = 3.5;  // m, lane width
+
+// The deck in view. Half the frames show a deck filling the footprint with four lanes about the
+// middle; the other half show one or two two-lane carriageways across it (each with its own edge
+// lines and dashed centre line, a 1 m shoulder either side) with bare ground beside them, as the
+// shipped bridge looks from 50 m: there the carriageway and ground edges, edge lines and dashes
+// fill whole rows of tiles, and a net that never saw them calls them cracks.
+core::BridgeGeometry deckLayout(core::Rng& rng) {
   core::BridgeGeometry g;
   g.length = kSide;
   g.breadth = kSide;
-  g.area = {{core::Vec2(0, 0), core::Vec2(kSide, 0), core::Vec2(kSide, kSide), core::Vec2(0, kSide)}};
-  for (int i = 0; i < 4; ++i) {
-    const double y = 44.75 + 3.5 * i;  // four 3.5 m lanes about the middle
-    g.lanes.push_back({"bridge_" + std::to_string(i), "bridge", {core::Vec2(0, y), core::Vec2(kSide, y)}, 3.5});
+  auto addLanes = [&](const std::string& edge, double y0, int lanes) {
+    for (int i = 0; i < lanes; ++i) {
+      const double y = y0 + kLane * (i + 0.5);
+      g.lanes.push_back({edge + "_" + std::to_string(i), edge, {core::Vec2(0, y), core::Vec2(kSide, y)}, kLane});
+    }
+  };
+  if (rng.bernoulli(0.5)) {
+    g.area = {{core::Vec2(0, 0), core::Vec2(kSide, 0), core::Vec2(kSide, kSide), core::Vec2(0, kSide)}};
+    addLanes("bridge", 0.5 * kSide - 2 * kLane, 4);
+    return g;
+  }
+  const int ways = 1 + int(rng.index(2));
+  const double width = 2 * kLane + 2.0;  // two lanes and their shoulders
+  double y = rng.uniform(5.0, 0.5 * kSide - width);
+  for (int w = 0; w < ways; ++w) {
+    g.area.push_back({core::Vec2(0, y), core::Vec2(kSide, y), core::Vec2(kSide, y + width), core::Vec2(0, y + width)});
+    addLanes("way" + std::to_string(w), y + 1.0, 2);
+    y += width + rng.uniform(2.0, 0.5 * kSide - width - 5.0);
   }
   return g;
 }
@@ -42,19 +63,20 @@ SimFrame renderSimFrame(std::uint64_t seed, int cracks, int falses, int vehicles
   SimFrame s;
   const config::CameraConfig camCfg;
   const deck::Camera cam = deck::makeCamera(config::UavConfig{}, camCfg);
-  const deck::DeckModel model = deck::buildDeckModel(fourLaneDeck(), config::DeckConfig{}, cam.footprint_m);
+  core::Rng rng(mix(seed));
+  const core::BridgeGeometry layout = deckLayout(rng);
+  const deck::DeckModel model = deck::buildDeckModel(layout, config::DeckConfig{}, cam.footprint_m);
   config::CrackConfig cc;
   cc.count = cracks;
   cc.false_count = falses;
-  core::Rng rng(mix(seed));
   s.truth = deck::placeFeatures(model, cc, rng);
   for (int v = 0; v < vehicles; ++v) {
-    const int lane = int(rng.index(4));
+    const core::LaneShape& lane = layout.lanes[rng.index(layout.lanes.size())];
     const deck::VehicleKind kind = rng.bernoulli(0.7) ? deck::VehicleKind::Car : deck::VehicleKind(1 + rng.index(3));
     const double len = kind == deck::VehicleKind::Car ? 4.6 : kind == deck::VehicleKind::Van ? 5.5 : 12.0;
     const double wid = kind == deck::VehicleKind::Car ? 1.9 : 2.5;
-    const double heading = lane < 2 ? 0.0 : M_PI;
-    s.vehicles.push_back({core::OrientedBox{core::Vec2(rng.uniform(5.0, 95.0), 44.75 + 3.5 * lane), len, wid, heading}, kind,
+    const double heading = lane.id.back() == '0' ? 0.0 : M_PI;
+    s.vehicles.push_back({core::OrientedBox{core::Vec2(rng.uniform(5.0, 95.0), lane.shape[0].y()), len, wid, heading}, kind,
                           deck::bodyGreyFor(std::to_string(rng.next() % 1000))});
   }
   const deck::DeckTexture tex = deck::renderDeckTexture(model, s.truth, cam.gsd_m, rng.next());

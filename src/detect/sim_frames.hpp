@@ -2,7 +2,9 @@
 // Camera frames as the simulator renders them (deck module: texture, camera, vehicles, noise),
 // with their ground truth, for fine-tuning the CNN on what it will see in flight, for comparing
 // the detectors on frames, and for the benchmarks. A frame shows a 100 m x 100 m deck (one
-// camera footprint at the paper's 50 m altitude) carrying four lanes with their markings.
+// camera footprint at the paper's 50 m altitude): half the frames a deck filling the view with
+// four lanes, half one or two two-lane carriageways across bare ground (the shipped bridge's look),
+// each lane with its markings.
 
 #include "core/raster.hpp"
 #include "deck/ground_truth.hpp"
@@ -22,9 +24,9 @@ struct SimFrame {
   core::Mask labels;                      ///< frame-sized: deck::kMaskCrack / kMaskFalse where painted, else 0
 };
 
-/// A fresh random deck of `cracks` real and `falses` false cracks (deck module placement) with
-/// `vehicles` cars, vans, trucks or buses on its lanes, seen from above its centre. Same seed,
-/// same frame.
+/// A fresh random deck (either layout) of `cracks` real and `falses` false cracks (deck module
+/// placement) with `vehicles` cars, vans, trucks or buses on its lanes, seen from above its
+/// centre. Same seed, same frame.
 SimFrame renderSimFrame(std::uint64_t seed, int cracks, int falses, int vehicles);
 
 /// Writes tiles of side `tile_px` cut from `frames` simulator frames (1-4 cracks, 0-5 false
