@@ -1,6 +1,8 @@
 // shm_train_cnn: the CNN detector's data and training.
 //   --make-dataset DIR --images N --seed S   synthetic close-ups in the public crack set layout
 //   --make-tiles DIR --frames N --seed S     tiles cut from simulator frames (for fine-tuning)
+//   --make-patches OUT --photos DIR [--patch P]  patches of real photos with crack masks (DIR/images,
+//                                            DIR/masks), split by photo into OUT/train and OUT/heldout
 //   --dataset DIR [--dataset DIR2 ...] [--init MODEL] [--freeze-conv [--train-last-conv [--last-conv-lr-scale F]]]
 //             --epochs N --out MODEL
 // Training holds out every 5th image of each class of each data set (20 %, as the paper's
@@ -10,6 +12,7 @@
 #include "core/error.hpp"
 #include "detect/cnn.hpp"
 #include "detect/dataset.hpp"
+#include "detect/photo_patches.hpp"
 #include "detect/sim_frames.hpp"
 #include "detect/synthetic.hpp"
 #include "detect/train_cnn.hpp"
@@ -38,16 +41,20 @@ constexpr int kHoldoutStride = 5;  // every 5th image per class is held out: a 8
 int main(int argc, char** argv) {
   CLI::App app{"shm_train_cnn: data sets and training for the CNN crack detector"};
   app.set_version_flag("--version", "shm_train_cnn " SHM_VERSION);
-  std::string makeDataset, makeTiles, out;
+  std::string makeDataset, makeTiles, makePatches, photos, heldoutDir, out;
   std::vector<std::string> datasets;
   detect::CnnTrainOptions o;
-  int images = 2000, frames = 100;
+  int images = 2000, frames = 100, patch = 128;
   std::uint64_t seed = 1;
   bool quiet = false;
   app.add_option("--make-dataset", makeDataset, "write synthetic close-ups to DIR/Positive and DIR/Negative");
   app.add_option("--images", images, "close-ups to write, half of them with cracks")->check(CLI::Range(2, 10000000));
   app.add_option("--make-tiles", makeTiles, "write tiles cut from simulator frames to DIR/Positive and DIR/Negative");
   app.add_option("--frames", frames, "simulator frames to cut tiles from")->check(CLI::Range(1, 1000000));
+  app.add_option("--make-patches", makePatches, "write patches of the --photos to OUT/{train,heldout}/{Positive,Negative}");
+  app.add_option("--photos", photos, "with --make-patches: folder with images/ and masks/ (255 = crack pixel)");
+  app.add_option("--patch", patch, "with --make-patches: patch side, pixels")->check(CLI::Range(8, 4096));
+  app.add_option("--heldout", heldoutDir, "measure held-out accuracy on this Positive/Negative set and train on all of --dataset");
   app.add_option("--dataset", datasets, "train on DIR/Positive and DIR/Negative (any size, png or jpg); repeat to mix sets");
   app.add_option("--init", o.init, "start from these weights (fine-tuning)");
   app.add_flag("--freeze-conv", o.freeze_conv, "with --init: keep its convolutions frozen, train a new head");
@@ -55,18 +62,20 @@ int main(int argc, char** argv) {
   app.add_option("--last-conv-lr-scale", o.last_conv_lr_scale,
                  "with --train-last-conv: that block's learning rate as a fraction of the head's")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--epochs", o.epochs, "training epochs")->check(CLI::Range(1, 10000));
+  CLI::Option* epochs = app.add_option("--epochs", o.epochs, "training epochs (with --init alone: the fine-tune's 20)")->check(CLI::Range(1, 10000));
   app.add_option("--lr", o.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
   app.add_option("--tile", o.tile_px, "net input side, pixels")->check(CLI::Range(32, 512));
   app.add_option("--out", out, "where to write the trained weights");
   app.add_option("--seed", seed, "seed: data sets and training are reproducible from it")->check(apps::kNonNegativeInteger);
   app.add_flag("--quiet", quiet, "no progress line");
   if (auto code = apps::parse(app, argc, argv, "shm_train_cnn")) return *code;
-  const int modes = !makeDataset.empty() + !makeTiles.empty() + !datasets.empty();
-  if (modes != 1) return fail("give exactly one of --make-dataset DIR, --make-tiles DIR or --dataset DIR");
+  const int modes = !makeDataset.empty() + !makeTiles.empty() + !makePatches.empty() + !datasets.empty();
+  if (modes != 1) return fail("give exactly one of --make-dataset DIR, --make-tiles DIR, --make-patches DIR or --dataset DIR");
+  if (makePatches.empty() != photos.empty()) return fail("--make-patches OUT and --photos DIR go together");
   if (o.freeze_conv && o.init.empty()) return fail("--freeze-conv needs --init MODEL");
   if (o.train_last_conv && !o.freeze_conv) return fail("--train-last-conv needs --freeze-conv");
   o.seed = seed;
+  if (!o.init.empty() && epochs->count() == 0) o.epochs = detect::kFineTuneEpochs;
 
   return apps::guard("shm_train_cnn", [&] {
     if (!makeDataset.empty()) {
@@ -80,23 +89,39 @@ int main(int argc, char** argv) {
                 << std::endl;
       return 0;
     }
+    if (!makePatches.empty()) {
+      const detect::PatchCounts n =
+          detect::writePhotoPatches(photos, makePatches, patch, kHoldoutStride, config::LimitsConfig{}.max_image_mb, quiet);
+      std::cout << nlohmann::json{{"dataset", makePatches},       {"photos", n.photos},
+                                  {"patch_px", patch},            {"train_positive", n.train_positive},
+                                  {"train_negative", n.train_negative}, {"heldout_positive", n.heldout_positive},
+                                  {"heldout_negative", n.heldout_negative}}
+                       .dump()
+                << std::endl;
+      return 0;
+    }
     if (out.empty()) return fail("--dataset needs --out MODEL");
     const auto t0 = std::chrono::steady_clock::now();
     detect::TileSet train, held;
     std::vector<detect::TileSet> helds;
     for (const std::string& dir : datasets) {
       const auto all = detect::listDataset(dir);
+      if (!heldoutDir.empty()) {
+        train = detect::concat(train, detect::loadTiles(all, o.tile_px, quiet));
+        continue;
+      }
       train = detect::concat(train, detect::loadTiles(detect::splitRest(all, kHoldoutStride, 0), o.tile_px, quiet));
       helds.push_back(detect::loadTiles(detect::splitEvery(all, kHoldoutStride, 0), o.tile_px, quiet));
       held = detect::concat(held, helds.back());
     }
+    if (!heldoutDir.empty()) held = detect::loadTiles(detect::listDataset(heldoutDir), o.tile_px, quiet);
     const nn::Sequential<float> net = detect::trainCrackNet(train, o, [&](const nn::EpochStats& e) {
       std::cout << nlohmann::json{{"epoch", e.epoch}, {"loss", e.loss}, {"train_accuracy", e.accuracy}, {"seconds", e.seconds}}.dump()
                 << std::endl;
     });
     const double acc = detect::tileAccuracy(net, held);
     nlohmann::json perSet = nlohmann::json::object();
-    for (size_t i = 0; i < datasets.size(); ++i)
+    for (size_t i = 0; i < helds.size(); ++i)
       perSet[datasets[i]] = {{"images", helds[i].size()}, {"accuracy", detect::tileAccuracy(net, helds[i])}};
     nn::saveParams(out, net);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -112,7 +137,8 @@ int main(int argc, char** argv) {
                         {"train_last_conv", o.train_last_conv},
                         {"last_conv_lr_scale", o.last_conv_lr_scale},
                         {"seconds", secs}};
-    if (datasets.size() > 1) line["heldout_by_dataset"] = perSet;
+    if (helds.size() > 1) line["heldout_by_dataset"] = perSet;
+    if (!heldoutDir.empty()) line["heldout"] = heldoutDir;
     std::cout << line.dump() << std::endl;
     return 0;
   });

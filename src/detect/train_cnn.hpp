@@ -16,6 +16,11 @@
 
 namespace shm::detect {
 
+/// Epochs of a fine-tune from --init when none are given: on about 500 labelled 128 px photo
+/// patches, training the whole net at the default rate for 20 epochs measured best held-out
+/// (8 stopped short, 30 at a third of the rate no better), in well under a minute on 2 cores.
+inline constexpr int kFineTuneEpochs = 20;
+
 struct CnnTrainOptions {
   int tile_px = 64;           ///< net input side, pixels (config detect.cnn.tile_px)
   int epochs = 8;

@@ -100,3 +100,27 @@ TEST_CASE("fine-tuning keeps the frozen convolutions and trains the last block o
   CHECK(convs == 6);
   CHECK(detect::concat(tiles, tinySet(7)).size() == 2 * tiles.size());
 }
+
+TEST_CASE("the default fine-tune from --init improves held-out accuracy on a small set", "[detect]") {
+  // A net pre-trained briefly on other tiles, then the recipe shm_train_cnn runs for --init alone:
+  // the whole net, the default rate, kFineTuneEpochs epochs.
+  detect::CnnTrainOptions o;
+  o.tile_px = 32;
+  o.epochs = 1;
+  o.batch_size = 8;
+  const auto pre = detect::trainCrackNet(tinySet(11), o);
+  const std::string path = (std::filesystem::temp_directory_path() / "shm_detect_finetune32.shmnn").string();
+  nn::saveParams(path, pre);
+  detect::CnnTrainOptions ft;
+  ft.tile_px = 32;
+  ft.init = path;
+  ft.epochs = detect::kFineTuneEpochs;
+  ft.batch_size = 8;
+  const detect::TileSet train = detect::concat(tinySet(12), tinySet(13)), held = tinySet(14);
+  const double before = detect::tileAccuracy(pre, held);
+  const double after = detect::tileAccuracy(detect::trainCrackNet(train, ft), held);
+  INFO("held-out accuracy " << before << " -> " << after);
+  CHECK(after > before);
+  CHECK(after >= 0.9);
+  std::filesystem::remove(path);
+}
