@@ -21,12 +21,27 @@ struct Evaluation {
   double ms_per_image = 0.0;  ///< classification time per image (decoding excluded), ms
 };
 
+/// How an image is put to a classifier: whole (tile_px 0: resized to the net input, the way the
+/// public crack set is fed) or cut into tile_px squares `stride_px` apart (the last row and column
+/// shifted to end at the border), crack when any tile is; an image no larger than one tile is
+/// classified whole.
+struct ClassifyOptions {
+  int tile_px = 0;    ///< tile side, pixels; 0 = the whole image
+  int stride_px = 0;  ///< step between tiles, pixels; 0 = tile_px (tiles abut)
+  double max_image_mb = config::LimitsConfig{}.max_image_mb;  ///< limits.max_image_mb for reading each image
+};
+
+/// The detector's verdict on `image` under `how` (confidence: the best tile's).
+Verdict classifyTiled(const Detector& detector, const deck::Image& image, const ClassifyOptions& how);
+
 /// The scores from the confusion counts (ms_per_image left as given).
 Evaluation scores(int tp, int fp, int tn, int fn, double ms_per_image);
 
-/// Classifies every sample (loaded at its own size) and scores the verdicts. Image files that
-/// cannot be read throw core::Error naming the file. Progress on stderr unless quiet.
-Evaluation evaluate(const Detector& detector, const std::vector<Sample>& samples, bool quiet = true);
+/// Classifies every sample (loaded at its own size within how.max_image_mb, tiled as `how` says)
+/// and scores the verdicts. Image files that cannot be read or exceed the limit throw core::Error
+/// naming the file. Progress on stderr unless quiet.
+Evaluation evaluate(const Detector& detector, const std::vector<Sample>& samples, bool quiet = true,
+                    const ClassifyOptions& how = {});
 
 /// One JSON object on one line: accuracy, precision, recall, f1, ms_per_image, images and the
 /// confusion counts.
