@@ -9,8 +9,13 @@
 #      16 maps (src/nn/models.hpp): with 8 it stalled at 99.25 % training and 98.9 % held-out
 #      accuracy on these same 36,000 close-ups (98.8 % on 24,000), missing hair-line cracks that
 #      shrink to a fraction of a pixel in the 64 px input; with 16 it reaches 99.5 % and 99.3 %;
-#   3. 64 px tiles cut from 150 simulator frames with traffic, false cracks and lane markings (seed 2);
-#   4. fine-tuning on a mix of the simulator tiles and the seed-1 close-ups (the same 20 % of each
+#   Real road photos with crack masks (SHM_CNN_PHOTOS, default ../shared/data/crackforest beside
+#   the checkout; skipped when absent) are cut into 128 px patches split by photo: the training
+#   photos' patches join steps 2 and 4, the held-out photos' patches are only measured (last line
+#   of the log), so the shipped net has seen real texture and is scored on photos it never saw;
+#   3. 64 px tiles cut from 200 simulator frames with traffic, false cracks, lane markings and
+#      carriageway edges (seed 2);
+#   4. fine-tuning on a mix of the simulator tiles, the seed-1 close-ups and the photo patches (the same 20 % of each
 #      held out, so the close-ups held out in step 2 are never trained on): the first five
 #      convolution blocks frozen, the last one and a new head trained, 10 epochs. Training on the
 #      mix keeps the close-up accuracy that fine-tuning on tiles alone loses; mixing in both
@@ -18,6 +23,8 @@
 #      rendered frames (tests/detect/test_cnn.cpp).
 # About 15-25 minutes on the project's 2-core machine under load (models/crack_cnn.log ends with
 # the wall time). Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
+# SHM_CNN_PRETRAINED=FILE skips step 2 (and the seed-3 close-ups) and fine-tunes FILE, e.g. the
+# shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model in minutes.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"
@@ -29,22 +36,43 @@ else
   WORK="$(mktemp -d)"
   trap 'rm -rf "$WORK"' EXIT
 fi
+PHOTOS="${SHM_CNN_PHOTOS:-$ROOT/../shared/data/crackforest}"
 mkdir -p "$ROOT/models"
 LOG="$ROOT/models/crack_cnn.log"
 : > "$LOG"
 run() { echo "+ shm_train_cnn $*" | tee -a "$LOG"; "$TOOL" --quiet "$@" | tee -a "$LOG"; }
 start=$(date +%s)
-# The two halves of the close-ups are generated in parallel; their logs are appended in order.
-"$TOOL" --quiet --make-dataset "$WORK/closeups_b" --images 18000 --seed 3 > "$WORK/closeups_b.log" &
-gen_b=$!
-run --make-dataset "$WORK/closeups" --images 18000 --seed 1
-wait "$gen_b"
-echo "+ shm_train_cnn --make-dataset $WORK/closeups_b --images 18000 --seed 3" | tee -a "$LOG"
-tee -a "$LOG" < "$WORK/closeups_b.log"
-run --dataset "$WORK/closeups" --dataset "$WORK/closeups_b" --epochs 25 --seed 1 --out "$WORK/pretrained.shmnn"
-run --make-tiles "$WORK/tiles" --frames 150 --seed 2
-run --dataset "$WORK/tiles" --dataset "$WORK/closeups" --init "$WORK/pretrained.shmnn" \
+if [[ -n "${SHM_CNN_PRETRAINED:-}" ]]; then
+  cp "$SHM_CNN_PRETRAINED" "$WORK/pretrained.shmnn"
+  run --make-dataset "$WORK/closeups" --images 18000 --seed 1
+else
+  # The two halves of the close-ups are generated in parallel; their logs are appended in order.
+  "$TOOL" --quiet --make-dataset "$WORK/closeups_b" --images 18000 --seed 3 > "$WORK/closeups_b.log" &
+  gen_b=$!
+  run --make-dataset "$WORK/closeups" --images 18000 --seed 1
+  wait "$gen_b"
+  echo "+ shm_train_cnn --make-dataset $WORK/closeups_b --images 18000 --seed 3" | tee -a "$LOG"
+  tee -a "$LOG" < "$WORK/closeups_b.log"
+fi
+REAL=() REAL4=()
+if [[ -d "$PHOTOS/images" && -d "$PHOTOS/masks" ]]; then
+  run --make-patches "$WORK/photos" --photos "$PHOTOS"
+  REAL=(--dataset "$WORK/photos/train")
+  # About 1,000 patches beside 28,800 close-ups: listed four times in training (the same
+  # 20 % held out of each copy) so real texture weighs about an eighth of it.
+  REAL4=("${REAL[@]}" "${REAL[@]}" "${REAL[@]}" "${REAL[@]}")
+else
+  echo "no photos in $PHOTOS: training on synthetic data only" | tee -a "$LOG"
+fi
+[[ -n "${SHM_CNN_PRETRAINED:-}" ]] ||
+  run --dataset "$WORK/closeups" --dataset "$WORK/closeups_b" "${REAL4[@]}" --epochs 25 --seed 1 --out "$WORK/pretrained.shmnn"
+run --make-tiles "$WORK/tiles" --frames 200 --seed 2
+run --dataset "$WORK/tiles" --dataset "$WORK/closeups" "${REAL4[@]}" --init "$WORK/pretrained.shmnn" \
     --freeze-conv --train-last-conv --epochs 10 --lr 1e-3 --seed 2 --out "$WORK/crack_cnn.shmnn"
+if [[ ${#REAL[@]} -gt 0 ]]; then
+  echo "+ shm_detect --detector cnn --dataset $WORK/photos/heldout" | tee -a "$LOG"
+  "$BUILD/apps/shm_detect" --quiet --detector cnn --model "$WORK/crack_cnn.shmnn" --dataset "$WORK/photos/heldout" | tee -a "$LOG"
+fi
 cp "$WORK/pretrained.shmnn" "$ROOT/models/crack_cnn_pretrained.shmnn"
 cp "$WORK/crack_cnn.shmnn" "$ROOT/models/crack_cnn.shmnn"
 echo "{\"total_seconds\":$(( $(date +%s) - start ))}" | tee -a "$LOG"
