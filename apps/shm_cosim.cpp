@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     for (const auto& cell : experiment::expand(axes)) {
       std::vector<config::Override> o = base;
       o.insert(o.end(), cell.begin(), cell.end());
-      plan.settings.push_back(config::loadSettings(configPath, o));
+      plan.settings.push_back(experiment::loadSettings(configPath, o));
     }
     plan.net = apps::resolveNet(net, plan.settings.front());
     if (!plan.record.empty() && std::filesystem::path(plan.record).extension() != ".mp4")

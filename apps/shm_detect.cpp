@@ -7,6 +7,7 @@
 #include "detect/detector.hpp"
 #include "detect/dataset.hpp"
 #include "detect/evaluate.hpp"
+#include "rl/ppo_config.hpp"
 
 #include "cli.hpp"
 
@@ -42,7 +43,9 @@ int main(int argc, char** argv) {
   if (dataset.empty() == images.empty()) return fail("give either --dataset DIR or one or more IMAGE paths");
 
   return apps::guard("shm_detect", [&] {
-    config::Settings settings = config::loadSettings(configPath);
+    rl::PpoConfig ppo;  // a run's file has a ppo section: checked here as anywhere, then unused
+    config::Settings settings =
+        config::loadSettings(configPath, {}, {{"ppo", [&ppo](config::SectionReader& r) { rl::visitFields(r, ppo); }}});
     settings.detect.kind = detector == "cnn" ? config::DetectorKind::Cnn : config::DetectorKind::Canny;
     if (!model.empty()) settings.detect.cnn.model = model;
     const std::unique_ptr<detect::Detector> made = detect::makeDetector(settings.detect);

@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     topts.group = &group;
     topts.interrupt = &g_stop;
     const long long stopAfterSteps = stopAfter.empty() ? 0 : experiment::parseCount(stopAfter, "--stop-after", 1);
-    const config::Settings& settings = run.settings();
+    const experiment::Settings& settings = run.settings();
 
     // Flags checked: build the env (this reads the net and starts SUMO, which may still reject
     // them), and only then write into the output directory.

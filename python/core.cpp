@@ -4,7 +4,7 @@
 // as plain ints and int8 arrays. The GIL is released while C++ steps, trains or acts, so Python
 // threads can run envs side by side (each env is used by one thread at a time).
 
-#include "config/settings.hpp"
+#include "experiment/settings.hpp"
 #include "core/error.hpp"
 #include "detect/detector.hpp"
 #include "experiment/env_factory.hpp"
@@ -43,13 +43,13 @@ py::array_t<std::int8_t> maskArray(const rl::ActionMask& mask) {
 }
 
 // Settings from a YAML file (empty: defaults) and "key=value" overrides, each named in errors.
-config::Settings settingsOf(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
+experiment::Settings settingsOf(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
   std::vector<config::Override> o;
   for (const auto& [k, v] : kv) o.push_back({k, v, k + "="});
-  return config::loadSettings(config, o);
+  return experiment::loadSettings(config, o);
 }
 
-std::string netOf(const std::string& net, const config::Settings& s) {
+std::string netOf(const std::string& net, const experiment::Settings& s) {
   return !net.empty() ? net : !s.net.empty() ? s.net : kDefaultNet;
 }
 
@@ -159,7 +159,7 @@ public:
   env::InspectionEnv& env() const { return *bundle_.env; }
 
 private:
-  config::Settings settings_;
+  experiment::Settings settings_;
   std::string net_;
   experiment::EnvBundle bundle_;
 };
@@ -189,7 +189,7 @@ private:
 py::dict train(const std::string& net, const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv,
                std::int64_t steps, const std::string& out_dir, const std::string& traffic_mode, int eval_episodes,
                bool resume, const std::function<bool(py::dict)>& callback) {
-  const config::Settings settings = settingsOf(config, kv);
+  const experiment::Settings settings = settingsOf(config, kv);
   experiment::EnvOptions opts;
   opts.traffic = experiment::parseTrafficMode(traffic_mode);
   opts.traffic_seed = settings.seed;
@@ -234,7 +234,7 @@ py::dict train(const std::string& net, const std::string& config, const std::vec
 
 // Observation and action sizes of the env `config` and `kv` describe, without building it (no SUMO).
 std::pair<int, int> spaceSizes(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
-  const config::Settings s = settingsOf(config, kv);
+  const experiment::Settings s = settingsOf(config, kv);
   return {env::ObservationLayout{s.env.obs_window, s.env.obs_coarse}.size(), env::kNumActions};
 }
 

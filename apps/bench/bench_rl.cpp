@@ -43,7 +43,7 @@ double mlpFlopsPerSample(int in, const std::vector<int>& hidden, int out) {
 bench::Register update("rl_ppo_update", [](bench::Report& rep) {
   const double g = gemmGflops();
   const int obs = 100, actions = 5;
-  config::PpoConfig cfg;  // Table II: buffer 3072, minibatch 768, hidden 2 x 256
+  rl::PpoConfig cfg;  // Table II: buffer 3072, minibatch 768, hidden 2 x 256
   cfg.epochs = 2;         // the rate per epoch is what matters; 20 epochs only multiply the time
   rl::Ppo ppo(obs, actions, cfg, 1);
   rl::RolloutBuffer buf(cfg.buffer, obs, actions);
@@ -73,7 +73,7 @@ bench::Register update("rl_ppo_update", [](bench::Report& rep) {
 
 bench::Register gridworld("rl_train_gridworld", [](bench::Report& rep) {
   rl::test::Gridworld env;
-  config::PpoConfig cfg;  // Table II throughout, 20 epochs included
+  rl::PpoConfig cfg;  // Table II throughout, 20 epochs included
   rl::Ppo ppo(env.observationSize(), env.numActions(), cfg, 3);
   rl::Collector col(4);
   col.restore(env);

@@ -1,4 +1,4 @@
 shm_add_module(config
-  SOURCES reader.cpp checker.cpp load.cpp
+  SOURCES reader.cpp load.cpp
   PUBLIC_DEPS shm::core
   PRIVATE_DEPS yaml-cpp)

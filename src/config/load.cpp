@@ -2,7 +2,7 @@
 // template reader: Reader applies them while reading YAML (errors name file:line or the flag),
 // Checker to settings built in code (config::validate). Downstream code trusts the structs.
 
-#include "config/checker.hpp"
+#include "core/checker.hpp"
 #include "config/reader.hpp"
 #include "config/settings.hpp"
 
@@ -152,26 +152,21 @@ void read(R r, DetectConfig& d) {
   r.finish();
 }
 
-void read(Reader r, PpoConfig& p) {
-  r.integers("hidden", p.hidden, 1, 65536);
-  r.integer("buffer", p.buffer, 1, kMaxInt);
-  r.integer("minibatch", p.minibatch, 1, kMaxInt);
-  if (p.minibatch > p.buffer) r.fail("minibatch", "= " + std::to_string(p.minibatch) + " must not exceed ppo.buffer");
-  r.number("learning_rate", p.learning_rate, 0.0, 1.0, true);
-  r.boolean("anneal_lr", p.anneal_lr);
-  r.number("gamma", p.gamma, 0.0, 1.0);
-  r.number("clip", p.clip, 0.0, 1.0, true, true);
-  r.integer("epochs", p.epochs, 1, 10000);
-  r.number("gae_lambda", p.gae_lambda, 0.0, 1.0);
-  r.number("entropy_coef", p.entropy_coef, 0.0, 10.0);
-  r.number("value_coef", p.value_coef, 0.0, 100.0);
-  r.number("value_clip", p.value_clip, 0.0, kInf);
-  r.number("max_grad_norm", p.max_grad_norm, 0.0, kInf, true);
-  r.number("adam_eps", p.adam_eps, 0.0, 1.0, true);
-  r.number("target_kl", p.target_kl, 0.0, kInf);
-  r.number("total_episodes", p.total_episodes, 0.0, kInf, true);
-  r.finish();
-}
+/// A Reader behind the SectionReader interface, for a section another module's rules read.
+class YamlSection final : public SectionReader {
+public:
+  explicit YamlSection(Reader& r) : r_(r) {}
+  void number(const std::string& key, double& v, double lo, double hi, bool loOpen, bool hiOpen) override {
+    r_.number(key, v, lo, hi, loOpen, hiOpen);
+  }
+  void integer(const std::string& key, int& v, int lo, int hi) override { r_.integer(key, v, lo, hi); }
+  void integers(const std::string& key, std::vector<int>& v, int lo, int hi) override { r_.integers(key, v, lo, hi); }
+  void boolean(const std::string& key, bool& v) override { r_.boolean(key, v); }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const override { r_.fail(key, what); }
+
+private:
+  Reader& r_;
+};
 
 template <typename R>
 void read(R r, LimitsConfig& l) {
@@ -188,7 +183,8 @@ void read(Reader r, GeoConfig& g) {
   r.finish();
 }
 
-Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOrigins& flags) {
+Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOrigins& flags,
+                   const std::vector<Section>& sections) {
   Settings s;
   Reader r(root, "", origin, &flags);
   r.unsigned64("seed", s.seed);
@@ -200,9 +196,14 @@ Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOri
   read(r.child("cracks"), s.cracks);
   read(r.child("env"), s.env);
   read(r.child("detect"), s.detect);
-  read(r.child("ppo"), s.ppo);
   read(r.child("limits"), s.limits);
   read(r.child("geo"), s.geo);
+  for (const Section& section : sections) {
+    Reader child = r.child(section.key);
+    YamlSection reader(child);
+    section.read(reader);
+    child.finish();
+  }
   r.finish();
   return s;
 }
@@ -248,7 +249,8 @@ void applyOverrides(YAML::Node& root, const std::vector<Override>& overrides, Ov
 
 }  // namespace
 
-Settings parseSettings(const std::string& yaml, const std::string& origin, const std::vector<Override>& overrides) {
+Settings parseSettings(const std::string& yaml, const std::string& origin, const std::vector<Override>& overrides,
+                       const std::vector<Section>& sections) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
@@ -260,16 +262,17 @@ Settings parseSettings(const std::string& yaml, const std::string& origin, const
   rejectDuplicateKeys(root, origin, "");
   OverrideOrigins flags;
   applyOverrides(root, overrides, flags);
-  return parseNode(root, origin, flags);
+  return parseNode(root, origin, flags, sections);
 }
 
-Settings loadSettings(const std::string& path, const std::vector<Override>& overrides) {
-  if (path.empty()) return parseSettings("", "<defaults>", overrides);
+Settings loadSettings(const std::string& path, const std::vector<Override>& overrides,
+                      const std::vector<Section>& sections) {
+  if (path.empty()) return parseSettings("", "<defaults>", overrides, sections);
   std::ifstream in(path);
   if (!in) throw core::Error("config", "cannot read '" + path + "'");
   std::stringstream text;
   text << in.rdbuf();
-  return parseSettings(text.str(), path, overrides);
+  return parseSettings(text.str(), path, overrides, sections);
 }
 
 namespace {
@@ -277,7 +280,7 @@ namespace {
 template <typename Section>
 void check(const Section& section, const char* key, const std::string& origin) {
   Section copy = section;  // the rules take the reader's out-parameters; checking changes nothing
-  read(Checker(key, origin), copy);
+  read(core::Checker(key, origin), copy);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "config/reader.hpp"
 
-#include "config/checker.hpp"
+#include "core/checker.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,7 +65,7 @@ void Reader::number(const std::string& key, double& out, double lo, double hi, b
   } catch (const YAML::Exception&) {
     fail(key, "= '" + n.Scalar() + "' is not a number");
   }
-  if (!inRange(v, lo, hi, loOpen, hiOpen)) fail(key, "= " + n.Scalar() + " is out of range " + rangeText(lo, hi, loOpen, hiOpen));
+  if (!core::inRange(v, lo, hi, loOpen, hiOpen)) fail(key, "= " + n.Scalar() + " is out of range " + core::rangeText(lo, hi, loOpen, hiOpen));
   out = v;
 }
 

@@ -6,7 +6,7 @@
 #include "config/env.hpp"
 #include "config/limits.hpp"
 #include "config/geo.hpp"
-#include "config/ppo.hpp"
+#include "config/section.hpp"
 #include "config/traffic.hpp"
 
 #include <cstdint>
@@ -25,7 +25,6 @@ struct Settings {
   CrackConfig cracks;
   EnvConfig env;
   DetectConfig detect;
-  PpoConfig ppo;
   LimitsConfig limits;
   GeoConfig geo;                ///< geo-reference of a net without a projection
 };
@@ -38,15 +37,17 @@ struct Override {
   std::string flag;
 };
 
-/// Parses a YAML file over the defaults, then the overrides. Throws core::Error("config", ...)
+/// Parses a YAML file over the defaults, then the overrides; `sections` read the top-level keys other
+/// modules own (experiment::loadSettings passes rl's `ppo`). Throws core::Error("config", ...)
 /// naming the file and line (or flag), key and value on a syntax error, an unknown key (with
 /// the closest known key), a wrong type or an out-of-range value. An empty path means defaults.
-Settings loadSettings(const std::string& path, const std::vector<Override>& overrides = {});
+Settings loadSettings(const std::string& path, const std::vector<Override>& overrides = {},
+                      const std::vector<Section>& sections = {});
 
 /// The rules loading applies to one section, for settings built or changed in code: throws
 /// core::Error("config", "<origin>: <full key> = <value> ...") for the first value out of its
 /// range or against a rule with another key of the section, worded as at load. (PPO settings are
-/// checked by their own module.)
+/// rl's: rl::validate.)
 void validate(const TrafficConfig& traffic, const std::string& origin = "settings");
 void validate(const DeckConfig& deck, const std::string& origin = "settings");
 void validate(const UavConfig& uav, const std::string& origin = "settings");
@@ -58,6 +59,6 @@ void validate(const LimitsConfig& limits, const std::string& origin = "settings"
 
 /// Parses YAML text (for tests and inline configs); `origin` names it in messages.
 Settings parseSettings(const std::string& yaml, const std::string& origin = "<inline>",
-                       const std::vector<Override>& overrides = {});
+                       const std::vector<Override>& overrides = {}, const std::vector<Section>& sections = {});
 
 }  // namespace shm::config

@@ -1,3 +1,3 @@
 shm_add_module(core
-  SOURCES bridge.cpp geometry.cpp raster.cpp rng.cpp progress.cpp size_limit.cpp number_text.cpp atomic_file.cpp
+  SOURCES bridge.cpp geometry.cpp raster.cpp rng.cpp progress.cpp size_limit.cpp number_text.cpp atomic_file.cpp checker.cpp
   PUBLIC_DEPS Eigen3::Eigen)

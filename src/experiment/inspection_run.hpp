@@ -2,7 +2,7 @@
 // One sweep cell of the main job: `episodes` inspection episodes of one policy under one
 // setting, each with its own SUMO run, summarised for summary.json, episodes.csv and tables.md.
 
-#include "config/settings.hpp"
+#include "experiment/settings.hpp"
 #include "env/run_episode.hpp"
 
 #include <nlohmann/json.hpp>
@@ -24,7 +24,7 @@ const char* toString(PolicyKind p);
 std::string shippedPolicy();
 
 struct CellSpec {
-  config::Settings settings;   ///< validated, overrides applied
+  Settings settings;           ///< validated, overrides applied
   std::string net;             ///< SUMO net
   PolicyKind policy = PolicyKind::Lawnmower;
   std::string model;           ///< PPO policy file; empty = the shipped one

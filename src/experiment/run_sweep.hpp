@@ -5,7 +5,7 @@
 // tables.md, plots/*.png, a crack map per cell and optionally a video. A failure on any rank stops
 // every rank the same way (failure.hpp) once all have reached the gather, and leaves --out as it was.
 
-#include "config/settings.hpp"
+#include "experiment/settings.hpp"
 #include "dist/communicator.hpp"
 #include "experiment/inspection_run.hpp"
 
@@ -17,7 +17,7 @@ namespace shm::experiment {
 
 /// What a sweep runs.
 struct SweepPlan {
-  std::vector<config::Settings> settings;  ///< one per combination of the swept flags, validated
+  std::vector<Settings> settings;          ///< one per combination of the swept flags, validated
   std::vector<PolicyKind> policies;        ///< every setting is flown by every policy, in this order
   std::string net;                         ///< SUMO net of every cell
   std::string model;                       ///< PPO policy file; empty = the shipped one

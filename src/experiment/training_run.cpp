@@ -164,7 +164,7 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   const std::vector<config::Override> o = overrides(args_);
   if (!args_.config.empty() && !fs::is_regular_file(args_.config))
     throw core::Error("--config", "cannot read '" + args_.config + "'");
-  settings_ = config::loadSettings(args_.config, o);
+  settings_ = experiment::loadSettings(args_.config, o);
   net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
   if (!fs::is_regular_file(net_)) throw core::Error("--net", "cannot read '" + net_ + "'");
   try {

@@ -4,7 +4,7 @@
 // DIR/train_args.txt, so a resume continues with the very same settings. A resume of a run killed
 // before its first checkpoint starts it again from those settings (restart()).
 
-#include "config/settings.hpp"
+#include "experiment/settings.hpp"
 #include "experiment/env_factory.hpp"
 #include "rl/trainer.hpp"
 
@@ -51,7 +51,7 @@ public:
   /// Creates the folder and stores the arguments (atomically) unless the run is a resume.
   void store() const;
 
-  const config::Settings& settings() const { return settings_; }
+  const Settings& settings() const { return settings_; }
   const std::string& net() const { return net_; }
   const EnvOptions& envOptions() const { return env_; }
   /// The trainer's options (group and interrupt left for the caller to set).
@@ -68,7 +68,7 @@ public:
 private:
   TrainingArgs args_;
   std::filesystem::path dir_;
-  config::Settings settings_;
+  Settings settings_;
   std::string net_;
   EnvOptions env_;
   rl::TrainOptions train_;

@@ -20,7 +20,7 @@ void Collector::restore(Env& env) {
   live_ = true;
 }
 
-void Collector::collect(Env& env, const ActorCritic<float>& model, RolloutBuffer& buf, const config::PpoConfig& cfg,
+void Collector::collect(Env& env, const ActorCritic<float>& model, RolloutBuffer& buf, const PpoConfig& cfg,
                         core::Rng& rng) {
   if (!live_) throw core::Error("rl", "collector: restore() the environment before collecting");
   buf.clear();

@@ -6,7 +6,7 @@
 // env's exact state by replaying them (the env is deterministic per seed, which the conformance check
 // tests). Evaluation episodes use the same env in between; restore() puts the training episode back.
 
-#include "config/ppo.hpp"
+#include "rl/ppo_config.hpp"
 #include "rl/actor_critic.hpp"
 #include "rl/buffer.hpp"
 #include "rl/env.hpp"
@@ -33,7 +33,7 @@ public:
   /// episodes as needed, then finishes it by GAE with cfg.gamma and cfg.gae_lambda. A truncated
   /// episode's last step bootstraps from V(s_final). restore() must have run since `env` was last used
   /// elsewhere; `rng` drives the action sampling.
-  void collect(Env& env, const ActorCritic<float>& model, RolloutBuffer& buf, const config::PpoConfig& cfg,
+  void collect(Env& env, const ActorCritic<float>& model, RolloutBuffer& buf, const PpoConfig& cfg,
                core::Rng& rng);
 
   /// The last kWindow finished episodes, oldest first.

@@ -13,20 +13,19 @@
 namespace shm::rl {
 namespace {
 
-nn::AdamConfig adamConfig(const config::PpoConfig& cfg) {
+nn::AdamConfig adamConfig(const PpoConfig& cfg) {
   nn::AdamConfig a;
   a.lr = cfg.learning_rate;
   a.eps = cfg.adam_eps;
   return a;
 }
 
-const config::PpoConfig& checked(const config::PpoConfig& cfg) {
-  if (cfg.buffer < 1 || cfg.minibatch < 1 || cfg.epochs < 1 || cfg.hidden.empty())
-    throw core::Error("rl", "ppo: buffer, minibatch, epochs and hidden layers must be >= 1");
+const PpoConfig& validated(const PpoConfig& cfg) {
+  validate(cfg);
   return cfg;
 }
 
-ActorCritic<float> initialModel(int obs_size, int num_actions, const config::PpoConfig& cfg, std::uint64_t seed) {
+ActorCritic<float> initialModel(int obs_size, int num_actions, const PpoConfig& cfg, std::uint64_t seed) {
   core::Rng rng(deriveSeed(seed, Stream::Init, 0));
   return ActorCritic<float>(obs_size, num_actions, cfg.hidden, rng);
 }
@@ -47,8 +46,8 @@ AdvantageStats groupAdvantageStats(const Collective& group, const nn::Vec<float>
 
 }  // namespace
 
-Ppo::Ppo(int obs_size, int num_actions, const config::PpoConfig& cfg, std::uint64_t seed)
-    : cfg_(checked(cfg)), seed_(seed), model_(initialModel(obs_size, num_actions, cfg_, seed)),
+Ppo::Ppo(int obs_size, int num_actions, const PpoConfig& cfg, std::uint64_t seed)
+    : cfg_(validated(cfg)), seed_(seed), model_(initialModel(obs_size, num_actions, cfg_, seed)),
       adam_(adamConfig(cfg)) {}
 
 double Ppo::learningRate(std::int64_t index, std::int64_t total) const {

@@ -9,7 +9,7 @@
 // approx KL that decides the early stop are taken over every rank's minibatch, so all ranks normalise
 // alike and stop at the same minibatch.
 
-#include "config/ppo.hpp"
+#include "rl/ppo_config.hpp"
 #include "nn/adam.hpp"
 #include "rl/actor_critic.hpp"
 #include "rl/buffer.hpp"
@@ -38,8 +38,8 @@ struct UpdateStats {
 class Ppo {
 public:
   /// Networks for `obs_size` observations and `num_actions` actions, initialised from `seed`.
-  /// Throws core::Error("rl") on a config the update cannot run (non-positive sizes).
-  Ppo(int obs_size, int num_actions, const config::PpoConfig& cfg, std::uint64_t seed);
+  /// Throws core::Error("config") for a setting out of its range (rl::validate, as at load).
+  Ppo(int obs_size, int num_actions, const PpoConfig& cfg, std::uint64_t seed);
 
   /// The learning rate of update `index` (0-based) out of `total` updates: constant, or with
   /// anneal_lr decayed linearly from learning_rate to learning_rate / total (CleanRL's schedule).
@@ -57,10 +57,10 @@ public:
   const ActorCritic<float>& model() const { return model_; }
   nn::Adam<float>& optimizer() { return adam_; }
   const nn::Adam<float>& optimizer() const { return adam_; }
-  const config::PpoConfig& config() const { return cfg_; }
+  const PpoConfig& config() const { return cfg_; }
 
 private:
-  config::PpoConfig cfg_;
+  PpoConfig cfg_;
   std::uint64_t seed_;
   ActorCritic<float> model_;
   nn::Adam<float> adam_;

@@ -35,7 +35,7 @@ Minibatch<T> gatherMinibatch(const RolloutBuffer& buf, const std::vector<int>& i
 }
 
 template <class T>
-LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoConfig& cfg, bool gradients,
+LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& cfg, bool gradients,
                   const std::optional<AdvantageStats>& adv_stats) {
   const Eigen::Index n = mb.obs.cols();
   if (n == 0) throw core::Error("rl", "ppo loss: empty minibatch");
@@ -106,9 +106,9 @@ LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoC
 
 template Minibatch<float> gatherMinibatch<float>(const RolloutBuffer&, const std::vector<int>&);
 template Minibatch<double> gatherMinibatch<double>(const RolloutBuffer&, const std::vector<int>&);
-template LossParts ppoLoss<float>(ActorCritic<float>&, const Minibatch<float>&, const config::PpoConfig&, bool,
+template LossParts ppoLoss<float>(ActorCritic<float>&, const Minibatch<float>&, const PpoConfig&, bool,
                                   const std::optional<AdvantageStats>&);
-template LossParts ppoLoss<double>(ActorCritic<double>&, const Minibatch<double>&, const config::PpoConfig&, bool,
+template LossParts ppoLoss<double>(ActorCritic<double>&, const Minibatch<double>&, const PpoConfig&, bool,
                                    const std::optional<AdvantageStats>&);
 
 }  // namespace shm::rl

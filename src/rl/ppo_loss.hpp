@@ -5,7 +5,7 @@
 // policy entropy, and V' = V_old + clip(V - V_old, -value_clip, value_clip) when value_clip > 0, else V.
 // Templated on the scalar so the finite-difference test runs the very same code in double.
 
-#include "config/ppo.hpp"
+#include "rl/ppo_config.hpp"
 #include "rl/actor_critic.hpp"
 #include "rl/buffer.hpp"
 
@@ -47,7 +47,7 @@ Minibatch<T> gatherMinibatch(const RolloutBuffer& buf, const std::vector<int>& i
 /// adds dL/dparams to both networks' gradients (the caller zeroes them first). Advantages are
 /// normalised by `adv_stats` when given, else by the minibatch's own when it has more than one sample.
 template <class T>
-LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const config::PpoConfig& cfg, bool gradients,
+LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& cfg, bool gradients,
                   const std::optional<AdvantageStats>& adv_stats = std::nullopt);
 
 }  // namespace shm::rl

@@ -83,7 +83,7 @@ double steadySeconds() {
 
 }  // namespace
 
-TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& opts, const TrainCallback& callback) {
+TrainResult train(Env& env, const PpoConfig& cfg, const TrainOptions& opts, const TrainCallback& callback) {
   if (opts.steps <= 0) throw core::Error("train", "steps must be >= 1 (got " + std::to_string(opts.steps) + ")");
   if (opts.out_dir.empty()) throw core::Error("train", "no output directory given");
   if (opts.eval_episodes < 0) throw core::Error("train", "eval episodes must be >= 0");

@@ -23,7 +23,7 @@
 // all ranks; only rank 0 evaluates, calls the callback, writes files and returns the paths. With one
 // rank (or no group) training is exactly the plain run.
 
-#include "config/ppo.hpp"
+#include "rl/ppo_config.hpp"
 #include "rl/actor_critic.hpp"
 #include "rl/collective.hpp"
 #include "rl/env.hpp"
@@ -72,6 +72,6 @@ struct TrainResult {
 /// the checkpoint holds. Throws core::Error on bad options, an
 /// unreadable or mismatched checkpoint on resume (another architecture, a corrupt file, another seed,
 /// another number of ranks), unwritable output, or ranks whose parameters diverged.
-TrainResult train(Env& env, const config::PpoConfig& cfg, const TrainOptions& opts, const TrainCallback& callback = {});
+TrainResult train(Env& env, const PpoConfig& cfg, const TrainOptions& opts, const TrainCallback& callback = {});
 
 }  // namespace shm::rl

@@ -1,6 +1,5 @@
 #include "traffic/traffic.hpp"
 
-#include "core/error.hpp"
 #include "traffic/fcd_replay.hpp"
 #include "traffic/sumo/net_reader.hpp"
 #include "traffic/sumo/sumo_source.hpp"
@@ -34,7 +33,6 @@ Traffic makeTraffic(const config::TrafficConfig& cfg, const TrafficRun& run) {
       break;
     }
     case config::TrafficBackend::Fcd:
-      if (cfg.fcd_input.empty()) throw core::Error("traffic", "backend fcd needs traffic.fcd_input");
       t.geometry = readDeck(cfg, run.net);
       t.source = std::make_unique<FcdReplay>(cfg.fcd_input, t.geometry, cfg.warmup_s, run.route_files);
       break;

@@ -1,7 +1,5 @@
 #include "traffic/traffic_source.hpp"
 
-#include "core/error.hpp"
-
 #include <algorithm>
 #include <cmath>
 
@@ -9,9 +7,7 @@ namespace shm::traffic {
 
 long stepsFor(double seconds, double step) { return std::max(1L, std::lround(seconds / step)); }
 
-NoTraffic::NoTraffic(double step_s) : step_(step_s) {
-  if (!(step_s > 0.0)) throw core::Error("traffic", "step length must be > 0 s, got " + std::to_string(step_s));
-}
+NoTraffic::NoTraffic(double step_s) : step_(step_s) {}
 
 void NoTraffic::advance(double seconds) { steps_ += stepsFor(seconds, step_); }
 

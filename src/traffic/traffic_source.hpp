@@ -60,7 +60,7 @@ long stepsFor(double seconds, double step);
 /// An empty road: the clock runs, nothing is ever on the deck.
 class NoTraffic final : public TrafficSource {
 public:
-  /// `step_s` is the step length, s (> 0).
+  /// `step_s` is the step length, s (> 0: traffic.step_length_s, checked at load).
   explicit NoTraffic(double step_s);
 
   void advance(double seconds) override;

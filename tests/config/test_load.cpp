@@ -20,29 +20,11 @@ std::string errorOf(const std::string& yaml, const std::vector<Override>& o = {}
 }
 }  // namespace
 
-TEST_CASE("the shipped default config equals the built-in defaults", "[config]") {
-  Settings file = loadSettings(std::string(SHM_SOURCE_DIR) + "/configs/default.yaml");
-  Settings builtin;
-  CHECK(file.uav.altitude_m == builtin.uav.altitude_m);
-  CHECK(file.uav.scan_range_m == 100.0);
-  CHECK(file.env.pause_limit == 200);
-  CHECK(file.env.reward.end == 20.0);
-  CHECK(file.ppo.hidden == std::vector<int>{256, 256});
-  CHECK(file.ppo.learning_rate == 1e-4);
-  CHECK(file.traffic.flow_per_lane_vph == builtin.traffic.flow_per_lane_vph);
-  CHECK(file.traffic.density == Density::High);
-  CHECK(file.detect.canny.score_threshold == 0.6);
-  CHECK(file.limits.max_raster_mb == builtin.limits.max_raster_mb);
-  CHECK(file.limits.max_grid_cells == builtin.limits.max_grid_cells);
-  CHECK(file.limits.max_image_mb == builtin.limits.max_image_mb);
-}
-
 TEST_CASE("values are read over defaults", "[config]") {
-  Settings s = parseSettings("seed: 42\ntraffic:\n  density: low\n  bridge_edges: [a, b]\nppo:\n  hidden: [64]\n");
+  Settings s = parseSettings("seed: 42\ntraffic:\n  density: low\n  bridge_edges: [a, b]\n");
   CHECK(s.seed == 42);
   CHECK(s.traffic.density == Density::Low);
   CHECK(s.traffic.bridge_edges == std::vector<std::string>{"a", "b"});
-  CHECK(s.ppo.hidden == std::vector<int>{64});
   CHECK(s.cracks.count == 5);
 }
 
@@ -60,9 +42,7 @@ TEST_CASE("out-of-range and mistyped values name key, value and range", "[config
   CHECK_THAT(e, Contains("test.yaml:2"));
   CHECK_THAT(errorOf("deck:\n  cell_size_m: fast\n"), Contains("deck.cell_size_m = 'fast' is not a number"));
   CHECK_THAT(errorOf("traffic:\n  occupancy_resolution_m: 0\n"), Contains("out of range (0, 10]"));
-  CHECK_THAT(errorOf("ppo:\n  clip: 1.5\n"), Contains("ppo.clip = 1.5 is out of range (0, 1)"));
   CHECK_THAT(errorOf("traffic:\n  density: rush\n"), Contains("must be one of none, low, medium, high"));
-  CHECK_THAT(errorOf("ppo:\n  minibatch: 4000\n"), Contains("must not exceed ppo.buffer"));
   CHECK_THAT(errorOf("traffic: 3\n"), Contains("traffic must be a mapping"));
   CHECK_THAT(errorOf("env:\n  reward:\n    scale: 0\n"), Contains("env.reward.scale = 0 is out of range"));
 }
@@ -149,9 +129,26 @@ TEST_CASE("a missing config file is named", "[config]") {
   CHECK_THROWS_WITH(loadSettings("/nonexistent/x.yaml"), Contains("cannot read '/nonexistent/x.yaml'"));
 }
 
-TEST_CASE("every key of the shipped configs is known", "[config]") {
-  for (const char* f : {"default.yaml", "highway_bridge.yaml", "ppo_train.yaml"})
-    CHECK_NOTHROW(loadSettings(std::string(SHM_SOURCE_DIR) + "/configs/" + f));
+TEST_CASE("a section another module owns is read by its rules, its errors named like config's own", "[config]") {
+  double rate = 0.5;
+  const std::vector<Section> extra = {{"extra", [&rate](SectionReader& r) { r.number("rate", rate, 0.0, 1.0, true); }}};
+  parseSettings("extra:\n  rate: 0.25\n", "test.yaml", {}, extra);
+  CHECK(rate == 0.25);
+  auto errorWith = [&](const std::string& yaml, const std::vector<Override>& o = {}) {
+    try {
+      parseSettings(yaml, "test.yaml", o, extra);
+    } catch (const shm::core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(errorWith("seed: 1\nextra:\n  rate: 2\n"), Contains("test.yaml:3: extra.rate = 2 is out of range (0, 1]"));
+  CHECK_THAT(errorWith("", {{"extra.rate", "0", "--rate"}}), Contains("--rate: extra.rate = 0 is out of range"));
+  CHECK_THAT(errorWith("extra:\n  rte: 1\n"), Contains("did you mean 'extra.rate'"));
+  CHECK_THAT(errorOf("extra:\n  rate: 0.25\n"), Contains("unknown key 'extra'"));
+}
+
+TEST_CASE("rules across keys of a section name both keys", "[config]") {
   CHECK_THAT(errorOf("env:\n  obs_window: 4\n"), Contains("env.obs_window = 4 must be odd"));
   CHECK_THAT(errorOf("detect:\n  canny:\n    blackhat_px: 1\n"), Contains("detect.canny.blackhat_px = 1 is out of range [3, 101]"));
 }

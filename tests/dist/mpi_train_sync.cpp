@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-config::PpoConfig smallConfig() {
-  config::PpoConfig cfg = rl::test::smallPpoConfig();
+rl::PpoConfig smallConfig() {
+  rl::PpoConfig cfg = rl::test::smallPpoConfig();
   cfg.anneal_lr = true;
   cfg.entropy_coef = 0.01;
   cfg.target_kl = 0.05;  // the early stop must be taken on every rank alike

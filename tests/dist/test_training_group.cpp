@@ -28,8 +28,8 @@ using rl::test::slurp;
 
 fs::path freshDir(const std::string& name) { return rl::test::freshDir("shm_dist_test", name); }
 
-config::PpoConfig smallConfig() {
-  config::PpoConfig cfg = rl::test::smallPpoConfig();
+rl::PpoConfig smallConfig() {
+  rl::PpoConfig cfg = rl::test::smallPpoConfig();
   cfg.target_kl = 0.05;
   return cfg;
 }

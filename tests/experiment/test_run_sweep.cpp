@@ -18,7 +18,7 @@ namespace {
 experiment::SweepPlan emptyRoadPlan() {
   experiment::SweepPlan plan;
   for (int falseCracks : {0, 1}) {
-    config::Settings s;
+    experiment::Settings s;
     s.traffic.backend = config::TrafficBackend::None;
     s.traffic.density = config::Density::None;
     s.cracks.count = 1;

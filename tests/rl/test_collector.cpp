@@ -13,7 +13,7 @@ TEST_CASE("the collector fills the buffer across episodes and bootstraps truncat
   test::Gridworld env;
   core::Rng init(1);
   ActorCritic<float> model(env.observationSize(), env.numActions(), {16}, init);
-  config::PpoConfig cfg;
+  rl::PpoConfig cfg;
   Collector col(2);
   col.restore(env);
   RolloutBuffer buf(400, env.observationSize(), env.numActions());
@@ -50,7 +50,7 @@ TEST_CASE("collector state round-trips, and restore replays the unfinished episo
   test::Gridworld env;
   core::Rng init(4);
   ActorCritic<float> model(env.observationSize(), env.numActions(), {16}, init);
-  config::PpoConfig cfg;
+  rl::PpoConfig cfg;
   Collector a(5);
   a.restore(env);
   RolloutBuffer buf(37, env.observationSize(), env.numActions());  // 37 steps: ends mid-episode

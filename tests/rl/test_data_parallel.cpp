@@ -13,7 +13,7 @@ namespace {
 
 // A collector with a few finished gridworld episodes.
 Collector played(Env& env) {
-  const config::PpoConfig cfg = test::smallPpoConfig();
+  const rl::PpoConfig cfg = test::smallPpoConfig();
   Ppo ppo(env.observationSize(), env.numActions(), cfg, 3);
   Collector col(3);
   col.restore(env);
@@ -56,7 +56,7 @@ TEST_CASE("over a group, figures are over all ranks and diverged parameters stop
   CHECK(log.stats.policy_loss == Approx(0.5));
   CHECK(group.gatherStates(col).size() == 2);
 
-  const config::PpoConfig cfg = test::smallPpoConfig();
+  const rl::PpoConfig cfg = test::smallPpoConfig();
   Ppo ppo(env.observationSize(), env.numActions(), cfg, 3);
   const test::TwinGroup drifting(true);
   const DataParallel drifted(&drifting);

@@ -12,8 +12,8 @@ using namespace shm::rl;
 
 namespace {
 
-config::PpoConfig smallConfig() {
-  config::PpoConfig cfg = test::smallPpoConfig();
+rl::PpoConfig smallConfig() {
+  rl::PpoConfig cfg = test::smallPpoConfig();
   cfg.buffer = 128;
   cfg.epochs = 3;
   return cfg;
@@ -74,7 +74,7 @@ TEST_CASE("the same seed gives the same update; the gradient hook sees and can c
 
 TEST_CASE("target KL stops an update early; the learning rate anneals linearly", "[rl]") {
   test::Gridworld env;
-  config::PpoConfig cfg = smallConfig();
+  rl::PpoConfig cfg = smallConfig();
   cfg.target_kl = 1e-6;
   cfg.epochs = 10;
   Ppo ppo(env.observationSize(), env.numActions(), cfg, 3);
@@ -96,7 +96,7 @@ using test::TwinGroup;
 
 TEST_CASE("over a group the advantage statistics and the KL are the group's; twin ranks update like one", "[rl]") {
   test::Gridworld env;
-  config::PpoConfig cfg = smallConfig();
+  rl::PpoConfig cfg = smallConfig();
   cfg.target_kl = 10;  // checked against the group's KL, never reached here
   Ppo plain(env.observationSize(), env.numActions(), cfg, 3), twin(env.observationSize(), env.numActions(), cfg, 3);
   const RolloutBuffer buf = rollout(plain, env);

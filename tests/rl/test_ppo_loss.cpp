@@ -46,7 +46,7 @@ Minibatch<double> randomBatch(ActorCritic<double>& ac, int n, core::Rng& rng) {
 
 // Worst relative error of the analytic gradient against central differences over every parameter,
 // floored at 1e-4 so entries near zero (where rounding of the loss dominates) compare absolutely.
-double worstGradError(const config::PpoConfig& cfg, std::uint64_t seed) {
+double worstGradError(const rl::PpoConfig& cfg, std::uint64_t seed) {
   core::Rng rng(seed);
   ActorCritic<double> ac(6, 4, {12, 10}, rng);
   const Minibatch<double> mb = randomBatch(ac, 16, rng);
@@ -74,7 +74,7 @@ double worstGradError(const config::PpoConfig& cfg, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("the PPO loss gradient matches finite differences (double precision)", "[rl]") {
-  config::PpoConfig cfg;
+  rl::PpoConfig cfg;
   cfg.entropy_coef = 0.05;  // exercise the entropy term, which is off by default
   SECTION("unclipped value loss") {
     cfg.value_clip = 0.0;
@@ -96,7 +96,7 @@ TEST_CASE("the PPO loss parts follow their definitions at ratio 1", "[rl]") {
   Minibatch<double> mb = randomBatch(ac, 8, rng);
   const nn::Mat<double> logp = maskedLogSoftmax<double>(ac.actor().predict(mb.obs), mb.masks);
   for (int j = 0; j < 8; ++j) mb.old_log_probs[j] = logp(mb.actions[std::size_t(j)], j);
-  config::PpoConfig cfg;
+  rl::PpoConfig cfg;
   const LossParts l = ppoLoss(ac, mb, cfg, false);
   // With r = 1 the surrogate is -mean(normalised A) = 0, KL and clip fraction vanish.
   CHECK(l.policy == Approx(0).margin(1e-12));

@@ -34,8 +34,8 @@ std::vector<std::string> rowsWithoutTiming(const fs::path& p) {
   return out;
 }
 
-config::PpoConfig smallConfig() {
-  config::PpoConfig cfg = test::smallPpoConfig();
+rl::PpoConfig smallConfig() {
+  rl::PpoConfig cfg = test::smallPpoConfig();
   cfg.anneal_lr = true;
   cfg.entropy_coef = 0.01;
   cfg.value_clip = 0.2;
@@ -57,7 +57,7 @@ TrainOptions options(const fs::path& dir, std::int64_t steps) {
 
 TEST_CASE("PPO learns the gridworld's shortest paths to >= 95 % of the optimal return", "[rl]") {
   test::Gridworld env;
-  config::PpoConfig cfg;
+  rl::PpoConfig cfg;
   cfg.hidden = {64, 64};
   cfg.buffer = 512;
   cfg.minibatch = 128;
@@ -267,7 +267,7 @@ TEST_CASE("resuming from a corrupt, foreign-architecture, other-seed or missing 
   train(env, smallConfig(), options(d, 96));
   TrainOptions o = options(d, 192);
   o.resume = true;
-  config::PpoConfig wide = smallConfig();
+  rl::PpoConfig wide = smallConfig();
   wide.hidden = {32, 16};
   CHECK_THROWS_WITH(train(env, wide, o), Catch::Contains("architecture mismatch"));
   TrainOptions other_seed = o;

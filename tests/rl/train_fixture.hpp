@@ -2,7 +2,7 @@
 // What the training tests of rl and dist share: a scratch folder, whole-file reads for byte
 // comparisons, and the small PPO setting they train the gridworld with.
 
-#include "config/ppo.hpp"
+#include "rl/ppo_config.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -28,8 +28,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 /// 2 x 16 hidden units, rollouts of 96 in minibatches of 32, 2 epochs at 1e-3: a gridworld run of a
 /// few hundred steps takes milliseconds. Tests set what they exercise on top.
-inline config::PpoConfig smallPpoConfig() {
-  config::PpoConfig cfg;
+inline rl::PpoConfig smallPpoConfig() {
+  rl::PpoConfig cfg;
   cfg.hidden = {16, 16};
   cfg.buffer = 96;
   cfg.minibatch = 32;

@@ -21,5 +21,4 @@ TEST_CASE("NoTraffic advances time in steps and never has vehicles", "[traffic]"
   CHECK(none.time() == Approx(3.5));
   CHECK(none.footprints().empty());
   CHECK(none.stepLength() == 0.5);
-  CHECK_THROWS_AS(traffic::NoTraffic(0.0), core::Error);
 }

@@ -1,8 +1,8 @@
 #pragma once
-// The check half of the config rules, for settings built in code. Each section's rules are written
-// once (load.cpp) over a template reader: Reader applies them to YAML as it reads, naming file and
-// line; Checker applies the same calls to values already in a struct, naming `origin`. Private to
-// the config module, beside Reader, whose interface it mirrors.
+// The check half of the settings rules, for settings built in code. Each section's rules are written
+// once over a template reader (config/load.cpp, rl/ppo_config.hpp): config's Reader applies them to
+// YAML as it reads, naming file and line; Checker applies the same calls to values already in a
+// struct, naming `origin`. Its interface mirrors the Reader's.
 
 #include "core/error.hpp"
 
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace shm::config {
+namespace shm::core {
 
 /// True when v lies in [lo, hi], each end open when its flag says so (NaN and infinities never).
 bool inRange(double v, double lo, double hi, bool loOpen, bool hiOpen);
@@ -46,4 +46,4 @@ private:
   std::string origin_;
 };
 
-}  // namespace shm::config
+}  // namespace shm::core

@@ -1,9 +1,9 @@
-#include "config/checker.hpp"
+#include "core/checker.hpp"
 
 #include <cmath>
 #include <sstream>
 
-namespace shm::config {
+namespace shm::core {
 
 bool inRange(double v, double lo, double hi, bool loOpen, bool hiOpen) {
   return std::isfinite(v) && (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
@@ -38,4 +38,4 @@ void Checker::integers(const std::string& key, std::vector<int>& v, int lo, int 
       fail(key, "has " + std::to_string(x) + ", out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
-}  // namespace shm::config
+}  // namespace shm::core
