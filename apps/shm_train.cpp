@@ -19,6 +19,7 @@
 // and seed; --steps counts all ranks' steps; only rank 0 prints and writes files.
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "core/progress.hpp"
 #include "detect/detector.hpp"
 #include "dist/communicator.hpp"
@@ -71,12 +72,7 @@ void addRunFlags(CLI::App& app, experiment::TrainingArgs& a) {
   app.add_option("--eval-episodes", a.eval_episodes, "episodes per evaluation, 0 = none (default 5)");
 }
 
-std::string fmt(double v, int digits = 1) {
-  if (!std::isfinite(v)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
+std::string fmt(double v, int digits = 1) { return std::isfinite(v) ? core::fixed(v, digits) : "-"; }
 
 }  // namespace
 

@@ -2,34 +2,44 @@
 
 #include "core/error.hpp"
 
+#include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace shm::core {
 
 void writeFileAtomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw Error("io", "cannot write " + tmp + " (for " + path + ")");
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmp = (dir / ("." + target.filename().string() + ".tmpXXXXXX")).string();
+  const int fd = ::mkstemp(tmp.data());
+  if (fd < 0) throw Error("io", "cannot create a temporary file for " + path + ": " + std::strerror(errno));
+  auto fail = [&](const std::string& what, int err) {
+    ::unlink(tmp.c_str());
+    throw Error("io", what + " " + path + ": " + std::strerror(err));
+  };
+  for (std::size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = errno;
+      ::close(fd);
+      fail("cannot write", err);
     }
+    done += std::size_t(n);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw Error("io", "cannot replace " + path + ": " + why);
-  }
+  // fsync before rename: otherwise a crash can leave the new name pointing at an empty file.
+  // mkstemp creates the file private (0600); what this writes is ordinary data.
+  const bool synced = ::fchmod(fd, 0644) == 0 && ::fsync(fd) == 0;
+  const int sync_errno = errno;
+  if (::close(fd) != 0 || !synced) fail("cannot write", synced ? errno : sync_errno);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot replace", errno);
 }
 
 }  // namespace shm::core

@@ -1,6 +1,7 @@
 #include "deck/crack_map.hpp"
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "core/raster.hpp"
 
 #include <algorithm>
@@ -61,11 +62,7 @@ std::string csvField(const std::string& s) {
   return out + "\"";
 }
 
-std::string num(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string num(double v, int digits = 3) { return core::fixed(v, digits); }
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream f(path);

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "core/seed_mix.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,13 +62,6 @@ private:
   double cell_, res_;
   std::vector<float> lattice_;
 };
-
-std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser: a per-pixel hash
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 Polyline offset(const Polyline& line, double d) {  // + = left of the direction of travel
   Polyline out;
@@ -169,7 +163,7 @@ DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, 
     std::uint8_t* out = &t.grey.at(r, 0);
     const std::uint8_t* deck = &t.on_deck.at(r, 0);
     for (int c = 0; c < w; ++c) {
-      const std::uint64_t hsh = mix(grainSeed ^ (std::uint64_t(r) * w + c));
+      const std::uint64_t hsh = core::splitmix64(grainSeed ^ (std::uint64_t(r) * w + c));
       const double grain = double(hsh & 0xFF) / 255.0 * 8.0 - 4.0;
       // Aggregate speckle: 3 % of pixels show a stone, light or dark.
       double stone = 0.0;

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "core/seed_mix.hpp"
 #include "deck/camera.hpp"
 #include "deck/deck_model.hpp"
 #include "deck/surface.hpp"
@@ -29,13 +30,6 @@ core::BridgeGeometry fourLaneDeck() {
   return g;
 }
 
-std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
 }  // namespace
 
 SimFrame renderSimFrame(std::uint64_t seed, int cracks, int falses, int vehicles) {
@@ -46,7 +40,7 @@ SimFrame renderSimFrame(std::uint64_t seed, int cracks, int falses, int vehicles
   config::CrackConfig cc;
   cc.count = cracks;
   cc.false_count = falses;
-  core::Rng rng(mix(seed));
+  core::Rng rng(core::splitmix64(seed));
   s.truth = deck::placeFeatures(model, cc, rng);
   for (int v = 0; v < vehicles; ++v) {
     const int lane = int(rng.index(4));
@@ -76,7 +70,7 @@ std::pair<int, int> writeTileDataset(const std::string& dir, int frames, std::ui
   int pos = 0, neg = 0;
   core::Progress progress("tiles", frames, quiet);
   for (int f = 0; f < frames; ++f) {
-    core::Rng rng(mix(seed ^ mix(std::uint64_t(f))));
+    core::Rng rng(core::splitmix64(seed ^ core::splitmix64(std::uint64_t(f))));
     const SimFrame s = renderSimFrame(rng.next(), 1 + int(rng.index(4)), int(rng.index(6)), int(rng.index(5)));
     const deck::Image& img = s.frame.image;
     std::vector<deck::Image> positives, busy, plain;  // busy: false crack, vehicle or paint in view

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/rng.hpp"
+#include "core/seed_mix.hpp"
 #include "deck/crack.hpp"
 #include "deck/false_crack.hpp"
 #include "deck/paint.hpp"
@@ -21,13 +22,6 @@ using core::Vec2;
 namespace {
 
 constexpr double kRes = kCloseUpMetres / kCloseUpPx;  // m per pixel
-
-std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser: per-image seeds from (seed, index)
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 // Adds smooth value noise of lattice spacing `cell` pixels and amplitude `amp` to `v`.
 void addNoise(std::vector<float>& v, int side, double cell, double amp, core::Rng& rng) {
@@ -130,7 +124,7 @@ deck::Image tint(core::Raster<std::uint8_t>& grey, core::Rng& rng) {
 }  // namespace
 
 deck::Image makeCloseUp(bool crack, std::uint64_t seed, std::uint64_t index) {
-  core::Rng rng(mix(mix(seed) ^ (index * 2 + (crack ? 1 : 0))));
+  core::Rng rng(core::splitmix64(core::splitmix64(seed) ^ (index * 2 + (crack ? 1 : 0))));
   core::Raster<std::uint8_t> grey = concrete(rng);
   // Distractors either class may show, so a dark mark alone does not mean "crack".
   if (rng.bernoulli(crack ? 0.25 : 0.5)) drawFalseCrack(grey, rng);

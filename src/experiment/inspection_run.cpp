@@ -1,6 +1,8 @@
 #include "experiment/inspection_run.hpp"
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
+#include "core/seed_mix.hpp"
 #include "env/lawnmower.hpp"
 #include "experiment/env_factory.hpp"
 #include "rl/policy_file.hpp"
@@ -52,13 +54,7 @@ std::vector<double> collect(const CellResult& r, Fn&& fn) {
   return xs;
 }
 
-std::string fmt(double v, int digits = 2) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v, int digits = 2) { return core::fixed(v, digits); }
 
 }  // namespace
 
@@ -73,11 +69,10 @@ PolicyKind parsePolicy(const std::string& name) {
 const char* toString(PolicyKind p) { return kPolicies[size_t(p)].c_str(); }
 
 std::uint64_t episodeSeed(std::uint64_t master, int i) {
-  // splitmix64 of (master, i): well-spread seeds that do not depend on the cell.
-  std::uint64_t z = master * 0x9E3779B97F4A7C15ULL + std::uint64_t(i + 1) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  // splitmix64 of (master, i): well-spread seeds that do not depend on the cell. The finaliser adds
+  // its increment itself, so it is taken off the sum here: the seeds stay those of every earlier run.
+  constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15ULL, kOdd = 0xBF58476D1CE4E5B9ULL;
+  return core::splitmix64(master * kGolden + std::uint64_t(i + 1) * kOdd - kGolden);
 }
 
 MeanCi meanCi(const std::vector<double>& xs) {

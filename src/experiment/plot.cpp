@@ -1,10 +1,11 @@
 #include "experiment/plot.hpp"
 
+#include "core/number_text.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace shm::experiment {
 
@@ -13,11 +14,7 @@ namespace {
 const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225), kBar(70, 130, 180);  // RGB
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, std::fabs(v) >= 100 ? "%.0f" : "%.2g", v);
-  return b;
-}
+std::string number(double v) { return std::fabs(v) >= 100 ? core::fixed(v, 0) : core::significant(v, 2); }
 
 /// Draws `text` rotated a quarter turn counter-clockwise (read bottom to top), centred on column
 /// x with its top at row y_top, clipped to the image.

@@ -1,5 +1,6 @@
 #include "experiment/training_run.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "rl/seeds.hpp"
 
@@ -56,13 +57,9 @@ std::vector<std::string> readArgsFile(const fs::path& path) {
 }
 
 void writeArgsFile(const fs::path& path, const std::vector<std::string>& t) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    for (const std::string& x : t) out << x << "\n";
-    if (!out) throw core::Error("--out", "cannot write '" + tmp.string() + "'");
-  }
-  fs::rename(tmp, path);
+  std::string text;
+  for (const std::string& x : t) text += x + "\n";
+  core::writeFileAtomic(path.string(), text);
 }
 
 std::vector<config::Override> overrides(const TrainingArgs& a) {

@@ -1,16 +1,13 @@
 #include "nn/param_file.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/bytes.hpp"
 #include "core/error.hpp"
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace shm::nn {
 namespace {
@@ -170,41 +167,6 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-void writeAtomically(const std::string& path, const std::string& bytes) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmpXXXXXX")).string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw fileError(path, "cannot create a temporary file: " + std::string(std::strerror(errno)));
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmpl.c_str());
-      throw fileError(path, "cannot write: " + why);
-    }
-    done += std::size_t(n);
-  }
-  // fsync before rename: otherwise a crash can leave the new name pointing at an empty file.
-  // mkstemp creates the file private (0600); a model file is ordinary data.
-  const bool synced = ::fchmod(fd, 0644) == 0 && ::fsync(fd) == 0;
-  const int sync_errno = errno;
-  if (::close(fd) != 0 || !synced) {
-    const std::string why = std::strerror(synced ? errno : sync_errno);
-    ::unlink(tmpl.c_str());
-    throw fileError(path, "cannot write: " + why);
-  }
-  if (::rename(tmpl.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmpl.c_str());
-    throw fileError(path, "cannot rename into place: " + why);
-  }
-}
-
 }  // namespace
 
 std::uint64_t fnv1a(const char* data, std::size_t size) {
@@ -242,7 +204,7 @@ void saveModel(const std::string& path, const std::vector<const Sequential<T>*>&
   }
   const std::string& b = w.bytes();
   w.put<std::uint64_t>(fnv1a(b.data() + sizeof kMagic, b.size() - sizeof kMagic));
-  writeAtomically(path, w.bytes());
+  core::writeFileAtomic(path, w.bytes());
 }
 
 template <class T>

@@ -1,6 +1,7 @@
 #include "rl/training_log.hpp"
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -12,11 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
+std::string num(double v) { return core::significant(v, 9); }
 
 // Rewrites `path` from its header, keeping on resume the rows of updates <= keep_upto.
 void start(const fs::path& path, const std::string& header, bool resume, std::int64_t keep_upto) {
