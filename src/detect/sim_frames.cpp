@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "core/seed_mix.hpp"
 #include "deck/camera.hpp"
 #include "deck/deck_model.hpp"
 #include "deck/surface.hpp"
@@ -50,20 +51,13 @@ core::BridgeGeometry deckLayout(core::Rng& rng) {
   return g;
 }
 
-std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
 }  // namespace
 
 SimFrame renderSimFrame(std::uint64_t seed, int cracks, int falses, int vehicles) {
   SimFrame s;
   const config::CameraConfig camCfg;
   const deck::Camera cam = deck::makeCamera(config::UavConfig{}, camCfg);
-  core::Rng rng(mix(seed));
+  core::Rng rng(core::splitmix64(seed));
   const core::BridgeGeometry layout = deckLayout(rng);
   const deck::DeckModel model = deck::buildDeckModel(layout, config::DeckConfig{}, cam.footprint_m);
   config::CrackConfig cc;
@@ -98,7 +92,7 @@ std::pair<int, int> writeTileDataset(const std::string& dir, int frames, std::ui
   int pos = 0, neg = 0;
   core::Progress progress("tiles", frames, quiet);
   for (int f = 0; f < frames; ++f) {
-    core::Rng rng(mix(seed ^ mix(std::uint64_t(f))));
+    core::Rng rng(core::splitmix64(seed ^ core::splitmix64(std::uint64_t(f))));
     const SimFrame s = renderSimFrame(rng.next(), 1 + int(rng.index(4)), int(rng.index(6)), int(rng.index(5)));
     const deck::Image& img = s.frame.image;
     std::vector<deck::Image> positives, busy, plain;  // busy: false crack, vehicle or paint in view

@@ -1,5 +1,6 @@
 #include "experiment/training_run.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "rl/seeds.hpp"
 
@@ -56,13 +57,9 @@ std::vector<std::string> readArgsFile(const fs::path& path) {
 }
 
 void writeArgsFile(const fs::path& path, const std::vector<std::string>& t) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    for (const std::string& x : t) out << x << "\n";
-    if (!out) throw core::Error("--out", "cannot write '" + tmp.string() + "'");
-  }
-  fs::rename(tmp, path);
+  std::string text;
+  for (const std::string& x : t) text += x + "\n";
+  core::writeFileAtomic(path.string(), text);
 }
 
 std::vector<config::Override> overrides(const TrainingArgs& a) {
@@ -164,7 +161,7 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   const std::vector<config::Override> o = overrides(args_);
   if (!args_.config.empty() && !fs::is_regular_file(args_.config))
     throw core::Error("--config", "cannot read '" + args_.config + "'");
-  settings_ = config::loadSettings(args_.config, o);
+  settings_ = experiment::loadSettings(args_.config, o);
   net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
   if (!fs::is_regular_file(net_)) throw core::Error("--net", "cannot read '" + net_ + "'");
   try {
