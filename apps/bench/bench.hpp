@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace shm::bench {
 
@@ -34,6 +36,19 @@ double bestOf(int reps, F fn) {
   }
   return best;
 }
+
+/// Median of `v` (not empty): ratios on a shared machine are the median of interleaved repeats.
+double median(std::vector<double> v);
+
+/// Wall and CPU time of a run, s.
+struct Timing {
+  double wall = 0.0;  ///< s
+  double cpu = 0.0;   ///< s
+};
+
+/// A stand-alone `sumo` run of `net` and `routes` from 0 to `end_s` simulated seconds, as the
+/// co-simulation runs them (step, seed); start-up and warm-up cancel in the difference of two runs.
+Timing sumoRun(const std::string& net, const std::string& routes, double step_s, std::uint64_t seed, double end_s);
 
 /// The yardstick the nn and rl figures are compared with: a 512^3 float Eigen product on one
 /// thread, GFLOP/s, measured afresh in the same run.

@@ -1,10 +1,12 @@
 // Traffic benchmarks, measured in one run at high density on the shipped 800 m x 600 m bridge
 // (issue 2): SUMO's own step (stand-alone `sumo` on the same generated routes), the co-simulation
 // step with occupancy embedded (libsumo) and over TraCI, and the occupancy raster alone.
-// Targets: occupancy adds at most 25 % to SUMO's step; embedded at least 5x faster than TraCI.
+// Targets: occupancy adds at most 25 % to SUMO's step (issue 2); embedded at least 5x faster than
+// TraCI; the whole embedded step at most 15 % over SUMO's, TraCI's at most 1.8x (issue 16).
 
 #include "bench.hpp"
 
+#include "core/number_text.hpp"
 #include "traffic/occupancy.hpp"
 #include "traffic/sumo/net_reader.hpp"
 #include "traffic/sumo/sumo_source.hpp"
@@ -19,18 +21,20 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/resource.h>
 #include <unistd.h>
 
 namespace {
 
 using namespace shm;
+using bench::median;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kWarmup = 300.0;   // s, the default warm-up: the deck is at steady-state density
 constexpr double kMeasured = 300.0; // s simulated per measurement (600 steps of 0.5 s)
 constexpr std::uint64_t kSeed = 42;
-constexpr int kRepeats = 3;          // stand-alone and embedded runs alternate; each figure is the best of these
+constexpr int kRepeats = 5;          // interleaved repeats; every figure is the median of its repeats
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -39,13 +43,6 @@ double processCpu() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-// CPU seconds of the waited-for children (user + system).
-double childrenCpu() {
-  rusage u{};
-  getrusage(RUSAGE_CHILDREN, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 // Pids of the running `sumo` processes serving TraCI (libtraci starts them detached, so they
@@ -77,24 +74,11 @@ double pidCpu(const std::string& pid) {
   return ticks / double(sysconf(_SC_CLK_TCK));
 }
 
-struct Timing {
-  double wall = 0.0, cpu = 0.0;  // s
-};
-
-// A stand-alone `sumo` run to `end` s: wall and CPU time. Start-up and warm-up cancel in a difference.
-Timing sumoRun(const std::string& net, const std::string& routes, double end) {
-  const std::string cmd = "sumo -n " + net + " -r " + routes + " --step-length 0.5 --seed " + std::to_string(kSeed) +
-                          " --begin 0 --end " + std::to_string(end) +
-                          " --no-step-log --no-warnings --duration-log.disable > /dev/null 2>&1";
-  const auto t0 = Clock::now();
-  const double c0 = childrenCpu();
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("sumo failed: " + cmd);
-  return {secondsSince(t0), childrenCpu() - c0};
-}
-
 struct CosimTiming {
   double step_ms = 0.0;       // per step, wall: SUMO step + vehicle data + footprints + occupancy
   double cpu_ms = 0.0;        // per step, CPU of this process (+ the TraCI server's)
+  double sumo_ms = 0.0;       // per step, wall: SumoClient::step alone
+  double read_ms = 0.0;       // per step, wall: vehicle data and footprints
   double occupancy_ms = 0.0;  // per step: occupancy raster update alone
   double vehicles = 0.0;      // mean vehicles on the deck
 };
@@ -112,6 +96,7 @@ CosimTiming cosim(bool traci, const config::TrafficConfig& cfg, const std::strin
   if (traci && server.empty()) throw std::runtime_error("cannot find the TraCI sumo process");
   const double s0 = traci ? pidCpu(server) : 0.0;
   const double c0 = processCpu();
+  const traffic::sumo::SourceTimes in0 = src->times();
   const auto t0 = Clock::now();
   while (src->time() < kMeasured) {
     src->advance(cfg.step_length_s);
@@ -123,7 +108,9 @@ CosimTiming cosim(bool traci, const config::TrafficConfig& cfg, const std::strin
   }
   const double total = secondsSince(t0);
   const double cpu = processCpu() - c0 + (traci ? pidCpu(server) - s0 : 0.0);
-  return {1e3 * total / double(steps), 1e3 * cpu / double(steps), 1e3 * occSeconds / double(steps), stats.meanVehicles()};
+  const double per = 1e3 / double(steps);
+  return {total * per, cpu * per, (src->times().step_s - in0.step_s) * per, (src->times().read_s - in0.read_s) * per,
+          occSeconds * per, stats.meanVehicles()};
 }
 
 static bench::Register traffic("traffic", [](bench::Report& rep) {
@@ -137,39 +124,77 @@ static bench::Register traffic("traffic", [](bench::Report& rep) {
   traffic::sumo::writeBridgeRoutes(net, cfg, cfg.flow_per_lane_vph[size_t(config::Density::High)], routes);
 
   const double steps = kMeasured / cfg.step_length_s;
-  // Best of kRepeats, alternating stand-alone and embedded runs so both see the same machine load.
-  double sumoStepMs = 1e300, sumoCpuMs = 1e300;
-  CosimTiming embedded{1e300, 1e300, 0.0, 0.0};
+  // Each repeat runs stand-alone SUMO, the embedded co-sim and the TraCI co-sim back to back, so
+  // the three sides of a ratio see the same machine load; a ratio is the median of its repeats.
+  std::vector<double> sumoMs, sumoCpu, embMs, embCpu, embSumo, embRead, occMs, traciMs, traciCpu;
+  std::vector<double> overhead, overheadCpu, traciRatio, traciRatioCpu, speedup, speedupCpu, vehicles;
   for (int r = 0; r < kRepeats; ++r) {
-    const Timing full = sumoRun(net, routes, kWarmup + kMeasured), warm = sumoRun(net, routes, kWarmup);
-    sumoStepMs = std::min(sumoStepMs, 1e3 * (full.wall - warm.wall) / steps);
-    sumoCpuMs = std::min(sumoCpuMs, 1e3 * (full.cpu - warm.cpu) / steps);
+    const bench::Timing full = bench::sumoRun(net, routes, cfg.step_length_s, kSeed, kWarmup + kMeasured),
+                       warm = bench::sumoRun(net, routes, cfg.step_length_s, kSeed, kWarmup);
+    const double s = 1e3 * (full.wall - warm.wall) / steps, sc = 1e3 * (full.cpu - warm.cpu) / steps;
     const CosimTiming e = cosim(false, cfg, net);
-    if (e.step_ms < embedded.step_ms) embedded = {e.step_ms, embedded.cpu_ms, e.occupancy_ms, e.vehicles};
-    embedded.cpu_ms = std::min(embedded.cpu_ms, e.cpu_ms);
+    const CosimTiming t = cosim(true, cfg, net);
+    sumoMs.push_back(s), sumoCpu.push_back(sc);
+    embMs.push_back(e.step_ms), embCpu.push_back(e.cpu_ms), embSumo.push_back(e.sumo_ms), embRead.push_back(e.read_ms);
+    occMs.push_back(e.occupancy_ms), vehicles.push_back(e.vehicles);
+    traciMs.push_back(t.step_ms), traciCpu.push_back(t.cpu_ms);
+    overhead.push_back(e.step_ms / s - 1.0), overheadCpu.push_back(e.cpu_ms / sc - 1.0);
+    traciRatio.push_back(t.step_ms / s), traciRatioCpu.push_back(t.cpu_ms / sc);
+    speedup.push_back(t.step_ms / e.step_ms), speedupCpu.push_back(t.cpu_ms / e.cpu_ms);
   }
-  const CosimTiming traci = cosim(true, cfg, net);
   std::filesystem::remove_all(dir);
 
-  const std::string where = "\"net\":\"sumo_scenarios/bridge\",\"density\":\"high\"";
+  const std::string where = "\"net\":\"sumo_scenarios/bridge\",\"density\":\"high\",\"repeats\":" + std::to_string(kRepeats);
+  const std::string ratio = ",\"what_ratio\":\"median over the repeats of the ratio within each repeat\"";
   // Wall time is what a user waits for; CPU time is the same work without the share other
-  // processes take of a busy machine (TraCI: client + server process).
-  rep.figure("traffic.sumo_step_ms", sumoStepMs, "ms", where + ",\"what\":\"stand-alone sumo, same routes, wall\"");
-  rep.figure("traffic.sumo_step_cpu_ms", sumoCpuMs, "ms", where + ",\"what\":\"stand-alone sumo, same routes, CPU\"");
-  rep.figure("traffic.embedded_step_ms", embedded.step_ms, "ms",
-             where + ",\"mean_vehicles_on_deck\":" + std::to_string(embedded.vehicles));
-  rep.figure("traffic.embedded_step_cpu_ms", embedded.cpu_ms, "ms", where);
-  rep.figure("traffic.traci_step_ms", traci.step_ms, "ms", where + ",\"mean_vehicles_on_deck\":" + std::to_string(traci.vehicles));
-  rep.figure("traffic.traci_step_cpu_ms", traci.cpu_ms, "ms", where + ",\"what\":\"client + sumo server\"");
-  rep.figure("traffic.occupancy_ms", embedded.occupancy_ms, "ms", where);
-  rep.figure("traffic.occupancy_overhead", embedded.occupancy_ms / sumoStepMs, "ratio",
+  // processes take of a busy machine (TraCI: client + server process). Medians of the repeats.
+  rep.figure("traffic.sumo_step_ms", median(sumoMs), "ms", where + ",\"what\":\"stand-alone sumo, same routes, wall\"");
+  rep.figure("traffic.sumo_step_cpu_ms", median(sumoCpu), "ms", where + ",\"what\":\"stand-alone sumo, same routes, CPU\"");
+  rep.figure("traffic.embedded_step_ms", median(embMs), "ms",
+             where + ",\"mean_vehicles_on_deck\":" + std::to_string(median(vehicles)));
+  rep.figure("traffic.embedded_step_cpu_ms", median(embCpu), "ms", where);
+  rep.figure("traffic.embedded_sumo_ms", median(embSumo), "ms", where + ",\"what\":\"of the embedded step: SumoClient::step (libsumo)\"");
+  rep.figure("traffic.embedded_read_ms", median(embRead), "ms", where + ",\"what\":\"of the embedded step: vehicle data and footprints\"");
+  rep.figure("traffic.traci_step_ms", median(traciMs), "ms", where);
+  rep.figure("traffic.traci_step_cpu_ms", median(traciCpu), "ms", where + ",\"what\":\"client + sumo server\"");
+  rep.figure("traffic.occupancy_ms", median(occMs), "ms", where);
+  rep.figure("traffic.occupancy_overhead", median(occMs) / median(sumoMs), "ratio",
              "\"ratio_to\":\"traffic.sumo_step_ms\",\"target_max\":0.25");
-  rep.figure("traffic.cosim_overhead", (embedded.step_ms - sumoStepMs) / sumoStepMs, "ratio",
-             "\"ratio_to\":\"traffic.sumo_step_ms\",\"target_max\":0.25,\"what\":\"embedded co-sim step (SUMO + vehicle data + occupancy) over SUMO alone, minus 1, wall\"");
-  rep.figure("traffic.cosim_overhead_cpu", (embedded.cpu_ms - sumoCpuMs) / sumoCpuMs, "ratio",
-             "\"ratio_to\":\"traffic.sumo_step_cpu_ms\",\"target_max\":0.25,\"what\":\"as cosim_overhead, CPU time\"");
-  rep.figure("traffic.embedded_speedup_vs_traci", traci.step_ms / embedded.step_ms, "x", "\"target_min\":5,\"what\":\"wall\"");
-  rep.figure("traffic.embedded_speedup_vs_traci_cpu", traci.cpu_ms / embedded.cpu_ms, "x", "\"target_min\":5,\"what\":\"CPU\"");
+  rep.figure("traffic.cosim_overhead", median(overhead), "ratio",
+             "\"ratio_to\":\"traffic.sumo_step_ms\",\"target_max\":0.15,\"what\":\"embedded co-sim step (SUMO + vehicle data + occupancy) over SUMO alone, minus 1, wall\"" + ratio);
+  rep.figure("traffic.cosim_overhead_cpu", median(overheadCpu), "ratio",
+             "\"ratio_to\":\"traffic.sumo_step_cpu_ms\",\"target_max\":0.15,\"what\":\"as cosim_overhead, CPU time\"" + ratio);
+  rep.figure("traffic.traci_over_sumo", median(traciRatio), "x",
+             "\"ratio_to\":\"traffic.sumo_step_ms\",\"target_max\":1.8,\"what\":\"TraCI co-sim step over SUMO alone, wall\"" + ratio);
+  rep.figure("traffic.traci_over_sumo_cpu", median(traciRatioCpu), "x",
+             "\"ratio_to\":\"traffic.sumo_step_cpu_ms\",\"target_max\":1.8,\"what\":\"as traci_over_sumo, CPU of client + server\"" + ratio);
+  rep.figure("traffic.embedded_speedup_vs_traci", median(speedup), "x", "\"target_min\":5,\"what\":\"wall\"" + ratio);
+  rep.figure("traffic.embedded_speedup_vs_traci_cpu", median(speedupCpu), "x", "\"target_min\":5,\"what\":\"CPU\"" + ratio);
 });
 
 }  // namespace
+
+namespace shm::bench {
+
+namespace {
+
+// CPU seconds of the waited-for children (user + system).
+double childrenCpu() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+}  // namespace
+
+Timing sumoRun(const std::string& net, const std::string& routes, double step_s, std::uint64_t seed, double end_s) {
+  const std::string cmd = "sumo -n " + net + " -r " + routes + " --step-length " + core::significant(step_s, 12) +
+                          " --seed " + std::to_string(seed % 2147483648ULL) + " --begin 0 --end " +
+                          core::significant(end_s, 12) + " --no-step-log --no-warnings --duration-log.disable > /dev/null 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = childrenCpu();
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("sumo failed: " + cmd);
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), childrenCpu() - c0};
+}
+
+}  // namespace shm::bench

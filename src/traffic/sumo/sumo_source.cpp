@@ -10,6 +10,7 @@
 #include "traffic/sumo/sumo_call.hpp"
 #include "traffic/sumo/sumo_client.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,8 @@
 
 namespace shm::traffic::sumo {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 /// A temporary folder removed with its contents when the owner goes.
 class TempDir {
@@ -67,6 +70,7 @@ public:
   const std::vector<Footprint>& footprints() const override { return footprints_; }
   double stepLength() const override { return step_; }
   const core::BridgeGeometry& geometry() const override { return watch_.deck; }
+  const SourceTimes& times() const override { return times_; }
 
 private:
   void close() {
@@ -143,12 +147,12 @@ private:
         for (long i = 0; i < n; ++i) {
           fixed_->keep(*client_, near_, step_, length);
           ++steps_;
-          client_->step(1, double(steps_) * step_);
+          timedStep(1);
           refresh();
         }
       } else {
         steps_ += n;
-        client_->step(n, double(steps_) * step_);
+        timedStep(n);
         refresh();
       }
     } catch (const core::Error&) {
@@ -158,6 +162,12 @@ private:
       throw core::Error("traffic", std::string(client_->name()) + ": SUMO step " + std::to_string(steps_) + " (t = " +
                                        core::significant(double(steps_) * step_, 12) + " s): " + firstLine(e.what()));
     }
+  }
+
+  void timedStep(long n) {
+    const auto t0 = Clock::now();
+    client_->step(n, double(steps_) * step_);
+    times_.step_s += std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
   /// Length and width of a vehicle type, read once per type. A type longer than the current reach
@@ -181,6 +191,7 @@ private:
   }
 
   void refresh() {
+    const auto t0 = Clock::now();
     client_->vehicles(near_);
     footprints_.clear();
     for (const VehicleState& v : near_) {
@@ -197,6 +208,7 @@ private:
       widen_ = false;
       client_->watch(watch_);
     }
+    times_.read_s += std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
   std::unique_ptr<SumoClient> client_;
@@ -211,6 +223,7 @@ private:
   std::vector<Footprint> footprints_;
   std::map<std::string, Size> sizes_;
   bool widen_ = false;
+  SourceTimes times_;
 };
 
 // libtraci prints "Could not connect ... Retrying" on stdout while SUMO opens its port; that is

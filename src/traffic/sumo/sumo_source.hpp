@@ -18,10 +18,18 @@
 
 namespace shm::traffic::sumo {
 
+/// Wall time a source spent over its life, warm-up included, s (for the benchmark's split).
+struct SourceTimes {
+  double step_s = 0.0;  ///< SumoClient::step: SUMO's own simulation steps
+  double read_s = 0.0;  ///< vehicle data from SUMO and their footprints
+};
+
 class SumoSource : public TrafficSource {
 public:
   /// The deck as read from the net SUMO runs.
   virtual const core::BridgeGeometry& geometry() const = 0;
+  /// Where the time went so far.
+  virtual const SourceTimes& times() const = 0;
 };
 
 /// Embedded libsumo source; one per process at a time (core::Error otherwise).
