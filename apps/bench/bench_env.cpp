@@ -1,9 +1,15 @@
-// Env benchmark (issue 5): inspection steps per second with live SUMO (embedded libsumo, the
-// shipped 800 m x 600 m bridge at high density) and Canny in the loop, on the paper's camera
+// Env benchmark (issues 5 and 16): inspection steps per second with live SUMO (embedded libsumo,
+// the shipped 800 m x 600 m bridge at high density) and Canny in the loop, on the paper's camera
 // (100 m footprint, 512 x 512 frames), with the wall time split between SUMO, occupancy and
 // footprints, rendering, detection and bookkeeping. The lawnmower flies, so the mix of moves
 // (8 SUMO steps each) and pauses (1 step) is the one a survey at rush hour really has.
-// Episodes run back to back through one SUMO run (warm-up paid once). Target: >= 500 steps/s.
+// Episodes run back to back through one SUMO run (warm-up paid once, outside the timing).
+//
+// Each repeat runs the env, then stand-alone `sumo` on the same routes and seed over the same
+// simulated seconds, back to back; a ratio is the median over the repeats of its value within
+// each. env_sumo_over_standalone: TrafficSource::advance per env step over stand-alone SUMO for
+// the same simulated time (target <= 1.15). env_steps_fraction_of_bound: env steps/s over the
+// bound 1 / (stand-alone SUMO + render + detect + occupancy per step) (target >= 0.9).
 
 #include "bench.hpp"
 
@@ -12,19 +18,29 @@
 #include "env/inspection_env.hpp"
 #include "env/lawnmower.hpp"
 #include "traffic/continuing.hpp"
+#include "traffic/sumo/net_reader.hpp"
+#include "traffic/sumo/sumo_source.hpp"
 #include "traffic/traffic.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 namespace {
 
 using namespace shm;
+using bench::median;
 using Clock = std::chrono::steady_clock;
 
-constexpr long kSteps = 3000;  // measured steps (over as many episodes as that takes)
+constexpr long kSteps = 1000;  // measured steps per repeat (over as many episodes as that takes)
+constexpr int kRepeats = 3;
+constexpr std::uint64_t kSeed = 42;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -36,6 +52,62 @@ double processCpu() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
+env::PhaseTimes minus(const env::PhaseTimes& a, const env::PhaseTimes& b) {
+  return {a.traffic - b.traffic, a.occupancy - b.occupancy, a.render - b.render,
+          a.detect - b.detect,   a.bookkeeping - b.bookkeeping, a.steps - b.steps};
+}
+
+struct EnvRun {
+  double wall_s = 0.0, cpu_s = 0.0, policy_s = 0.0;  // over the measured steps, resets left out
+  env::PhaseTimes phases;                          // over the measured steps
+  traffic::sumo::SourceTimes source;               // inside the SUMO source, over the measured steps
+  long steps = 0, moves = 0, sumo_steps = 0, episodes = 0;
+  double vehicles = 0.0, reset_s = 0.0;
+};
+
+EnvRun runEnv(const config::Settings& s, const std::string& net) {
+  traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, kSeed, {}});
+  const auto* sumo = dynamic_cast<const traffic::sumo::SumoSource*>(live.source.get());
+  if (!sumo) throw std::runtime_error("the env benchmark needs the embedded SUMO source");
+  env::InspectionEnv env(s, live.geometry, traffic::continuingFactory(*live.source),
+                         std::make_shared<detect::CannyDetector>(s.detect.canny));
+  env::LawnmowerPolicy mower(env);
+  core::Rng rng(1);
+  EnvRun r;
+  env::PhaseTimes inResets;
+  rl::Observation obs;
+  const traffic::sumo::SourceTimes src0 = sumo->times();
+  const auto start = Clock::now();
+  const double cpu0 = processCpu();
+  double resetCpu = 0.0;
+  while (r.steps < kSteps) {
+    const env::PhaseTimes p0 = env.phaseTimes();
+    const auto r0 = Clock::now();
+    const double c0 = processCpu();
+    obs = env.reset(std::uint64_t(r.episodes + 1));
+    r.reset_s += secondsSince(r0);
+    resetCpu += processCpu() - c0;
+    inResets = minus(env.phaseTimes(), minus(p0, inResets));
+    ++r.episodes;
+    while (!env.done() && r.steps < kSteps) {
+      const auto a0 = Clock::now();
+      const int a = mower.act(obs, env.actionMask(), rng);
+      r.policy_s += secondsSince(a0);
+      const double t0 = live.source->time();
+      obs = env.step(a).observation;
+      r.sumo_steps += std::lround((live.source->time() - t0) / live.source->stepLength());
+      ++r.steps;
+      r.moves += env.lastStep().control.action != env::Action::Pause;
+      r.vehicles += double(env.traffic().footprints().size());
+    }
+  }
+  r.wall_s = secondsSince(start) - r.reset_s;
+  r.cpu_s = processCpu() - cpu0 - resetCpu;
+  r.phases = minus(env.phaseTimes(), inResets);
+  r.source = {sumo->times().step_s - src0.step_s, sumo->times().read_s - src0.read_s};
+  return r;
+}
+
 static bench::Register envSteps("env_steps", [](bench::Report& rep) {
   setenv("SUMO_HOME", "/usr/share/sumo", 0);  // libsumo finds its data files through it
   config::Settings s;
@@ -43,57 +115,61 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
   s.cracks.count = 10;
   s.cracks.false_count = 0;  // expansion joints find no room on the 16 m strips of this deck (deck issue)
   const std::string net = std::string(SHM_SOURCE_DIR) + "/sumo_scenarios/bridge/bridge.net.xml";
-  traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, 42, {}});
-  env::InspectionEnv env(s, live.geometry, traffic::continuingFactory(*live.source),
-                         std::make_shared<detect::CannyDetector>(s.detect.canny));
-  env::LawnmowerPolicy mower(env);
-  core::Rng rng(1);
+  const auto dir = std::filesystem::temp_directory_path() / ("shm-bench-env-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string routes = (dir / "bridge.high.rou.xml").string();
+  traffic::sumo::writeBridgeRoutes(net, s.traffic, s.traffic.flow_per_lane_vph[size_t(s.traffic.density)], routes);
 
-  double reset_s = 0.0, reset_cpu = 0.0, policy_s = 0.0;
+  std::vector<double> perS, perCpuS, stepMs, sumoStepsPer, sumoMs, clientMs, readMs, occMs, renderMs, detectMs, bookMs,
+      resetMs, standaloneMs, overStandalone, fractionOfBound, vehicles;
   long steps = 0, moves = 0, episodes = 0;
-  double vehicles = 0.0;
-  rl::Observation obs;
-  const auto start = Clock::now();
-  const double cpu0 = processCpu();
-  while (steps < kSteps) {
-    const auto r0 = Clock::now();
-    const double c0 = processCpu();
-    obs = env.reset(std::uint64_t(episodes + 1));
-    reset_s += secondsSince(r0);
-    reset_cpu += processCpu() - c0;
-    ++episodes;
-    while (!env.done() && steps < kSteps) {
-      const auto p0 = Clock::now();
-      const int a = mower.act(obs, env.actionMask(), rng);
-      policy_s += secondsSince(p0);
-      obs = env.step(a).observation;
-      ++steps;
-      moves += env.lastStep().control.action != env::Action::Pause;
-      vehicles += double(env.traffic().footprints().size());
-    }
+  for (int k = 0; k < kRepeats; ++k) {
+    const EnvRun r = runEnv(s, net);
+    // The env's traffic ran from the end of warm-up for r.sumo_steps steps: SUMO alone over the same span.
+    const double warm = s.traffic.warmup_s, step = s.traffic.step_length_s;
+    const bench::Timing full = bench::sumoRun(net, routes, step, kSeed, warm + double(r.sumo_steps) * step),
+                        before = bench::sumoRun(net, routes, step, kSeed, warm);
+    const double standalone = full.wall - before.wall;
+    const double n = double(r.steps), per = 1000.0 / n;
+    const env::PhaseTimes& t = r.phases;
+    perS.push_back(n / r.wall_s), perCpuS.push_back(n / r.cpu_s), stepMs.push_back(r.wall_s * per);
+    sumoStepsPer.push_back(double(r.sumo_steps) / n);
+    sumoMs.push_back(t.traffic * per), clientMs.push_back(r.source.step_s * per), readMs.push_back(r.source.read_s * per);
+    occMs.push_back(t.occupancy * per), renderMs.push_back(t.render * per), detectMs.push_back(t.detect * per);
+    bookMs.push_back((t.bookkeeping + r.policy_s) * per), resetMs.push_back(1000.0 * r.reset_s / double(r.episodes));
+    standaloneMs.push_back(standalone * per);
+    overStandalone.push_back(t.traffic / standalone);
+    fractionOfBound.push_back((n / r.wall_s) / (n / (standalone + t.render + t.detect + t.occupancy)));
+    vehicles.push_back(r.vehicles / n);
+    steps += r.steps, moves += r.moves, episodes += r.episodes;
   }
-  const double total = secondsSince(start) - reset_s;
-  const double cpu = processCpu() - cpu0 - reset_cpu;
-  const env::PhaseTimes& t = env.phaseTimes();
-  // The phase times also hold the reset frames; per-step shares use the step count alone.
-  const double per = 1000.0 / double(steps);
-  const std::string where = "\"net\":\"bridge\",\"density\":\"high\",\"detector\":\"canny\",\"frame_px\":512,\"steps\":" +
-                            std::to_string(steps) + ",\"moves\":" + std::to_string(moves) +
-                            ",\"mean_vehicles_on_deck\":" + std::to_string(vehicles / double(steps));
-  rep.figure("env_steps_per_s", double(steps) / total, "steps/s", where + ",\"target\":500");
-  rep.figure("env_steps_per_cpu_s", double(steps) / cpu, "steps/s", "\"what\":\"per CPU second of this process\"");
-  rep.figure("env_step_ms", 1000.0 * total / double(steps), "ms", where);
-  const long per_move = traffic::stepsFor(env.deck().grid.cell_m / s.uav.max_speed_mps, live.source->stepLength());
-  rep.figure("env_sumo_steps_per_step", double(moves * per_move + (steps - moves)) / double(steps), "steps",
+  std::filesystem::remove_all(dir);
+
+  const std::string where = "\"net\":\"bridge\",\"density\":\"high\",\"detector\":\"canny\",\"frame_px\":512,\"repeats\":" +
+                            std::to_string(kRepeats) + ",\"steps\":" + std::to_string(steps) + ",\"moves\":" +
+                            std::to_string(moves) + ",\"mean_vehicles_on_deck\":" + std::to_string(median(vehicles));
+  const std::string ratio = ",\"what_ratio\":\"median over the repeats of the ratio within each repeat\"";
+  rep.figure("env_steps_per_s", median(perS), "steps/s", where + ",\"target\":500");
+  rep.figure("env_steps_per_cpu_s", median(perCpuS), "steps/s", "\"what\":\"per CPU second of this process\"");
+  rep.figure("env_step_ms", median(stepMs), "ms", where);
+  rep.figure("env_sumo_steps_per_step", median(sumoStepsPer), "steps",
              "\"what\":\"SUMO steps per env step: a move flies one cell (100 m at 25 m/s = 8 steps), a pause 1\"");
-  rep.figure("env_sumo_ms", t.traffic * per, "ms", "\"what\":\"TrafficSource::advance per step (libsumo)\"");
-  rep.figure("env_occupancy_ms", t.occupancy * per, "ms", "\"what\":\"occupancy raster, cells, vehicles in view\"");
-  rep.figure("env_render_ms", t.render * per, "ms", "\"what\":\"512 x 512 frame\"");
-  rep.figure("env_detect_ms", t.detect * per, "ms", "\"what\":\"Canny on the frame\"");
-  rep.figure("env_bookkeeping_ms", (t.bookkeeping + policy_s) * per, "ms",
+  rep.figure("env_sumo_ms", median(sumoMs), "ms", "\"what\":\"TrafficSource::advance per step (libsumo)\"");
+  rep.figure("env_sumo_client_ms", median(clientMs), "ms", "\"what\":\"of env_sumo_ms: SumoClient::step, SUMO itself\"");
+  rep.figure("env_sumo_read_ms", median(readMs), "ms", "\"what\":\"of env_sumo_ms: vehicle data and footprints\"");
+  rep.figure("env_standalone_sumo_ms", median(standaloneMs), "ms",
+             "\"what\":\"stand-alone sumo per env step, same routes, seed and simulated seconds\"");
+  rep.figure("env_occupancy_ms", median(occMs), "ms", "\"what\":\"occupancy raster, cells, vehicles in view\"");
+  rep.figure("env_render_ms", median(renderMs), "ms", "\"what\":\"512 x 512 frame\"");
+  rep.figure("env_detect_ms", median(detectMs), "ms", "\"what\":\"Canny on the frame\"");
+  rep.figure("env_bookkeeping_ms", median(bookMs), "ms",
              "\"what\":\"rule, coverage, dedupe, matching, reward, observation, lawnmower\"");
-  rep.figure("env_reset_ms", 1000.0 * reset_s / double(episodes), "ms",
+  rep.figure("env_reset_ms", median(resetMs), "ms",
              "\"what\":\"features, 4096 x 3072 texture, first frame\",\"episodes\":" + std::to_string(episodes));
+  rep.figure("env_sumo_over_standalone", median(overStandalone), "ratio",
+             "\"target_max\":1.15,\"what\":\"env_sumo_ms over env_standalone_sumo_ms\"" + ratio);
+  rep.figure("env_steps_fraction_of_bound", median(fractionOfBound), "ratio",
+             "\"target_min\":0.9,\"what\":\"env steps/s over 1 / (stand-alone sumo + render + detect + occupancy per step)\"" + ratio);
 });
 
 }  // namespace
