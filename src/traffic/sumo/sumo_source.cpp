@@ -11,6 +11,7 @@
 #include "traffic/sumo/sumo_call.hpp"
 #include "traffic/sumo/sumo_client.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +21,8 @@
 
 namespace shm::traffic::sumo {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 /// A temporary folder removed with its contents when the owner goes.
 class TempDir {
@@ -68,6 +71,7 @@ public:
   const std::vector<Footprint>& footprints() const override { return footprints_; }
   double stepLength() const override { return step_; }
   const core::BridgeGeometry& geometry() const override { return watch_.deck; }
+  const SourceTimes& times() const override { return times_; }
 
 private:
   void close() {
@@ -145,14 +149,14 @@ private:
           fixed_->keep(*client_, near_, step_, length);
           ++steps_;
           watchdog_.guard(client_->name(), steps_, double(steps_) * step_, 1, [&] {
-            client_->step(1, double(steps_) * step_);
+            timedStep(1);
             refresh();
           });
         }
       } else {
         steps_ += n;
         watchdog_.guard(client_->name(), steps_, double(steps_) * step_, n, [&] {
-          client_->step(n, double(steps_) * step_);
+          timedStep(n);
           refresh();
         });
       }
@@ -163,6 +167,12 @@ private:
       throw core::Error("traffic", std::string(client_->name()) + ": SUMO step " + std::to_string(steps_) + " (t = " +
                                        core::significant(double(steps_) * step_, 12) + " s): " + firstLine(e.what()));
     }
+  }
+
+  void timedStep(long n) {
+    const auto t0 = Clock::now();
+    client_->step(n, double(steps_) * step_);
+    times_.step_s += std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
   /// Length and width of a vehicle type, read once per type. A type longer than the current reach
@@ -186,6 +196,7 @@ private:
   }
 
   void refresh() {
+    const auto t0 = Clock::now();
     client_->vehicles(near_);
     footprints_.clear();
     for (const VehicleState& v : near_) {
@@ -202,6 +213,7 @@ private:
       widen_ = false;
       client_->watch(watch_);
     }
+    times_.read_s += std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
   std::unique_ptr<SumoClient> client_;
@@ -217,6 +229,7 @@ private:
   std::map<std::string, Size> sizes_;
   bool widen_ = false;
   StepWatchdog watchdog_;           ///< ends the run when SUMO stops answering
+  SourceTimes times_;               ///< time in SUMO's step and in the vehicle read, s
 };
 
 // libtraci prints "Could not connect ... Retrying" on stdout while SUMO opens its port; that is
