@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "env/lawnmower.hpp"
 #include "experiment/env_factory.hpp"
+#include "experiment/gui_view.hpp"
 #include "rl/policy_file.hpp"
 
 #include <cmath>
@@ -101,7 +102,8 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const
 
   CellResult result{spec, {}};
   for (int i = 0; i < spec.episodes; ++i) {
-    result.episodes.push_back(env::runEpisode(env, *policy, episodeSeed(s.seed, i), i == 0 ? onFrame : env::FrameCallback{}));
+    result.episodes.push_back(env::runEpisode(env, *policy, episodeSeed(s.seed, i),
+                                              withGuiView(s.traffic.gui, i == 0 ? onFrame : env::FrameCallback{})));
     if (onEnv) onEnv(env, result.episodes.back(), i);
     if (onEpisode) onEpisode(i + 1, result.episodes.back());
   }

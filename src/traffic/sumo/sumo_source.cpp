@@ -79,6 +79,8 @@ private:
     const std::vector<NetEdge> edges = readNetEdges(run.net);
     std::vector<std::string> cmd{binary, "-n", run.net};
     cmd.insert(cmd.end(), quietOptions().begin(), quietOptions().end());
+    // sumo-gui runs without a click on Play and closes with the run.
+    if (cfg.gui) cmd.insert(cmd.end(), {"--start", "--quit-on-end"});
     sumoCall("SUMO could not load " + run.net, [&] {
       client_->start(cmd);
       return 0;
@@ -105,6 +107,7 @@ private:
     std::vector<std::string> args{"-n", run.net, "-r", joined, "--step-length", core::significant(step_, 12),
                                   "--seed", std::to_string(run.seed % 2147483648ULL), "--begin", "0"};
     args.insert(args.end(), quietOptions().begin(), quietOptions().end());
+    if (cfg.gui) args.insert(args.end(), {"--start", "--quit-on-end"});
     if (!cfg.fcd_output.empty()) args.insert(args.end(), {"--fcd-output", cfg.fcd_output, "--precision", "6"});
     if (fixed_) args.insert(args.end(), {"--collision.action", "none", "--time-to-teleport", "-1"});
     sumoCall("SUMO could not load the routes", [&] {
