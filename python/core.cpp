@@ -238,6 +238,11 @@ std::pair<int, int> spaceSizes(const std::string& config, const std::vector<std:
   return {env::ObservationLayout{s.env.obs_window, s.env.obs_coarse}.size(), env::kNumActions};
 }
 
+// The traffic backend ("libsumo", "traci", "fcd", "none") `config` and `kv` select.
+std::string trafficBackend(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
+  return config::toString(settingsOf(config, kv).traffic.backend);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -272,6 +277,7 @@ PYBIND11_MODULE(_core, m) {
            py::arg("observation_size"), py::arg("num_actions"), py::arg("hidden"), py::arg("greedy"), py::arg("seed"))
       .def("act", &CorePolicy::act, py::arg("obs"), py::arg("mask"));
   m.def("space_sizes", &spaceSizes, py::arg("config"), py::arg("overrides"));
+  m.def("traffic_backend", &trafficBackend, py::arg("config"), py::arg("overrides"));
   m.def("train", &train, py::arg("net"), py::arg("config"), py::arg("overrides"), py::arg("steps"), py::arg("out_dir"),
         py::arg("traffic_mode"), py::arg("eval_episodes"), py::arg("resume"), py::arg("callback"));
 }

@@ -1,15 +1,20 @@
 """VectorEnv: n BridgeInspectionEnvs stepped together, Gymnasium's vector API.
 
-libsumo holds one simulation per process and is not thread-safe, so every sub-env lives in a worker
-process of its own; observations, rewards, end flags and masks come back through shared memory
-(one batched numpy array each, written in place by the workers), the per-env info through a pipe.
-Autoreset follows Gymnasium's default, next-step: the step after a sub-env's episode ended resets it
-(its action is ignored) and returns the new episode's first observation with reward 0. ``info`` is
-Gymnasium's batched dict: per key an array over the envs and a boolean "_key" array saying which
-envs set it. A worker that dies raises one RuntimeError naming it and its exit code.
+libsumo holds one simulation per process and is not thread-safe, so sub-envs with live SUMO traffic
+live in worker processes of their own; observations, rewards, end flags and masks come back through
+shared memory (one batched numpy array each, written in place by the workers), the per-env info
+through a pipe. Sub-envs that need no SUMO after they are made (traffic_mode="recorded": SUMO ran
+once, when the env was made; "continuing" with traffic__backend "none" or "fcd") run in threads of
+this process instead: the C++ step releases the GIL, so they step side by side without pipes.
+``backend="auto"`` picks threads exactly then. Autoreset follows Gymnasium's default, next-step: the step after a
+sub-env's episode ended resets it (its action is ignored) and returns the new episode's first
+observation with reward 0. ``info`` is Gymnasium's batched dict: per key an array over the envs and
+a boolean "_key" array saying which envs set it. A worker that dies raises one RuntimeError naming
+it and its exit code.
 """
 import multiprocessing as mp
 import traceback
+from concurrent.futures import ThreadPoolExecutor
 from multiprocessing import shared_memory
 
 import numpy as np
@@ -20,59 +25,92 @@ from .spaces import HAVE_GYMNASIUM, Box, Discrete, gymnasium
 
 _Base = gymnasium.vector.VectorEnv if HAVE_GYMNASIUM else object
 
+BACKENDS = ("auto", "processes", "threads")
+
 
 def _env_settings(kwargs):
     """The keyword arguments that are config settings (not net, config, render or traffic mode)."""
     return {k: v for k, v in kwargs.items() if k not in ("net", "config", "render_mode", "traffic_mode")}
 
 
+def _run(env, index, cmd, arg, arrays):
+    """One command ("reset" with a seed, "step" with an action) of sub-env ``index``: its results
+    into row ``index`` of the batched arrays; returns its info without the mask."""
+    obs, rew, term, trunc, mask = arrays
+    if cmd == "reset":
+        o, info = env.reset(seed=arg)
+        r, te, tr = 0.0, False, False
+    else:
+        o, r, te, tr, info = env.step(arg)
+    obs[index] = o
+    rew[index], term[index], trunc[index] = r, te, tr
+    mask[index] = info.pop("action_mask")
+    return info
+
+
 def _worker(index, kwargs, names, shapes, pipe):
     shms = [shared_memory.SharedMemory(name=n) for n in names]
-    obs, rew, term, trunc, mask = (np.ndarray(s, dtype=d, buffer=m.buf) for m, (s, d) in zip(shms, shapes))
+    arrays = [np.ndarray(s, dtype=d, buffer=m.buf) for m, (s, d) in zip(shms, shapes)]
     try:
         env = BridgeInspectionEnv(**kwargs)
         pipe.send(("ready", None))
         while True:
             cmd, arg = pipe.recv()
-            if cmd == "reset":
-                o, info = env.reset(seed=arg)
-                r, te, tr = 0.0, False, False
-            elif cmd == "step":
-                o, r, te, tr, info = env.step(arg)
-            else:
+            if cmd not in ("reset", "step"):
                 break
-            obs[index] = o
-            rew[index], term[index], trunc[index] = r, te, tr
-            mask[index] = info.pop("action_mask")
-            pipe.send(("ok", info))
+            pipe.send(("ok", _run(env, index, cmd, arg, arrays)))
         env.close()
     except KeyboardInterrupt:
         pass
     except Exception as e:  # reported to the parent as one error
         pipe.send(("error", f"{type(e).__name__}: {e}\n{traceback.format_exc()}"))
     finally:
-        del obs, rew, term, trunc, mask
+        del arrays
         for m in shms:
             m.close()
         pipe.close()
 
 
+def needs_sumo(kwargs):
+    """Whether the envs ``kwargs`` describe call SUMO (one simulation per process, not thread-safe)
+    after they are made: per-episode traffic starts SUMO, or reads the net through it, at every
+    reset; continuing live traffic steps it. Recorded traffic ran SUMO once, when the env was made."""
+    mode = kwargs.get("traffic_mode", "per-episode")
+    if mode == "recorded":
+        return False
+    if mode == "per-episode":
+        return True
+    backend = _core.traffic_backend(kwargs.get("config") or "", config_overrides(**_env_settings(kwargs)))
+    return backend not in ("none", "fcd")
+
+
 class VectorEnv(_Base):
-    """``n`` sub-envs built with ``BridgeInspectionEnv(**kwargs)``, each in its own worker process.
+    """``n`` sub-envs built with ``BridgeInspectionEnv(**kwargs)``, each in a worker process or, for
+    traffic that needs no live SUMO, a thread of this process (``backend``: "auto", "processes",
+    "threads"; the choice is ``self.backend``).
 
     ``reset(seed=s)`` seeds sub-env i with s + i (Gymnasium's convention for an int seed).
     """
 
     metadata = {"autoreset_mode": "NextStep"}
 
-    def __init__(self, n, **kwargs):
+    def __init__(self, n, backend="auto", **kwargs):
+        self._closed = True
         if int(n) < 1:
             raise ValueError(f"n={n!r}: needs at least one env")
         if kwargs.get("render_mode") not in (None,):
             raise ValueError("VectorEnv renders nothing: leave render_mode unset")
+        if backend not in BACKENDS:
+            raise ValueError(f"backend={backend!r}: must be one of {', '.join(BACKENDS)}")
         self.num_envs = int(n)
         # Sizes (and the settings' validity) from the config alone: no SUMO in this process.
         n_obs, n_act = _core.space_sizes(kwargs.get("config") or "", config_overrides(**_env_settings(kwargs)))
+        live = needs_sumo(kwargs)
+        if backend == "threads" and live:
+            raise ValueError(f"backend='threads': traffic_mode={kwargs.get('traffic_mode', 'per-episode')!r} "
+                             "calls SUMO while the envs run, and SUMO is one simulation per process and not "
+                             "thread-safe; use backend='processes', or traffic_mode='recorded'")
+        self.backend = backend if backend != "auto" else ("processes" if live else "threads")
         self.single_observation_space = Box(0.0, 1.0, shape=(n_obs,), dtype=np.float32)
         self.single_action_space = Discrete(n_act)
         self.observation_space = Box(0.0, 1.0, shape=(self.num_envs, n_obs), dtype=np.float32)
@@ -81,19 +119,35 @@ class VectorEnv(_Base):
             mode = getattr(gymnasium.vector, "AutoresetMode", None)  # gymnasium >= 1.0 names the mode
             if mode is not None:
                 self.metadata = {"autoreset_mode": mode.NEXT_STEP}
-        self._shapes = [((self.num_envs, n_obs), np.float32), ((self.num_envs,), np.float64),
-                        ((self.num_envs,), np.bool_), ((self.num_envs,), np.bool_),
-                        ((self.num_envs, n_act), np.int8)]
+        shapes = [((self.num_envs, n_obs), np.float32), ((self.num_envs,), np.float64),
+                  ((self.num_envs,), np.bool_), ((self.num_envs,), np.bool_), ((self.num_envs, n_act), np.int8)]
+        self._ended = np.zeros(self.num_envs, dtype=bool)
+        if self.backend == "threads":
+            self._start_threads(kwargs, shapes)
+        else:
+            self._start_processes(kwargs, shapes)
+
+    def _start_threads(self, kwargs, shapes):
+        self._shms = []
+        self._obs, self._rew, self._term, self._trunc, self._mask = (np.zeros(s, dtype=d) for s, d in shapes)
+        # Made one after another: a recording runs SUMO, one simulation at a time.
+        self._envs = []
+        self._closed = False
+        for _ in range(self.num_envs):
+            self._envs.append(BridgeInspectionEnv(**kwargs))
+        self._pool = ThreadPoolExecutor(max_workers=self.num_envs, thread_name_prefix="shm_traffic-env")
+
+    def _start_processes(self, kwargs, shapes):
         self._shms = [shared_memory.SharedMemory(create=True, size=max(1, int(np.prod(s)) * np.dtype(d).itemsize))
-                      for s, d in self._shapes]
+                      for s, d in shapes]
         self._obs, self._rew, self._term, self._trunc, self._mask = (
-            np.ndarray(s, dtype=d, buffer=m.buf) for m, (s, d) in zip(self._shms, self._shapes))
+            np.ndarray(s, dtype=d, buffer=m.buf) for m, (s, d) in zip(self._shms, shapes))
         ctx = mp.get_context("spawn")  # a fresh interpreter: nothing of the parent's SUMO state
         self._pipes, self._procs = [], []
         self._closed = False
         for i in range(self.num_envs):
             parent, child = ctx.Pipe()
-            p = ctx.Process(target=_worker, args=(i, kwargs, [m.name for m in self._shms], self._shapes, child),
+            p = ctx.Process(target=_worker, args=(i, kwargs, [m.name for m in self._shms], shapes, child),
                             daemon=True, name=f"shm_traffic-env-{i}")
             p.start()
             child.close()
@@ -101,7 +155,6 @@ class VectorEnv(_Base):
             self._procs.append(p)
         for i in range(self.num_envs):
             self._receive(i)
-        self._ended = np.zeros(self.num_envs, dtype=bool)
 
     def _receive(self, i):
         try:
@@ -123,6 +176,23 @@ class VectorEnv(_Base):
         except (BrokenPipeError, ConnectionError):
             self._receive(i)  # raises, naming the dead worker
 
+    def _dispatch(self, commands):
+        """Runs command i on sub-env i, all at once; the infos in env order."""
+        if self.backend == "processes":
+            for i, message in enumerate(commands):
+                self._send(i, message)
+            return [self._receive(i) for i in range(self.num_envs)]
+        arrays = (self._obs, self._rew, self._term, self._trunc, self._mask)
+        futures = [self._pool.submit(_run, env, i, cmd, arg, arrays)
+                   for i, (env, (cmd, arg)) in enumerate(zip(self._envs, commands))]
+        infos = []
+        for i, f in enumerate(futures):
+            try:
+                infos.append(f.result())
+            except Exception as e:
+                raise RuntimeError(f"shm_traffic.VectorEnv: sub-env {i} failed: {type(e).__name__}: {e}") from e
+        return infos
+
     def _batched_infos(self, infos):
         out = {}
         for i, info in enumerate(infos):
@@ -142,9 +212,7 @@ class VectorEnv(_Base):
         """Resets every sub-env: (observations (n, obs), batched info)."""
         seeds = seed if isinstance(seed, (list, tuple)) else [None if seed is None else seed + i
                                                                for i in range(self.num_envs)]
-        for i in range(self.num_envs):
-            self._send(i, ("reset", seeds[i]))
-        infos = [self._receive(i) for i in range(self.num_envs)]
+        infos = self._dispatch([("reset", s) for s in seeds])
         self._ended[:] = False
         return self._obs.copy(), self._batched_infos(infos)
 
@@ -153,9 +221,8 @@ class VectorEnv(_Base):
         actions = np.asarray(actions)
         if actions.shape != (self.num_envs,):
             raise ValueError(f"actions must have shape ({self.num_envs},), got {actions.shape}")
-        for i in range(self.num_envs):
-            self._send(i, ("reset", None) if self._ended[i] else ("step", int(actions[i])))
-        infos = [self._receive(i) for i in range(self.num_envs)]
+        infos = self._dispatch([("reset", None) if self._ended[i] else ("step", int(actions[i]))
+                                for i in range(self.num_envs)])
         self._ended = self._term | self._trunc
         return self._obs.copy(), self._rew.copy(), self._term.copy(), self._trunc.copy(), self._batched_infos(infos)
 
@@ -167,6 +234,12 @@ class VectorEnv(_Base):
         if getattr(self, "_closed", True):
             return
         self._closed = True
+        if self.backend == "threads":
+            if hasattr(self, "_pool"):
+                self._pool.shutdown(wait=True)
+            for env in self._envs:
+                env.close()
+            return
         for pipe, proc in zip(self._pipes, self._procs):
             try:
                 if proc.is_alive():

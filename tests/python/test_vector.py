@@ -1,5 +1,6 @@
 """VectorEnv against Gymnasium's vector API: batched arrays, next-step autoreset, batched info with
-"_key" masks; live SUMO in worker processes; a dead worker is one clear error."""
+"_key" masks; live SUMO in worker processes, recorded traffic in threads; a dead worker is one clear
+error."""
 import os
 import signal
 import unittest
@@ -42,6 +43,7 @@ class Vector(unittest.TestCase):
     def test_live_sumo_runs_one_simulation_per_worker(self):
         venv = shm_traffic.VectorEnv(2, density="low", camera__frame_px=64, env__max_steps=5, traffic__warmup_s=10)
         try:
+            self.assertEqual(venv.backend, "processes")
             obs, info = venv.reset(seed=1)
             for _ in range(5):
                 obs, rew, term, trunc, info = venv.step(first_allowed(info["action_mask"]))
@@ -51,13 +53,53 @@ class Vector(unittest.TestCase):
             venv.close()
 
     def test_a_dead_worker_is_one_error(self):
-        venv = shm_traffic.VectorEnv(2, **SMALL)
+        venv = shm_traffic.VectorEnv(2, backend="processes", **SMALL)
         _, info = venv.reset(seed=0)
         os.kill(venv._procs[1].pid, signal.SIGKILL)
         venv._procs[1].join()
         with self.assertRaisesRegex(RuntimeError, r"worker 1 \(pid \d+\) died with exit code -9"):
             venv.step(first_allowed(info["action_mask"]))
         venv.close()
+
+    def test_threads_step_recorded_traffic_as_single_envs_do(self):
+        kw = dict(SMALL, traffic_mode="recorded", env__max_steps=4)
+        venv = shm_traffic.VectorEnv(2, **kw)
+        singles = [shm_traffic.BridgeInspectionEnv(**kw) for _ in range(2)]
+        try:
+            self.assertEqual(venv.backend, "threads")
+            obs, info = venv.reset(seed=5)
+            solo = [env.reset(seed=5 + i) for i, env in enumerate(singles)]
+            ended = [False, False]
+            for step in range(9):  # two whole episodes each, with the autoreset steps between
+                np.testing.assert_array_equal(obs, np.stack([o for o, _ in solo]))
+                np.testing.assert_array_equal(info["action_mask"], np.stack([i["action_mask"] for _, i in solo]))
+                actions = first_allowed(info["action_mask"])
+                obs, rew, term, trunc, info = venv.step(actions)
+                for i, env in enumerate(singles):
+                    if ended[i]:
+                        solo[i] = env.reset()
+                        self.assertEqual(rew[i], 0.0)
+                        ended[i] = False
+                    else:
+                        o, r, te, tr, inf = env.step(int(actions[i]))
+                        solo[i] = (o, inf)
+                        self.assertEqual(rew[i], r)
+                        ended[i] = te or tr
+                        self.assertEqual(bool(trunc[i] or term[i]), ended[i])
+        finally:
+            venv.close()
+            for env in singles:
+                env.close()
+
+    def test_the_backend_follows_the_traffic(self):
+        self.assertFalse(shm_traffic.vector.needs_sumo(dict(traffic_mode="recorded", density="high")))
+        self.assertTrue(shm_traffic.vector.needs_sumo(dict(SMALL)))  # per-episode: SUMO reads the net at reset
+        self.assertTrue(shm_traffic.vector.needs_sumo(dict(traffic_mode="continuing", density="high")))
+        self.assertFalse(shm_traffic.vector.needs_sumo(dict(SMALL, traffic_mode="continuing")))
+        with self.assertRaisesRegex(ValueError, "backend='threads'.*per-episode"):
+            shm_traffic.VectorEnv(2, backend="threads", **SMALL)
+        with self.assertRaisesRegex(ValueError, "backend='fibres'"):
+            shm_traffic.VectorEnv(2, backend="fibres", **SMALL)
 
     def test_bad_settings_fail_in_the_caller(self):
         with self.assertRaisesRegex(ValueError, "cracks.count"):
