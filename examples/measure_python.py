@@ -3,7 +3,8 @@
 
   1. binding overhead: BridgeInspectionEnv steps/s from Python against the same C++ env stepped in
      C++ alone (same settings, same uniform valid actions, one process);
-  2. VectorEnv(2) steps/s against one env (workers are processes: 2 cores give at most 2x);
+  2. VectorEnv(2) steps/s against one env (recorded traffic steps in threads, live SUMO in worker
+     processes: 2 cores give at most 2x);
   3. examples/torch_ppo.py against the C++ trainer (shm_traffic.train): steps/s and the mean
      training-episode reward after the same number of steps.
 
@@ -76,7 +77,7 @@ def main():
     one.close(), two.close()
     emit("vector_env_2_speedup", (2 * args.steps / t2) / (args.steps / t1), "x",
          one_env_steps_per_s=round(args.steps / t1, 1), two_envs_steps_per_s=round(2 * args.steps / t2, 1),
-         cores=os.cpu_count())
+         cores=os.cpu_count(), backend=two.backend)
 
     logs = []
     with tempfile.TemporaryDirectory() as out:

@@ -2,7 +2,8 @@
 
 - ``BridgeInspectionEnv(...)``: the inspection MDP with the Gymnasium API (a gymnasium.Env when
   gymnasium is installed; importing this package then registers "shm_traffic/BridgeInspection-v0").
-- ``VectorEnv(n, **kwargs)``: n envs in worker processes, Gymnasium's vector API.
+- ``VectorEnv(n, **kwargs)``: n envs stepped at once, Gymnasium's vector API (worker processes for
+  live SUMO, threads for recorded traffic).
 - ``train(...)`` / ``load_policy(...)``: the C++ PPO trainer and trained policies.
 """
 from ._core import set_image_threads
