@@ -6,6 +6,7 @@
 #include <libsumo/libtraci.h>
 
 #include <algorithm>
+#include <array>
 #include <memory>
 
 namespace shm::experiment {
