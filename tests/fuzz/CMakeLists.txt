@@ -7,7 +7,7 @@ add_library(shm_fuzz_util STATIC fuzz_util.cpp)
 shm_set_warnings(shm_fuzz_util)
 
 set(SHM_FUZZ_TARGETS config fcd param_file net_file dataset)
-set(deps_config shm::config)
+set(deps_config shm::config shm::rl)
 set(deps_fcd shm::traffic)
 set(deps_param_file shm::nn)
 set(deps_net_file shm::traffic)
@@ -30,6 +30,6 @@ foreach(name ${SHM_FUZZ_TARGETS})
     shm_set_warnings(fuzz_${name})
   endif()
 endforeach()
-# The decoder refuses images over 4 Mpixel, as under scripts/fuzz.sh: loadSample does not yet check
-# an image's size before decoding it (issue 13, hostile images).
+# The decoder refuses images over 4 Mpixel, as under scripts/fuzz.sh: loadSample's header check
+# admits any image up to limits.max_image_mb, and decoding one that large would make each input slow.
 set_tests_properties(fuzz:dataset PROPERTIES ENVIRONMENT "OPENCV_IO_MAX_IMAGE_PIXELS=4194304")

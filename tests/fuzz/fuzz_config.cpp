@@ -1,11 +1,13 @@
-// Fuzz target: the YAML config loader (config::parseSettings), as shm_cosim --config reads a file
-// and then applies command-line values over it. Input: the YAML text, optionally followed by a NUL,
+// Fuzz target: the YAML config loader (config::parseSettings with rl's `ppo` section, as
+// experiment::loadSettings passes it), as shm_cosim --config reads a file and then applies
+// command-line values over it. Input: the YAML text, optionally followed by a NUL,
 // one byte choosing the flag and that flag's value text. A config error is the expected outcome;
 // any other exception or a sanitizer report is a finding.
 
 #include "config/settings.hpp"
 #include "core/error.hpp"
 #include "fuzz_util.hpp"
+#include "rl/ppo_config.hpp"
 
 #include <array>
 
@@ -25,7 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!flag.empty())
     overrides.push_back({kFlagKeys[std::uint8_t(flag[0]) % kFlagKeys.size()], std::string(flag.substr(1)), "--flag"});
   try {
-    config::parseSettings(std::string(yaml), "fuzz.yaml", overrides);
+    rl::PpoConfig ppo;
+    config::parseSettings(std::string(yaml), "fuzz.yaml", overrides,
+                          {{"ppo", [&ppo](config::SectionReader& r) { rl::visitFields(r, ppo); }}});
   } catch (const core::Error&) {
   }
   return 0;
