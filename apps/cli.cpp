@@ -115,7 +115,8 @@ const CLI::Validator kNotADirectory(
 
 const std::vector<SettingFlag>& settingFlags() {
   static const std::vector<SettingFlag> flags = {
-      {"--density", "traffic.density", "traffic density none|low|medium|high"},
+      {"--density", "traffic.density", "traffic density none|low|medium|high|jam (jam: a signal at every deck exit)"},
+      {"--incidents", "traffic.incidents", "vehicles stopped in a deck lane per episode, traffic.incident_duration_s each"},
       {"--cars", "traffic.fixed_count", "keep exactly N vehicles on the deck (paper: 2)"},
       {"--cracks", "cracks.count", "real cracks per episode (paper: 5 or 10)"},
       {"--false-cracks", "cracks.false_count", "false cracks per episode (paper: 0,1,2,5)"},

@@ -4,12 +4,13 @@ seed: 1                        # master seed; every random stream derives from i
 net: ""                        # SUMO net; empty = sumo_scenarios/bridge/bridge.net.xml
 
 traffic:
-  density: high                # none | low | medium | high (flows per lane and direction below)
+  density: high                # none | low | medium | high | jam (flows per lane and direction below)
   flow_per_lane_vph:           # veh/h per lane and direction. 1,800 is near a freeway lane's capacity
     none: 0                    # (HCM 2010: about 2,000-2,400 pc/h/ln); 900 busy daytime; 300 light night traffic
     low: 300
     medium: 900
     high: 1800
+    jam: 1000                  # with a signal at every deck exit (below): just above its ~900 capacity
   vehicle_mix:                 # share of each SUMO vehicle class (SUMO 1.15 default sizes)
     passenger: 0.80            # 5.0 m x 1.8 m
     van: 0.10                  # vClass delivery, 6.5 m x 2.16 m
@@ -27,6 +28,13 @@ traffic:
   shoulder_m: 1.0              # deck margin around the lane polygons, m
   occupancy_resolution_m: 0.5  # deck raster pixel for occupancy, m
   port: 0                      # TraCI port; 0 = a free loopback port
+  jam_cycle_s: 300             # density jam: signal cycle at every deck exit, s (offsets seeded per exit)
+  jam_red_s: 150               # density jam: red per cycle, s; longer than delta pauses, so queues outlast Alg. 1's wait
+  incidents: 0                 # vehicles stopped in a deck lane per episode (breakdowns), at seeded places
+  incident_duration_s:         # each incident lasts a seeded time in [min, max], s
+    min: 60
+    max: 300
+  incident_window_s: 300       # incidents start at seeded times within this many s after warm-up
 
 deck:
   cell_size_m: 0               # survey grid cell side, m; 0 = the camera footprint (uav.scan_range_m)

@@ -17,7 +17,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxInt = std::numeric_limits<int>::max();
 
-const std::vector<std::string> kDensities = {"none", "low", "medium", "high"};
+const std::vector<std::string> kDensities = {"none", "low", "medium", "high", "jam"};
 const std::vector<std::string> kBackends = {"libsumo", "traci", "fcd", "none"};
 const std::vector<std::string> kDetectors = {"canny", "cnn"};
 
@@ -27,7 +27,8 @@ void read(R r, TrafficConfig& t) {
   auto flow = r.child("flow_per_lane_vph");
   for (size_t i = 0; i < kDensities.size(); ++i) flow.number(kDensities[i], t.flow_per_lane_vph[i], 0, 3600);
   flow.finish();
-  for (size_t i = 1; i < kDensities.size(); ++i)
+  // Jam is a bottleneck, not more demand: its flow is not ordered against the free-flow levels.
+  for (size_t i = 1; i < size_t(Density::Jam); ++i)
     if (t.flow_per_lane_vph[i] < t.flow_per_lane_vph[i - 1])
       flow.fail(kDensities[i], "must not be below " + kDensities[i - 1] + "'s flow");
   auto mix = r.child("vehicle_mix");
@@ -51,6 +52,14 @@ void read(R r, TrafficConfig& t) {
   r.number("shoulder_m", t.shoulder_m, 0.0, 50.0);
   r.number("occupancy_resolution_m", t.occupancy_resolution_m, 0.0, 10.0, true);
   r.integer("port", t.port, 0, 65535);
+  r.number("jam_cycle_s", t.jam_cycle_s, 0.0, 86400.0, true);
+  r.number("jam_red_s", t.jam_red_s, 0.0, t.jam_cycle_s, false, true);
+  r.integer("incidents", t.incidents, 0, 100);
+  auto incident = r.child("incident_duration_s");
+  incident.number("min", t.incident_min_s, 0.0, 86400.0, true);
+  incident.number("max", t.incident_max_s, t.incident_min_s, 86400.0);
+  incident.finish();
+  r.number("incident_window_s", t.incident_window_s, 0.0, 86400.0);
   r.finish();
 }
 

@@ -7,7 +7,7 @@
 
 namespace shm::config {
 
-enum class Density { None, Low, Medium, High };
+enum class Density { None, Low, Medium, High, Jam };
 enum class TrafficBackend { Libsumo, Traci, Fcd, None };
 
 /// Share of each SUMO vehicle class in generated flows; normalised at use, must not all be 0.
@@ -20,10 +20,13 @@ struct VehicleMix {
 
 struct TrafficConfig {
   Density density = Density::High;             ///< flow level when no fixed count is set
-  /// veh/h per lane and direction for none/low/medium/high. 1,800 veh/h/lane is near the
+  /// veh/h per lane and direction for none/low/medium/high/jam. 1,800 veh/h/lane is near the
   /// capacity of a freeway lane (HCM 2010: ~2,000-2,400 pc/h/ln), 900 a busy daytime level
-  /// and 300 light night traffic.
-  std::array<double, 4> flow_per_lane_vph = {0.0, 300.0, 900.0, 1800.0};
+  /// and 300 light night traffic. Jam adds a signal at every deck exit (jam_red_s of every
+  /// jam_cycle_s), whose green share passes ~900 veh/h/lane: 1,000 is just above that capacity.
+  std::array<double, 5> flow_per_lane_vph = {0.0, 300.0, 900.0, 1800.0, 1000.0};
+  double jam_cycle_s = 300.0;                  ///< density jam: signal cycle at each deck exit, s
+  double jam_red_s = 150.0;                    ///< density jam: red time per cycle, s (> Alg. 1's delta pauses, so queues outlast them)
   VehicleMix mix;
   int fixed_count = -1;                        ///< vehicles kept on the deck; -1 = use density (paper: 2 cars)
   double step_length_s = 0.5;                  ///< SUMO step, s
@@ -37,6 +40,10 @@ struct TrafficConfig {
   double shoulder_m = 1.0;                     ///< deck margin added around the lane polygons, m
   double occupancy_resolution_m = 0.5;         ///< deck raster pixel size for occupancy, m
   int port = 0;                                ///< TraCI port; 0 = pick a free loopback port
+  int incidents = 0;                           ///< vehicles stopped in their deck lane per episode (Sec. V: breakdowns)
+  double incident_min_s = 60.0;                ///< shortest incident, s (traffic.incident_duration_s.min)
+  double incident_max_s = 300.0;               ///< longest incident, s (traffic.incident_duration_s.max)
+  double incident_window_s = 300.0;            ///< incidents start within this many s after warm-up, s
 };
 
 /// Lower-case name of a density, as on the command line.

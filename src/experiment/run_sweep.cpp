@@ -88,6 +88,7 @@ std::string cellName(const CellSpec& c) {
   const config::Settings& s = c.settings;
   std::string n = std::string("density-") + config::toString(s.traffic.density);
   if (s.traffic.fixed_count >= 0) n += "_cars-" + std::to_string(s.traffic.fixed_count);
+  if (s.traffic.incidents > 0) n += "_incidents-" + std::to_string(s.traffic.incidents);
   n += "_cracks-" + std::to_string(s.cracks.count) + "_false-" + std::to_string(s.cracks.false_count) + "_" +
        config::toString(s.detect.kind) + "_" + toString(c.policy);
   return n;

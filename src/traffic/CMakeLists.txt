@@ -1,7 +1,7 @@
 # Traffic layer. shm_traffic: the TrafficSource interface and every source that needs no SUMO
 # (none, FCD replay, recorded, continuing), footprints, occupancy, flows; no SUMO.
 shm_add_module(traffic
-  SOURCES traffic_source.cpp bridge_geometry.cpp occupancy.cpp xml_scan.cpp net_file.cpp net_location.cpp flows.cpp
+  SOURCES traffic_source.cpp bridge_geometry.cpp occupancy.cpp xml_scan.cpp net_file.cpp net_location.cpp flows.cpp incident.cpp
           fcd_replay.cpp recorded.cpp continuing.cpp
   PUBLIC_DEPS shm::core shm::config)
 

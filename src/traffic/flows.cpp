@@ -148,6 +148,8 @@ std::string routesXml(const std::vector<BridgeRoute>& routes, const FlowSpec& sp
     }
     x << "    <route id=\"" << r.id << "\" edges=\"" << all << "\"/>\n";
     x << "    <route id=\"" << r.id << ".deck\" edges=\"" << deck << "\"/>\n";
+    if (spec.exit_routes && r.last_bridge + 1 < r.edges.size())
+      x << "    <route id=\"" << r.id << ".exit\" edges=\"" << xmlEscape(r.edges[r.last_bridge + 1]) << "\"/>\n";
   }
   if (spec.vph_per_lane > 0.0)
     for (const auto& r : routes)

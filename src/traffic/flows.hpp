@@ -47,6 +47,7 @@ struct FlowSpec {
   config::VehicleMix mix;         ///< type shares, normalised here
   double max_speed_mps = 27.78;   ///< vehicles' maximum speed, m/s
   double end_s = 1e7;             ///< flows run from 0 to this simulated time, s
+  bool exit_routes = false;       ///< also route "<id>.exit", the downstream edge alone (density jam's signals)
 };
 
 /// Whether a lane that allows `classes` (SUMO vClass names; empty: every class) admits `vclass`.
@@ -61,7 +62,8 @@ std::vector<int> openLanes(const BridgeRoute& r, const config::VehicleMix& mix);
 
 /// SUMO route XML: vTypeDistribution "mix" (passenger 5 x 1.8 m, delivery 6.5 x 2.16 m, truck
 /// 7.1 x 2.4 m, bus 12 x 2.5 m: SUMO 1.15's vClass defaults), for each route "<id>" and its
-/// bridge-only part "<id>.deck", and one flow "<id>.l<lane>" per open lane (openLanes) with
+/// bridge-only part "<id>.deck", with exit_routes "<id>.exit" (the edge after the deck, where
+/// there is one), and one flow "<id>.l<lane>" per open lane (openLanes) with
 /// probability vph/3600 per second, departing on the same lane of the entry edge when that lane
 /// exists and is open, else on a free one.
 /// Throws core::Error("traffic", ...) for a mix of all zeros or a flow above 3600 veh/h per lane.

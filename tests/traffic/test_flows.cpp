@@ -86,3 +86,14 @@ TEST_CASE("no flow starts on a lane closed to the mix: shoulders and emergency l
   CHECK_FALSE(traffic::laneOpen(net[0].lane_classes, 2, spec.mix));
   CHECK(traffic::laneOpen({}, 2, spec.mix));  // no permissions known: open
 }
+
+TEST_CASE("exit routes, the edge after the deck alone, only when asked for", "[traffic]") {
+  traffic::FlowSpec spec;
+  spec.vph_per_lane = 900;
+  const auto routes = traffic::bridgeRoutes(twoWay(), {"bc", "cb"});
+  CHECK(traffic::routesXml(routes, spec).find(".exit") == std::string::npos);
+  spec.exit_routes = true;
+  const std::string xml = traffic::routesXml(routes, spec);
+  CHECK(xml.find("<route id=\"shm.r0.exit\" edges=\"cd\"/>") != std::string::npos);
+  CHECK(xml.find("<route id=\"shm.r1.exit\" edges=\"ba\"/>") != std::string::npos);
+}

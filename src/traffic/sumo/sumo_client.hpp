@@ -96,6 +96,12 @@ public:
   virtual void watch(const DeckWatch& area) = 0;
   /// The vehicles in the watched area after the last step, ordered by id, into `out`.
   virtual void vehicles(std::vector<VehicleState>& out) = 0;
+
+  /// Inserts a vehicle standing on `route` (whose first edge is `edge`), lane index `lane`, front
+  /// at `pos_m`, and stops it there for `duration_s` (an incident or a red phase, incident.hpp);
+  /// SUMO inserts it once the place is free and queues the traffic behind it.
+  virtual void addStoppedVehicle(const std::string& id, const std::string& route, const std::string& edge, int lane,
+                                 double pos_m, double duration_s) = 0;
 };
 
 /// libsumo: SUMO inside this process (one simulation per process).

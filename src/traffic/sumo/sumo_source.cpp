@@ -4,6 +4,7 @@
 #include "core/number_text.hpp"
 #include "traffic/bridge_geometry.hpp"
 #include "traffic/fcd_replay.hpp"
+#include "traffic/incident.hpp"
 #include "traffic/net_file.hpp"
 #include "traffic/sumo/fixed_count.hpp"
 #include "traffic/sumo/net_reader.hpp"
@@ -90,14 +91,24 @@ private:
     watch_.lane_data = cfg.fixed_count >= 0;
 
     std::vector<std::string> routeFiles = run.route_files;
+    const bool standing = cfg.incidents > 0 || cfg.density == config::Density::Jam;
+    if (standing && cfg.fixed_count >= 0)
+      throw core::Error("traffic", "traffic.incidents and density jam need flows: traffic.fixed_count must be -1, not " +
+                                       std::to_string(cfg.fixed_count));
+    if (standing && !routeFiles.empty())
+      throw core::Error("traffic", "traffic.incidents and density jam stop vehicles on the generated routes; "
+                                   "they cannot be used with route files of one's own");
     if (cfg.fixed_count >= 0 || routeFiles.empty()) {
       std::vector<BridgeRoute> routes = bridgeRoutes(net.roads, net.bridge_edges);
       FlowSpec spec;
       spec.vph_per_lane = cfg.fixed_count >= 0 ? 0.0 : cfg.flow_per_lane_vph[size_t(cfg.density)];
       spec.mix = cfg.mix;
       spec.max_speed_mps = cfg.max_speed_mps;
+      spec.exit_routes = cfg.density == config::Density::Jam;
       routeFiles = {tmp_.file("bridge.rou.xml")};
       writeRoutes(routeFiles[0], routes, spec);
+      if (standing) stops_.emplace(routes, net.roads, cfg, cfg.warmup_s, run.seed);
+      if (stops_ && stops_->empty()) stops_.reset();
       if (cfg.fixed_count >= 0) fixed_.emplace(cfg.fixed_count, std::move(routes));
     }
     std::string joined;
@@ -146,6 +157,15 @@ private:
           client_->step(1, double(steps_) * step_);
           refresh();
         }
+      } else if (stops_) {
+        // One step at a time, so each stop is placed at its own step whatever the client.
+        for (long i = 0; i < n; ++i) {
+          for (const TrafficStop& s : stops_->due(double(steps_) * step_))
+            client_->addStoppedVehicle(s.id, s.route, s.edge, s.lane, s.pos_m, s.duration_s);
+          ++steps_;
+          client_->step(1, double(steps_) * step_);
+        }
+        refresh();
       } else {
         steps_ += n;
         client_->step(n, double(steps_) * step_);
@@ -205,6 +225,7 @@ private:
   bool open_ = false;
   DeckWatch watch_;                 ///< the deck and how far around it vehicles are read
   std::optional<FixedCount> fixed_;
+  std::optional<StopPlan> stops_;   ///< incidents and jam's exit signals
   long steps_ = 0;
   long warmupSteps_ = 0;
   std::vector<VehicleState> near_;  ///< vehicles near the deck after the last step

@@ -61,6 +61,11 @@ public:
     Vehicle::add(id, route, type, "now", std::to_string(lane), core::significant(pos_m, 12), "max");
   }
   void moveVehicle(const std::string& id, const std::string& lane, double pos_m) override { Vehicle::moveTo(id, lane, pos_m); }
+  void addStoppedVehicle(const std::string& id, const std::string& route, const std::string& edge, int lane,
+                         double pos_m, double duration_s) override {
+    Vehicle::add(id, route, "passenger", "now", std::to_string(lane), core::significant(pos_m, 12), "0");
+    Vehicle::setStop(id, edge, pos_m, lane, duration_s);
+  }
 
   void watch(const DeckWatch& area) override {
     if (!poi_) {

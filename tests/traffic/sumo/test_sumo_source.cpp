@@ -219,3 +219,99 @@ TEST_CASE("replaying an embedded run's FCD output gives the same footprints", "[
   }
   CHECK(vehicles > 100);
 }
+
+namespace {
+
+// Mean speed of the vehicles on the deck and the share of them standing (< 1 m/s), sampled every
+// second for `seconds` after warm-up.
+std::pair<double, double> deckSpeeds(const std::string& net, const config::TrafficConfig& cfg, double seconds) {
+  auto src = traffic::sumo::startEmbedded(cfg, {net, 3, {}});
+  double speed = 0.0, standing = 0.0, n = 0.0;
+  while (src->time() < seconds) {
+    src->advance(1.0);
+    for (const auto& f : src->footprints()) {
+      speed += f.speed_mps;
+      standing += f.speed_mps < 1.0 ? 1.0 : 0.0;
+      n += 1.0;
+    }
+  }
+  REQUIRE(n > 0.0);
+  return {speed / n, standing / n};
+}
+
+}  // namespace
+
+TEST_CASE("density jam puts standing queues on the deck, free flow does not", "[traffic]") {
+  const auto dir = tt::freshDir("jam");
+  const std::string net = tt::straightBridgeNet(dir);
+  config::TrafficConfig cfg;
+  cfg.warmup_s = 150.0;
+  cfg.density = config::Density::High;
+  const auto [free_speed, free_standing] = deckSpeeds(net, cfg, 150.0);
+  cfg.density = config::Density::Jam;
+  const auto [jam_speed, jam_standing] = deckSpeeds(net, cfg, 150.0);
+  INFO("high: " << free_speed << " m/s, " << free_standing << " standing; jam: " << jam_speed << " m/s, " << jam_standing);
+  CHECK(free_speed > 0.7 * cfg.max_speed_mps);
+  CHECK(free_standing < 0.05);
+  CHECK(jam_speed < 0.4 * cfg.max_speed_mps);
+  CHECK(jam_standing > 0.3);
+}
+
+TEST_CASE("an incident stands in its deck lane for its drawn duration", "[traffic]") {
+  const auto dir = tt::freshDir("incident");
+  const std::string net = tt::straightBridgeNet(dir);
+  config::TrafficConfig cfg;
+  cfg.warmup_s = 30.0;
+  cfg.density = config::Density::Medium;
+  cfg.incidents = 1;
+  cfg.incident_window_s = 5.0;
+  cfg.incident_min_s = cfg.incident_max_s = 40.0;
+  auto src = traffic::sumo::startEmbedded(cfg, {net, 2, {}});
+  double first = -1.0, last = -1.0;
+  core::Vec2 where = core::Vec2::Zero();
+  while (src->time() < 90.0) {
+    src->advance(1.0);
+    for (const auto& f : src->footprints()) {
+      if (f.id != "shm.incident0" || f.speed_mps > 0.0) continue;
+      if (first < 0.0) first = src->time(), where = f.box.center;
+      CHECK((f.box.center - where).norm() < 1e-6);
+      last = src->time();
+    }
+  }
+  REQUIRE(first >= 0.0);
+  CHECK(first <= 10.0);
+  CHECK(last - first == Approx(40.0).margin(2.5));  // sampled each second: the first and last standing samples
+}
+
+TEST_CASE("an FCD replay of a run with incidents gives its footprints", "[traffic]") {
+  const auto dir = tt::freshDir("fcd-incident");
+  const std::string net = tt::straightBridgeNet(dir);
+  config::TrafficConfig cfg;
+  cfg.warmup_s = 10.0;
+  cfg.density = config::Density::High;
+  cfg.incidents = 2;
+  cfg.incident_window_s = 10.0;
+  cfg.fcd_output = (dir / "run.fcd.xml").string();
+  std::vector<std::vector<traffic::Footprint>> live;
+  core::BridgeGeometry deck;
+  {
+    auto src = traffic::sumo::startEmbedded(cfg, {net, 6, {}});
+    deck = src->geometry();
+    while (src->time() < 40.0) {
+      src->advance(2.0);
+      live.push_back(src->footprints());
+    }
+  }
+  traffic::FcdReplay replay(cfg.fcd_output, deck, cfg.warmup_s);
+  bool incident = false;
+  for (const auto& frame : live) {
+    replay.advance(2.0);
+    REQUIRE(replay.footprints().size() == frame.size());
+    for (size_t i = 0; i < frame.size(); ++i) {
+      CHECK(replay.footprints()[i].id == frame[i].id);
+      CHECK((replay.footprints()[i].box.center - frame[i].box.center).norm() < 1e-4);
+      incident = incident || frame[i].id.starts_with("shm.incident");
+    }
+  }
+  CHECK(incident);
+}

@@ -89,6 +89,19 @@ TEST_CASE("TraCI and embedded agree on a diagonal deck between approaches", "[tr
   CHECK(compareSources(net, cfg, 5) > 100);
 }
 
+TEST_CASE("incidents are the same through TraCI and embedded SUMO for a seed", "[traffic]") {
+  const auto dir = tt::freshDir("traci-incidents");
+  const std::string net = tt::straightBridgeNet(dir);
+  config::TrafficConfig cfg;
+  cfg.warmup_s = 10.0;
+  cfg.density = config::Density::High;
+  cfg.incidents = 3;
+  cfg.incident_window_s = 20.0;  // all three stand within the 60 s compared
+  cfg.incident_min_s = 30.0;
+  cfg.incident_max_s = 60.0;
+  CHECK(compareSources(net, cfg, 4) > 100);
+}
+
 namespace {
 // The pid of the running `sumo` whose command line mentions `text`, or 0 (libtraci starts SUMO
 // detached from this process, so it is found by its arguments).
