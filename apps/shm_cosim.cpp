@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     app.add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
     for (const apps::SettingFlag& f : apps::settingFlags())
       app.add_option(f.flag, swept[f.flag], std::string(f.help) + "; a comma list sweeps");
-    app.add_option("--policy", policy, "random|lawnmower|ppo, or a comma list (default ppo: the shipped policy)");
+    app.add_option("--policy", policy, "random|lawnmower|greedy|ppo, or a comma list (default ppo: the shipped policy)");
     app.add_option("--model", plan.model, "PPO policy file for --policy ppo (default: the shipped policy)");
     app.add_option("--episodes", plan.episodes, "episodes per sweep cell")->check(CLI::Range(1, 1000000));
     app.add_option("--seed", seed, "master seed (default: config seed)")->check(apps::kNonNegativeInteger);

@@ -58,13 +58,14 @@ void addRunFlags(CLI::App& app, experiment::TrainingArgs& a) {
   app.add_option("--steps", a.steps, "environment steps to train (rounded up to whole rollouts of ppo.buffer)");
   app.add_option("--seed", a.seed, "master seed (default: config seed); evaluation episodes use their own seeds");
   app.add_option("--net", a.net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
-  app.add_option("--density", a.density, "traffic density none|low|medium|high");
+  app.add_option("--density", a.density, "traffic density none|low|medium|high|jam");
   app.add_option("--cars", a.cars, "keep exactly N vehicles on the deck (paper: 2)");
   app.add_option("--cracks", a.cracks, "real cracks per episode");
   app.add_option("--false-cracks", a.false_cracks, "false cracks per episode");
   app.add_option("--detector", a.detector, "canny|cnn (canny is the fast one for training)");
   app.add_option("--traffic", a.traffic, "recorded (default) | per-episode | continuing, see --help text above");
   app.add_option("--traffic-record", a.record, "simulated seconds of traffic recorded for --traffic recorded (default 3600)");
+  app.add_option("--mix", a.mix, "train on a traffic mix, one recording each, e.g. none,low,high,jam,high+i4,c2 (cN: N cars, +iN: N incidents)");
   app.add_option("--set", a.set, "config override KEY=VALUE, e.g. --set ppo.epochs=10 (repeatable)");
   app.add_option("--checkpoint-every", a.checkpoint_every, "steps between checkpoints (default: none by steps)");
   app.add_option("--eval-every", a.eval_every, "steps between greedy evaluations (default: a tenth of --steps)");

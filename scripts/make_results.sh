@@ -12,7 +12,8 @@
 # Knobs (environment): BUILD (build dir, default build), OUT (default results), JOBS (parallel
 # processes, default nproc), EPISODES (per PPO/lawnmower cell, default 10), RANDOM_EPISODES (per
 # random cell, default 3: random episodes are ~10x longer), TRAIN_STEPS (per reward-convergence run,
-# default 30720 = 10 rollouts of 3072), HELDOUT_IMAGES (Table III close-ups, default 1000), EVAL_SEED
+# default 30720 = 10 rollouts of 3072), HELDOUT_IMAGES (Table III close-ups, default 1000),
+# CONGESTION_EPISODES (per congestion cell, default 3: jam episodes are ~5x longer), EVAL_SEED
 # (master seed of every evaluation episode, default 1001), TRAIN_SEED (default 11; the shipped policy
 # was trained with seed 1).
 # Training and evaluation seeds differ, so no evaluation deck was seen in training.
@@ -29,6 +30,7 @@ TRAIN_STEPS="${TRAIN_STEPS:-30720}"
 EVAL_SEED="${EVAL_SEED:-1001}"
 TRAIN_SEED="${TRAIN_SEED:-11}"
 HELDOUT_IMAGES="${HELDOUT_IMAGES:-1000}"
+CONGESTION_EPISODES="${CONGESTION_EPISODES:-3}"
 PY=/usr/bin/python3  # Debian's interpreter, the one with matplotlib
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 
@@ -46,7 +48,7 @@ mkdir -p "$WORK/runs" "$WORK/logs"
 COSIM_FLAGS="" TRAIN_FLAGS=""
 if [[ "${QUICK:-0}" = 1 ]]; then
   # One episode a cell, cut at 60 steps, and one rollout of training: checks the pipeline, not the figures.
-  EPISODES=1 RANDOM_EPISODES=1 TRAIN_STEPS=3072 HELDOUT_IMAGES=40
+  EPISODES=1 RANDOM_EPISODES=1 TRAIN_STEPS=3072 HELDOUT_IMAGES=40 CONGESTION_EPISODES=1
   printf 'env:\n  max_steps: 60\n' > "$WORK/quick.yaml"
   COSIM_FLAGS="--config $WORK/quick.yaml" TRAIN_FLAGS="--set env.max_steps=60"
 fi
@@ -91,6 +93,11 @@ for det in canny cnn; do
         --steps $TRAIN_STEPS --seed $TRAIN_SEED --eval-episodes 0 $TRAIN_FLAGS --out $WORK/runs/$name"
     done
   done
+done
+# Congestion (standing queues and incidents, Alg. 1's skips): lawnmower, greedy and the shipped policy.
+for dens in high jam; do
+  job "congestion_${dens}" $((CONGESTION_EPISODES * 6 * 40)) \
+    "$COSIM --policy lawnmower,greedy,ppo --detector canny --density $dens --incidents 0,2 --episodes $CONGESTION_EPISODES --out $WORK/runs/congestion_${dens}"
 done
 job video 60 "mkdir -p $WORK/runs/video && $COSIM --policy ppo --detector canny --cracks 10 --density high --episodes 1 --record $WORK/runs/video/episode.mp4 --out $WORK/runs/video"
 

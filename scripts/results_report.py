@@ -65,7 +65,8 @@ class Cell:
 def load_cells(runs):
     cells = {}
     for path in sorted(glob.glob(os.path.join(runs, "*", "episodes.csv"))):
-        if os.path.basename(os.path.dirname(path)) == "video":  # the video's episode repeats a table cell's
+        # The video's episode repeats a table cell's; the congestion runs have a table of their own.
+        if os.path.basename(os.path.dirname(path)) == "video" or os.path.basename(os.path.dirname(path)).startswith("congestion"):
             continue
         with open(path) as f:
             for r in csv.DictReader(f):
@@ -395,6 +396,83 @@ def claims(cells):
     return rows
 
 
+CONGESTION_POLICIES = ["lawnmower", "greedy", "ppo"]
+
+
+def congestion(runs, fig_dir):
+    """The congestion table (density x incidents x policy) from the congestion runs' summary.json, its figure
+    and Alg. 1's claims checked against it. Returns (table, figure or None, claim rows)."""
+    runs_ = []
+    for path in sorted(glob.glob(os.path.join(runs, "congestion*", "summary.json"))):
+        with open(path) as f:
+            runs_ += json.load(f)["runs"]
+    if not runs_:
+        return "", None, []
+    by = {(r["density"], r["incidents"], r["policy"]): r for r in runs_}
+    settings = sorted({(r["density"], r["incidents"]) for r in runs_}, key=lambda k: (DENSITIES + ["jam"]).index(k[0]) * 100 + k[1])
+    md = ["| density | incidents | policy | episodes | completion time s (95 % CI) | x lawnmower | pauses | skips | revisits "
+          "| cells revisited | cells given up | cracks found | truncated |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for dens, inc in settings:
+        base = by.get((dens, inc, "lawnmower"))
+        for pol in CONGESTION_POLICIES:
+            r = by.get((dens, inc, pol))
+            if not r:
+                continue
+            ratio = f"{r['mean_completion_time_s'] / base['mean_completion_time_s']:.2f}" if base else "-"
+            md.append(f"| {dens} | {inc} | {pol} | {r['episodes']} | {r['mean_completion_time_s']:.1f} ± "
+                      f"{r['mean_completion_time_s_ci95']:.1f} | {ratio} | {r['pauses']:.1f} | {r['skips']:.1f} | "
+                      f"{r['revisits']:.1f} | {r['cells_revisited']:.1f} | {r['cells_given_up']:.1f} | "
+                      f"{int(r['cracks_detected'])} / {int(r['cracks_total'])} | {1 - r['completed_fraction']:.2f} |")
+    table = "\n".join(md) + "\n"
+
+    fig, ax = plt.subplots(figsize=(9, 4))
+    width = 0.8 / len(CONGESTION_POLICIES)
+    for j, pol in enumerate(CONGESTION_POLICIES):
+        xs, ys, es = [], [], []
+        for i, k in enumerate(settings):
+            r = by.get(k + (pol,))
+            if r:
+                xs.append(i + (j - 1) * width)
+                ys.append(r["mean_completion_time_s"])
+                es.append(r["mean_completion_time_s_ci95"])
+        ax.bar(xs, ys, width, yerr=es, capsize=3, label=pol)
+    ax.set_xticks(range(len(settings)), [f"{d}, {i} incidents" for d, i in settings])
+    ax.set_ylabel("task completion time, s")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend()
+    fig.suptitle("Standing traffic: completion time by policy (Canny; 95 % CI)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(fig_dir, "congestion_time.png"), dpi=110)
+    plt.close(fig)
+
+    rows = []
+    mower = [by[k + ("lawnmower",)] for k in settings if k + ("lawnmower",) in by]
+    if mower:
+        skipped = [r for r in mower if r["skips"] > 0]
+        rows.append(("Alg. 1: the UAV pauses while traffic covers an unfinished cell and skips it after delta pauses",
+                     f"lawnmower: pauses {min(r['pauses'] for r in mower):.0f}-{max(r['pauses'] for r in mower):.0f} and skips "
+                     f"{min(r['skips'] for r in mower):.1f}-{max(r['skips'] for r in mower):.1f} per episode over "
+                     f"{len(mower)} congested settings", "holds" if len(skipped) == len(mower) else "in part",
+                     "Standing queues (density jam: a signal at every deck exit; incidents: a vehicle stopped in its lane) "
+                     "hold a cell for longer than delta pauses, which free-flowing traffic never does."))
+        back = sum(r["cells_revisited"] for r in mower)
+        lost = sum(r["cells_given_up"] for r in mower)
+        rows.append(("Alg. 1: a skipped cell is surveyed later",
+                     f"lawnmower: {back:.1f} cells per episode completed on a revisit, {lost:.1f} given up (still blocked on "
+                     "the revisit), summed over the settings", "holds" if back > 0 else "does not hold",
+                     "This tool's rule for a cell still blocked on its revisit: wait delta pauses again, then give it up "
+                     "(reported as not inspected because of traffic), so the survey ends."))
+    ppo = [(k, by[k + ("ppo",)], by[k + ("lawnmower",)]) for k in settings if k + ("ppo",) in by and k + ("lawnmower",) in by]
+    if ppo:
+        ratios = [p["mean_completion_time_s"] / m["mean_completion_time_s"] for _, p, m in ppo]
+        rows.append(("(this tool's target) under standing traffic PPO takes at most 0.85x the lawnmower's time",
+                     ", ".join(f"{k[0]}+{k[1]} incidents {q:.2f}x" for (k, _, _), q in zip(ppo, ratios)),
+                     "holds" if max(ratios) <= 0.85 else ("in part" if min(ratios) <= 0.85 else "does not hold"),
+                     "A policy can leave a queued cell for later and come back when the queue has moved on; the lawnmower "
+                     "waits wherever its sweep meets a queue."))
+    return table, "congestion_time.png", rows
+
+
 def machine():
     cpu = "?"
     try:
@@ -486,6 +564,11 @@ def main():
         shutil.copy(maps[0], os.path.join(a.out, "crack_map.png"))
 
     claim_rows = claims(cells)
+    cong_table, cong_fig, cong_claims = congestion(a.runs, fig_dir)
+    claim_rows += cong_claims
+    if cong_table:
+        with open(os.path.join(a.out, "tables", "congestion.md"), "w") as f:
+            f.write(cong_table)
     with open(os.path.join(a.out, "data", "claims.json"), "w") as f:
         json.dump([dict(zip(["claim", "measured", "verdict", "why"], r)) for r in claim_rows], f, indent=1)
 
@@ -521,6 +604,11 @@ def main():
            "Reward convergence (the paper's Figs. 5-8): PPO trained with each detector in the loop, against the random "
            "policy's mean reward (dashed, with its interval).", ""]
     md += [f"![{n}](figures/{n})" for n in figs["convergence"]]
+    if cong_table:
+        md += ["", "## Congestion: standing queues and incidents", "",
+               "`shm_cosim --policy lawnmower,greedy,ppo --density high,jam --incidents 0,2` (5 cracks, Canny): density jam "
+               "puts a signal at every deck exit, an incident stops a vehicle in a deck lane for 60-300 s.", "",
+               cong_table, f"![congestion](figures/{cong_fig})", ""]
     md += ["", "Detected against total cracks and task completion time per scheme (the paper's Fig. 9):", "",
            f"![schemes](figures/{figs['schemes']})", "", "Completion time, pauses and skips against traffic density:", "",
            f"![density](figures/{figs['density']})", "", "The PPO policy against the lawnmower plan:", "",

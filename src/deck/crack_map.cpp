@@ -146,13 +146,17 @@ const char* toString(CellOutcome outcome) {
   switch (outcome) {
     case CellOutcome::Complete: return "complete";
     case CellOutcome::Skipped: return "skipped";
+    case CellOutcome::Revisited: return "revisited";
+    case CellOutcome::GivenUp: return "given_up";
     case CellOutcome::Unfinished: break;
   }
   return "unfinished";
 }
 
 std::vector<SurveyCell> surveyCells(const DeckModel& model, const std::vector<char>& complete,
-                                    const std::vector<char>& queued, const std::vector<Cell>& path) {
+                                    const std::vector<char>& queued, const std::vector<Cell>& path,
+                                    const std::vector<char>& given_up, const std::vector<char>& revisited) {
+  const auto has = [](const std::vector<char>& v, int i) { return !v.empty() && v[size_t(i)]; };
   const Grid& g = model.grid;
   std::vector<int> visits(size_t(g.count()), 0);
   for (size_t i = 0; i < path.size(); ++i)
@@ -160,9 +164,11 @@ std::vector<SurveyCell> surveyCells(const DeckModel& model, const std::vector<ch
   std::vector<SurveyCell> out;
   for (int i = 0; i < g.count(); ++i) {
     if (!model.surveyable[size_t(i)]) continue;
-    const CellOutcome o = queued[size_t(i)] ? CellOutcome::Skipped
-                          : complete[size_t(i)] ? CellOutcome::Complete
-                                                : CellOutcome::Unfinished;
+    const CellOutcome o = has(given_up, i)                           ? CellOutcome::GivenUp
+                          : queued[size_t(i)]                          ? CellOutcome::Skipped
+                          : complete[size_t(i)] && has(revisited, i) ? CellOutcome::Revisited
+                          : complete[size_t(i)]                        ? CellOutcome::Complete
+                                                                       : CellOutcome::Unfinished;
     out.push_back({g.cell(i), o, visits[size_t(i)]});
   }
   return out;

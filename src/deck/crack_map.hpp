@@ -40,9 +40,10 @@ Image detectionCrop(const DeckTexture& texture, const Detection& d, double margi
 /// max_y,crop (bounds in deck m; crop = the crop file name). Net coordinates through `frame`.
 std::string detectionsCsv(const std::vector<Detection>& detections, const core::Frame2& frame);
 
-/// What became of a surveyable cell by the end of the survey (Alg. 1).
-enum class CellOutcome { Complete, Skipped, Unfinished };
-const char* toString(CellOutcome outcome);  ///< "complete", "skipped", "unfinished"
+/// What became of a surveyable cell by the end of the survey (Alg. 1): Revisited is complete after
+/// a skip and a revisit, GivenUp still blocked by traffic on its revisit (not inspected, env/rules.hpp).
+enum class CellOutcome { Complete, Skipped, Unfinished, Revisited, GivenUp };
+const char* toString(CellOutcome outcome);  ///< "complete", "skipped", "unfinished", "revisited", "given_up"
 
 struct SurveyCell {
   Cell cell;
@@ -50,11 +51,13 @@ struct SurveyCell {
   int visits = 0;  ///< separate arrivals over the cell along the path (pauses on it count once); > 1 = revisited
 };
 
-/// Per surveyable cell of `model`, in grid order: Skipped while still queued for a revisit
-/// (`queued`, per grid index), else Complete when `complete`, else Unfinished; visits counted
-/// along `path` (the cells flown over, the base first).
+/// Per surveyable cell of `model`, in grid order: GivenUp when `given_up`, Skipped while still
+/// queued for a revisit (`queued`), else Revisited when complete and `revisited`, Complete when
+/// `complete`, else Unfinished (every vector per grid index; empty given_up / revisited: none);
+/// visits counted along `path` (the cells flown over, the base first).
 std::vector<SurveyCell> surveyCells(const DeckModel& model, const std::vector<char>& complete,
-                                    const std::vector<char>& queued, const std::vector<Cell>& path);
+                                    const std::vector<char>& queued, const std::vector<Cell>& path,
+                                    const std::vector<char>& given_up = {}, const std::vector<char>& revisited = {});
 
 /// RFC 7946 FeatureCollection "detections" in WGS84 longitude/latitude through `geo` (net
 /// coordinates from the deck frame): a Polygon per detection with an outline, else a Point, with

@@ -34,6 +34,8 @@ struct EpisodeState {
   std::vector<char> complete;          ///< inspected share reached the completion fraction (1 off the deck)
   std::vector<char> crack;             ///< s_c: a logged detection lies in it
   std::vector<char> queued;            ///< skipped and not yet complete
+  std::vector<char> given_up;          ///< skipped again on its revisit: not inspected because of traffic (rules.hpp)
+  std::vector<char> revisited;         ///< skipped once, then completed on a revisit (the crack map marks these)
   std::vector<std::uint8_t> traffic;   ///< s_t per cell, now
   std::vector<int> revisit_queue;      ///< skipped cells in the order they were left; complete ones drop out
   std::unique_ptr<deck::Coverage> coverage;  ///< pixels seen unoccluded

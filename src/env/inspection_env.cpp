@@ -103,7 +103,10 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   state_.complete.assign(n, 0);
   state_.crack.assign(n, 0);
   state_.queued.assign(n, 0);
+  state_.given_up.assign(n, 0);
+  state_.revisited.assign(n, 0);
   state_.traffic.assign(n, 0);
+
   state_.coverage = std::make_unique<deck::Coverage>(deck_);
   state_.detections = DetectionLog(spec_.env.dedupe_radius_m);
   state_.metrics.begin(int(model_.truth.cracks.size()));
@@ -177,7 +180,9 @@ int InspectionEnv::observe(const core::Vec2& motion) {
       const size_t i = size_t(g.index({c, r}));
       if (state_.complete[i] || !state_.coverage->cellComplete({c, r}, spec_.env.cell_complete_fraction)) continue;
       state_.complete[i] = 1;
+      if (state_.queued[i] || state_.given_up[i]) state_.revisited[i] = 1;
       state_.queued[i] = 0;
+      state_.given_up[i] = 0;
       std::erase(state_.revisit_queue, int(i));
     }
 
@@ -188,15 +193,12 @@ int InspectionEnv::observe(const core::Vec2& motion) {
   return int(fresh.size());
 }
 
-bool InspectionEnv::allComplete() const {
-  for (size_t i = 0; i < deck_.surveyable.size(); ++i)
-    if (deck_.surveyable[i] && !state_.complete[i]) return false;
-  return true;
-}
+bool InspectionEnv::allComplete() const { return surveyDone(deck_.surveyable, state_.complete, state_.given_up); }
 
 CellStatus InspectionEnv::cellStatus() const {
   const size_t i = size_t(deck_.grid.index(state_.uav));
-  return {state_.traffic[i] != 0, state_.complete[i] != 0, state_.pauses};
+  // A cell given up for traffic is done for the rule: flying over it later costs no pauses.
+  return {state_.traffic[i] != 0, state_.complete[i] || state_.given_up[i], state_.pauses};
 }
 
 rl::ActionMask InspectionEnv::actionMask() const {
@@ -226,9 +228,15 @@ rl::StepResult InspectionEnv::step(int action) {
   const config::EnvConfig& cfg = spec_.env;
   const size_t here = size_t(g.index(state_.uav));
   const Control ctl = applyPauseRule(requested, cellStatus(), cfg.pause_limit);
-  if (ctl.skip && !state_.queued[here]) {
-    state_.queued[here] = 1;
-    state_.revisit_queue.push_back(int(here));
+  if (ctl.skip) {
+    if (skipOutcome(state_.queued[here]) == SkipOutcome::Queued) {
+      state_.queued[here] = 1;
+      state_.revisit_queue.push_back(int(here));
+    } else {
+      state_.queued[here] = 0;
+      state_.given_up[here] = 1;
+      std::erase(state_.revisit_queue, int(here));
+    }
   }
   const double dt = stepDuration(ctl.action, g.cell_m, spec_.uav.max_speed_mps, traffic_->stepLength());
   const auto t1 = Clock::now();
@@ -307,6 +315,7 @@ rl::Observation InspectionEnv::observation() const {
   s.crack = &state_.crack;
   s.traffic = &state_.traffic;
   s.queued = &state_.queued;
+  s.given_up = &state_.given_up;
   s.uav = state_.uav;
   s.pauses = state_.pauses;
   s.pause_limit = spec_.env.pause_limit;
@@ -315,8 +324,11 @@ rl::Observation InspectionEnv::observation() const {
 }
 
 EpisodeMetrics InspectionEnv::metrics() const {
-  return state_.metrics.snapshot(state_.time_s, state_.coverage ? state_.coverage->fraction() : 0.0, state_.completed,
-                                 state_.truncated);
+  EpisodeMetrics m = state_.metrics.snapshot(state_.time_s, state_.coverage ? state_.coverage->fraction() : 0.0,
+                                             state_.completed, state_.truncated);
+  m.cells_given_up = int(std::count(state_.given_up.begin(), state_.given_up.end(), 1));
+  m.cells_revisited = int(std::count(state_.revisited.begin(), state_.revisited.end(), 1));
+  return m;
 }
 
 }  // namespace shm::env

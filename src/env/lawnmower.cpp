@@ -62,7 +62,8 @@ deck::Cell LawnmowerPolicy::goal() const {
   // comes last, so a cell skipped again is left for the others first.
   std::vector<int> todo = s.revisit_queue;
   for (size_t i = 0; i < s.complete.size(); ++i)
-    if (env_.deck().surveyable[i] && !s.complete[i] && std::find(todo.begin(), todo.end(), int(i)) == todo.end())
+    if (env_.deck().surveyable[i] && !s.complete[i] && !s.given_up[i] &&
+        std::find(todo.begin(), todo.end(), int(i)) == todo.end())
       todo.push_back(int(i));
   deck::Cell best = s.uav;
   size_t best_len = std::numeric_limits<size_t>::max();

@@ -27,7 +27,9 @@ struct EpisodeMetrics {
   double coverage = 0.0;           ///< inspected share of the deck area
   double mean_vehicles_on_deck = 0.0;
   double mean_occupancy = 0.0;     ///< mean share of the deck area under vehicles
-  bool completed = false;          ///< every surveyable cell complete
+  int cells_given_up = 0;          ///< cells still blocked on their revisit: not inspected because of traffic
+  int cells_revisited = 0;         ///< cells skipped, then completed on a revisit
+  bool completed = false;          ///< every surveyable cell complete or given up (env/rules.hpp)
   bool truncated = false;          ///< cut at env.max_steps
 };
 

@@ -16,7 +16,7 @@ Eigen::VectorXf encodeObservation(const ObservationLayout& layout, const GridSta
       const int i = g.index(c);
       const int k = (dy + half) * w + (dx + half);
       out[0 * plane + k] = (*s.surveyable)[i] ? 1.f : 0.f;
-      out[1 * plane + k] = (*s.complete)[i] ? 1.f : 0.f;
+      out[1 * plane + k] = (*s.complete)[i] || (*s.given_up)[i] ? 1.f : 0.f;
       out[2 * plane + k] = (*s.crack)[i] ? 1.f : 0.f;
       out[3 * plane + k] = (*s.traffic)[i] ? 1.f : 0.f;
       out[4 * plane + k] = (*s.queued)[i] ? 1.f : 0.f;
@@ -37,7 +37,7 @@ Eigen::VectorXf encodeObservation(const ObservationLayout& layout, const GridSta
     const deck::Cell c = g.cell(i);
     const int b = (c.row * k / g.rows) * k + c.col * k / g.cols;
     ++cells[b];
-    if (!(*s.complete)[i]) ++todo[b];
+    if (!(*s.complete)[i] && !(*s.given_up)[i]) ++todo[b];
   }
   for (int b = 0; b < k * k; ++b) out[o + b] = cells[b] ? float(todo[b]) / float(cells[b]) : 0.f;
   return out;

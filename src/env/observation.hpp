@@ -3,8 +3,8 @@
 // grid size, so one network flies any bridge. Layout, in order:
 // - an egocentric window of w x w cells centred on the UAV, five channels each (channel-major,
 //   then rows from low to high y, then columns): on deck (surveyable), complete (v_l, what is
-//   surveyed), crack detected there (s_c), traffic now (s_t per cell), queued for a revisit
-//   (skipped); cells outside the grid are all zero;
+//   surveyed; a cell given up for traffic counts as done), crack detected there (s_c), traffic now
+//   (s_t per cell), queued for a revisit (skipped); cells outside the grid are all zero;
 // - s_u: the UAV column and row, each normalised to [0, 1] over the grid;
 // - s_t of the UAV's cell, the pause counter over delta (capped at 1), the deck share inspected;
 // - a k x k pooled map of unfinished work: per block, the share of its surveyable cells not yet
@@ -39,6 +39,7 @@ struct GridState {
   const std::vector<char>* crack = nullptr;
   const std::vector<std::uint8_t>* traffic = nullptr;
   const std::vector<char>* queued = nullptr;
+  const std::vector<char>* given_up = nullptr;  ///< cells given up for traffic (rules.hpp), shown as done
   deck::Cell uav;
   int pauses = 0;        ///< consecutive pauses at the UAV's cell
   int pause_limit = 1;   ///< delta

@@ -12,6 +12,14 @@ Control applyPauseRule(Action requested, const CellStatus& cell, int pause_limit
   return {requested, false, requested != Action::Pause && !cell.complete};
 }
 
+SkipOutcome skipOutcome(bool queued_before) { return queued_before ? SkipOutcome::GivenUp : SkipOutcome::Queued; }
+
+bool surveyDone(const std::vector<char>& surveyable, const std::vector<char>& complete, const std::vector<char>& given_up) {
+  for (size_t i = 0; i < surveyable.size(); ++i)
+    if (surveyable[i] && !complete[i] && !given_up[i]) return false;
+  return true;
+}
+
 double stepDuration(Action taken, double cell_m, double speed_mps, double traffic_step_s) {
   return taken == Action::Pause ? traffic_step_s : cell_m / speed_mps;
 }

@@ -5,6 +5,8 @@
 #include "config/env.hpp"
 #include "env/action.hpp"
 
+#include <vector>
+
 namespace shm::env {
 
 /// What the pause/skip rule sees of the UAV's current cell.
@@ -31,6 +33,16 @@ bool mustPause(const CellStatus& cell, int pause_limit);
 /// action is taken. A move away from an incomplete cell (after delta pauses, or when no traffic
 /// hides what is left) is a skip.
 Control applyPauseRule(Action requested, const CellStatus& cell, int pause_limit);
+
+/// What a skip makes of the cell left. The first skip queues it for a revisit (Alg. 1). A cell
+/// skipped again, i.e. still blocked by traffic when it was revisited and waited for delta pauses
+/// once more, is given up: the survey ends without it and reports it as not inspected because of
+/// traffic (so a standing queue cannot hold a survey until env.max_steps).
+enum class SkipOutcome { Queued, GivenUp };
+SkipOutcome skipOutcome(bool queued_before);
+
+/// Whether the survey is over: every surveyable cell is complete or given up (per grid index).
+bool surveyDone(const std::vector<char>& surveyable, const std::vector<char>& complete, const std::vector<char>& given_up);
 
 /// Simulated seconds a step takes: a move flies one cell at the UAV's speed (cell_m / speed),
 /// a pause waits one traffic step. Traffic is advanced by exactly this.

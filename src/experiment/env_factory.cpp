@@ -1,6 +1,7 @@
 #include "experiment/env_factory.hpp"
 
 #include "core/error.hpp"
+#include "core/seed_mix.hpp"
 #include "detect/detector.hpp"
 #include "traffic/continuing.hpp"
 #include "traffic/traffic.hpp"
@@ -35,6 +36,21 @@ EnvBundle makeEnv(const config::Settings& s, const std::string& net, const EnvOp
       break;
     }
     case TrafficMode::Recorded: {
+      if (!opts.mix.empty()) {
+        // One SUMO run per variant, one after the other (libsumo runs one simulation per process).
+        std::vector<std::shared_ptr<const traffic::TrafficRecording>> recs;
+        core::BridgeGeometry geometry;
+        for (size_t i = 0; i < opts.mix.size(); ++i) {
+          const config::TrafficConfig cfg = applyVariant(s.traffic, opts.mix[i], opts.record_s);
+          traffic::Traffic live = traffic::makeTraffic(cfg, {net, core::mixSeed(opts.traffic_seed, 0x313C, i + 1), {}});
+          recs.push_back(std::make_shared<const traffic::TrafficRecording>(*live.source, opts.record_s));
+          geometry = live.geometry;
+        }
+        b.recording = recs.front();
+        b.traffic_owner = std::make_shared<std::vector<std::shared_ptr<const traffic::TrafficRecording>>>(recs);
+        b.env = std::make_unique<env::InspectionEnv>(s, geometry, mixedFactory(std::move(recs)), detector);
+        break;
+      }
       traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, opts.traffic_seed, {}});
       auto rec = std::make_shared<const traffic::TrafficRecording>(*live.source, opts.record_s);
       live.source.reset();  // the simulation ends here; episodes replay the recording

@@ -12,6 +12,7 @@
 
 #include "config/settings.hpp"
 #include "env/inspection_env.hpp"
+#include "experiment/traffic_mix.hpp"
 #include "traffic/recorded.hpp"
 
 #include <cstdint>
@@ -31,6 +32,7 @@ struct EnvOptions {
   TrafficMode traffic = TrafficMode::PerEpisode;
   std::uint64_t traffic_seed = 1;  ///< SUMO seed of the single run (Recorded, Continuing)
   double record_s = 3600.0;        ///< simulated seconds recorded after warm-up (Recorded)
+  std::vector<TrafficVariant> mix;  ///< Recorded only: one recording per variant, episodes pick one (traffic_mix.hpp)
 };
 
 /// The env and what keeps its traffic alive. Destroy the env first (declaration order does).

@@ -1,6 +1,7 @@
 #include "experiment/inspection_run.hpp"
 
 #include "core/error.hpp"
+#include "env/greedy.hpp"
 #include "env/lawnmower.hpp"
 #include "experiment/env_factory.hpp"
 #include "rl/policy_file.hpp"
@@ -11,7 +12,7 @@
 namespace shm::experiment {
 namespace {
 
-const std::vector<std::string> kPolicies = {"random", "lawnmower", "ppo"};
+const std::vector<std::string> kPolicies = {"random", "lawnmower", "ppo", "greedy"};
 
 std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, const env::InspectionEnv& env) {
   switch (spec.policy) {
@@ -19,6 +20,8 @@ std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, const env::Inspecti
       return std::make_unique<rl::RandomPolicy>();
     case PolicyKind::Lawnmower:
       return std::make_unique<env::LawnmowerPolicy>(env);
+    case PolicyKind::Greedy:
+      return std::make_unique<env::GreedyPolicy>(env);
     case PolicyKind::Ppo: {
       if (!spec.model.empty())
         return std::make_unique<rl::PpoPolicy>(
@@ -67,7 +70,7 @@ std::string shippedPolicy() { return SHM_SOURCE_DIR "/models/ppo_bridge.shmnn"; 
 PolicyKind parsePolicy(const std::string& name) {
   for (size_t i = 0; i < kPolicies.size(); ++i)
     if (kPolicies[i] == name) return PolicyKind(i);
-  throw core::Error("policy", "'" + name + "' must be one of random, lawnmower, ppo");
+  throw core::Error("policy", "'" + name + "' must be one of random, lawnmower, ppo, greedy");
 }
 
 const char* toString(PolicyKind p) { return kPolicies[size_t(p)].c_str(); }
@@ -146,7 +149,10 @@ nlohmann::json summaryJson(const CellResult& r) {
           {"skips", sum([](const env::EpisodeMetrics& m) { return m.skips; }) / n},
           {"revisits", sum([](const env::EpisodeMetrics& m) { return m.revisits; }) / n},
           {"mean_vehicles_on_deck", sum([](const env::EpisodeMetrics& m) { return m.mean_vehicles_on_deck; }) / n},
-          {"mean_occupancy", sum([](const env::EpisodeMetrics& m) { return m.mean_occupancy; }) / n}};
+          {"mean_occupancy", sum([](const env::EpisodeMetrics& m) { return m.mean_occupancy; }) / n},
+          {"incidents", s.traffic.incidents},
+          {"cells_given_up", sum([](const env::EpisodeMetrics& m) { return m.cells_given_up; }) / n},
+          {"cells_revisited", sum([](const env::EpisodeMetrics& m) { return m.cells_revisited; }) / n}};
 }
 
 std::string episodesCsvHeader() {

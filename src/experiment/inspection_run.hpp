@@ -13,9 +13,9 @@
 
 namespace shm::experiment {
 
-enum class PolicyKind { Random, Lawnmower, Ppo };
+enum class PolicyKind { Random, Lawnmower, Ppo, Greedy };
 
-/// Parses "random", "lawnmower" or "ppo"; core::Error("policy", ...) otherwise.
+/// Parses "random", "lawnmower", "ppo" or "greedy"; core::Error("policy", ...) otherwise.
 PolicyKind parsePolicy(const std::string& name);
 const char* toString(PolicyKind p);
 

@@ -117,7 +117,7 @@ void writeCrackMap(OutputDir& dir, const std::string& name, const env::Inspectio
   const env::EpisodeState& st = env.state();
   deck::writeCrackMap(dir.stageDir(name).string(), env.deck(), env.episode().texture, env.episode().truth,
                       env::crackMapDetections(result.detections), result.path,
-                      deck::surveyCells(env.deck(), st.complete, st.queued, result.cells),
+                      deck::surveyCells(env.deck(), st.complete, st.queued, result.cells, st.given_up, st.revisited),
                       geo::GeoReference::forNet(loc.proj_parameter, loc.net_offset_m, geo));
 }
 

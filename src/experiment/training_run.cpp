@@ -34,6 +34,7 @@ const Field kFields[] = {
     {"--detector", &TrainingArgs::detector, false},
     {"--traffic", &TrainingArgs::traffic, false},
     {"--traffic-record", &TrainingArgs::record, false},
+    {"--mix", &TrainingArgs::mix, false},
     {"--set", nullptr, false},
     {"--checkpoint-every", &TrainingArgs::checkpoint_every, false},
     {"--eval-every", &TrainingArgs::eval_every, false},
@@ -173,6 +174,10 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
     throw core::Error("--traffic", "'" + args_.traffic + "' must be one of recorded, per-episode, continuing");
   }
   env_.record_s = parseSeconds(args_.record, "--traffic-record", false);
+  if (!args_.mix.empty()) {
+    if (env_.traffic != TrafficMode::Recorded) throw core::Error("--mix", "needs --traffic recorded");
+    env_.mix = parseTrafficMix(args_.mix);
+  }
   env_.traffic_seed = rl::rankSeed(settings_.seed, rank);
 
   batch_ = (long long)settings_.ppo.buffer * ranks;  // steps of one update, all ranks

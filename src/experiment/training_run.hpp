@@ -24,6 +24,7 @@ struct TrainingArgs {
   std::string density, cars, cracks, false_cracks, detector;  ///< config overrides of the flags alike
   std::string traffic = "recorded";  ///< recorded | per-episode | continuing
   std::string record = "3600";       ///< simulated seconds recorded for traffic "recorded"
+  std::string mix;                   ///< traffic mix (traffic_mix.hpp), with traffic "recorded"; empty: none
   std::vector<std::string> set;      ///< KEY=VALUE config overrides
   std::string checkpoint_every;      ///< steps between checkpoints (empty: none by steps)
   std::string eval_every;            ///< steps between evaluations (empty: a tenth of the run)

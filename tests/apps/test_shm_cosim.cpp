@@ -126,7 +126,7 @@ TEST_CASE("an episode sweep writes summary, episodes.csv, tables, crack maps and
 TEST_CASE("bad episode flags fail with one line and exit 2", "[apps]") {
   fs::path dir = scratch("badep");
   const std::pair<std::string, std::string> cases[] = {
-      {"--policy greedy", "'greedy' must be one of random, lawnmower, ppo"},
+      {"--policy sweep", "'sweep' must be one of random, lawnmower, ppo, greedy"},
       {"--detector sobel", "--detector: detect.detector = 'sobel' must be one of canny, cnn"},
       {"--false-cracks 1,x", "--false-cracks"},
       {"--episodes 0", "--episodes"},

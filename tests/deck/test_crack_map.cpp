@@ -113,6 +113,21 @@ TEST_CASE("cells: skipped while queued, else complete or unfinished; visits alon
   CHECK(std::string(toString(cells[5].outcome)) == "skipped");
 }
 
+TEST_CASE("cells: skipped then completed on a revisit, and given up for traffic", "[deck]") {
+  const World w = world();  // 4 x 2 cells of 25 m
+  std::vector<char> complete(8, 0), queued(8, 0), given_up(8, 0), revisited(8, 0);
+  complete[0] = complete[1] = 1;
+  revisited[1] = 1;
+  given_up[2] = 1;
+  const std::vector<SurveyCell> cells = surveyCells(w.model, complete, queued, {{0, 0}}, given_up, revisited);
+  CHECK(cells[0].outcome == CellOutcome::Complete);
+  CHECK(cells[1].outcome == CellOutcome::Revisited);
+  CHECK(std::string(toString(cells[1].outcome)) == "revisited");
+  CHECK(cells[2].outcome == CellOutcome::GivenUp);
+  CHECK(std::string(toString(cells[2].outcome)) == "given_up");
+  CHECK(cells[3].outcome == CellOutcome::Unfinished);
+}
+
 TEST_CASE("GDAL reads the GeoJSON as WGS84 features at the geo-reference", "[deck]") {
   const World w = world();
   const std::vector<Detection> d{{core::Vec2(45, 22.5), {core::Vec2(40, 20), core::Vec2(50, 20), core::Vec2(50, 25), core::Vec2(40, 25)}, 0.9, "crack"},

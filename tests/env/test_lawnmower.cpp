@@ -117,3 +117,44 @@ TEST_CASE("the random policy takes far longer than the lawnmower", "[env]") {
   CHECK(random_time > 3.0 * mower_time);
   CHECK(random_done >= 1);
 }
+
+TEST_CASE("a cell still blocked on its revisit is given up - the survey ends without it", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  s.env.pause_limit = 10;
+  // A truck that never leaves cell (1, 0): skipped on the sweep, waited for again on the revisit,
+  // then given up (rules.hpp): the episode completes instead of running to env.max_steps.
+  InspectionEnv env(s, deck,
+                    [](std::uint64_t) { return std::make_unique<test::ParkedTraffic>(core::Vec2(30, 10), 1e9); },
+                    test::canny());
+  LawnmowerPolicy mower(env);
+  const EpisodeResult r = runEpisode(env, mower, 6);
+  const size_t blocked = size_t(env.deck().grid.index({1, 0}));
+  CHECK(r.metrics.completed);
+  CHECK_FALSE(r.metrics.truncated);
+  CHECK(r.metrics.skips == 2);
+  CHECK(r.metrics.pauses == 20);  // delta on the sweep, delta again on the revisit
+  CHECK(env.state().given_up[blocked]);
+  CHECK_FALSE(env.state().complete[blocked]);
+  CHECK_FALSE(env.state().queued[blocked]);
+  CHECK(env.state().revisit_queue.empty());
+  CHECK(r.metrics.cells_given_up == 1);
+  CHECK(r.metrics.cells_revisited == 0);
+}
+
+TEST_CASE("a cell skipped and completed on its revisit is marked revisited", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  s.env.pause_limit = 10;
+  InspectionEnv env(s, deck,
+                    [](std::uint64_t) { return std::make_unique<test::ParkedTraffic>(core::Vec2(30, 10), 8.0); },
+                    test::canny());
+  LawnmowerPolicy mower(env);
+  const EpisodeResult r = runEpisode(env, mower, 6);
+  CHECK(r.metrics.completed);
+  const size_t cell = size_t(env.deck().grid.index({1, 0}));
+  CHECK(env.state().revisited[cell]);
+  CHECK(std::count(env.state().revisited.begin(), env.state().revisited.end(), 1) == 1);
+  CHECK(r.metrics.cells_revisited == 1);
+  CHECK(r.metrics.cells_given_up == 0);
+}

@@ -11,7 +11,7 @@ namespace {
 // A grid and per-cell state vectors the encoder points into.
 struct World {
   deck::Grid grid;
-  std::vector<char> surveyable, complete, crack, queued;
+  std::vector<char> surveyable, complete, crack, queued, given_up;
   std::vector<std::uint8_t> traffic;
 
   World(int cols, int rows) : grid{10.0, cols, rows} {
@@ -20,10 +20,11 @@ struct World {
     complete.assign(n, 0);
     crack.assign(n, 0);
     queued.assign(n, 0);
+    given_up.assign(n, 0);
     traffic.assign(n, 0);
   }
   GridState at(deck::Cell uav, int pauses = 0) const {
-    return {&grid, &surveyable, &complete, &crack, &traffic, &queued, uav, pauses, 200, 0.25};
+    return {&grid, &surveyable, &complete, &crack, &traffic, &queued, &given_up, uav, pauses, 200, 0.25};
   }
 };
 
@@ -78,7 +79,7 @@ TEST_CASE("scalars: position s_t pause counter and coverage", "[env]") {
   World w(5, 3);
   w.traffic[size_t(w.grid.index({4, 1}))] = 1;
   const Eigen::VectorXf o = encodeObservation({3, 2}, w.at({4, 1}, 50));
-  const int s = 5 * 9;
+  const int s = kWindowChannels * 9;
   CHECK(o[s + 0] == Approx(1.0));   // col 4 of 0..4
   CHECK(o[s + 1] == Approx(0.5));   // row 1 of 0..2
   CHECK(o[s + 2] == 1.f);           // traffic under the UAV
@@ -106,4 +107,21 @@ TEST_CASE("a coarse map larger than the grid leaves empty blocks at zero", "[env
   const World w(2, 1);
   const Eigen::VectorXf map = encodeObservation({1, 4}, w.at({0, 0})).tail(16);
   CHECK(map.sum() == Approx(2.0));  // two blocks hold one unfinished cell each
+}
+
+TEST_CASE("a cell given up for traffic reads as done in the window and the pooled map", "[env]") {
+  const ObservationLayout layout{5, 4};
+  World w(8, 6);
+  const deck::Cell uav{3, 2};
+  const size_t lost = size_t(w.grid.index({3, 3}));  // up
+  w.given_up[lost] = 1;
+  const int plane = 25, up = 3 * 5 + 2;
+  CHECK(encodeObservation(layout, w.at(uav))[1 * plane + up] == 1.f);
+  // With every other cell complete, the given-up one leaves no work at all.
+  std::fill(w.complete.begin(), w.complete.end(), 1);
+  w.complete[lost] = 0;
+  const int coarse = kWindowChannels * plane + 5;
+  CHECK(encodeObservation(layout, w.at(uav)).segment(coarse, 16).maxCoeff() == 0.f);
+  w.given_up[lost] = 0;
+  CHECK(encodeObservation(layout, w.at(uav)).segment(coarse, 16).maxCoeff() > 0.f);
 }

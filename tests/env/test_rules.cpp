@@ -75,3 +75,16 @@ TEST_CASE("rewards come from the config", "[env]") {
   CHECK(stepReward(r, {}) == Approx(-0.5));
   CHECK(stepReward(r, {true, false, false, 1, true}) == Approx(-0.1 + 3.0 + 100.0));
 }
+
+TEST_CASE("a first skip queues the cell - a skip on its revisit gives it up", "[env]") {
+  CHECK(skipOutcome(false) == SkipOutcome::Queued);
+  CHECK(skipOutcome(true) == SkipOutcome::GivenUp);
+}
+
+TEST_CASE("the survey is done when every surveyable cell is complete or given up", "[env]") {
+  const std::vector<char> surveyable{1, 1, 0, 1};
+  CHECK_FALSE(surveyDone(surveyable, {1, 0, 0, 1}, {0, 0, 0, 0}));
+  CHECK(surveyDone(surveyable, {1, 0, 0, 1}, {0, 1, 0, 0}));
+  CHECK(surveyDone(surveyable, {1, 1, 0, 1}, {0, 0, 0, 0}));  // off-deck cells do not count
+  CHECK_FALSE(surveyDone(surveyable, {0, 1, 1, 1}, {0, 0, 1, 0}));
+}

@@ -37,7 +37,8 @@ TEST_CASE("episode seeds are shared by cells and differ by episode", "[experimen
 
 TEST_CASE("policies parse by name", "[experiment]") {
   CHECK(experiment::parsePolicy("lawnmower") == experiment::PolicyKind::Lawnmower);
-  CHECK_THROWS_WITH(experiment::parsePolicy("greedy"), Catch::Matchers::Contains("'greedy' must be one of"));
+  CHECK(experiment::parsePolicy("greedy") == experiment::PolicyKind::Greedy);
+  CHECK_THROWS_WITH(experiment::parsePolicy("sweep"), Catch::Matchers::Contains("'sweep' must be one of random, lawnmower, ppo, greedy"));
 }
 
 TEST_CASE("a cell's summary holds the contract's fields and the episodes' figures", "[experiment]") {

@@ -1,0 +1,46 @@
+#include "env/greedy.hpp"
+
+#include "env/lawnmower.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace shm::env {
+
+std::vector<deck::Cell> greedyPath(const deck::Grid& g, const std::vector<char>& flyable, const std::vector<char>& surveyable,
+                                   const EpisodeState& s) {
+  // Entering an unfinished cell with traffic costs Alg. 1's pauses, so the way to a free cell
+  // goes round such cells (the goal aside); the way to an occupied or queued one need not.
+  std::vector<char> clear = flyable;
+  for (int i = 0; i < g.count(); ++i) {
+    const size_t k = size_t(i);
+    if (surveyable[k] && s.traffic[k] && !s.complete[k] && !s.given_up[k]) clear[k] = 0;
+  }
+  // Class 0: free now; 1: traffic now; 2: queued for a revisit (skipped before).
+  std::vector<deck::Cell> best;
+  int best_class = 3;
+  for (int i = 0; i < g.count(); ++i) {
+    const size_t k = size_t(i);
+    if (!surveyable[k] || s.complete[k] || s.given_up[k]) continue;
+    const deck::Cell c = g.cell(i);
+    if (c == s.uav) continue;
+    const int cls = s.queued[k] ? 2 : s.traffic[k] ? 1 : 0;
+    if (cls > best_class) continue;
+    std::vector<deck::Cell> path;
+    if (cls == 0) path = shortestPath(g, clear, s.uav, c);
+    if (path.empty()) path = shortestPath(g, flyable, s.uav, c);
+    if (path.empty()) continue;
+    if (cls < best_class || path.size() < best.size()) best = std::move(path), best_class = cls;
+  }
+  return best;
+}
+
+int GreedyPolicy::act(const rl::Observation&, const rl::ActionMask& mask, core::Rng&) {
+  const EpisodeState& s = env_.state();
+  const std::vector<deck::Cell> path = greedyPath(env_.deck().grid, env_.flyable(), env_.deck().surveyable, s);
+  if (path.size() >= 2) return int(moveBetween(s.uav, path[1]));
+  if (mask[size_t(Action::Pause)]) return int(Action::Pause);
+  return int(std::find(mask.begin(), mask.end(), true) - mask.begin());
+}
+
+}  // namespace shm::env

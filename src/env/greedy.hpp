@@ -1,0 +1,34 @@
+#pragma once
+// The greedy baseline, a stronger one than the lawnmower under traffic: fly to the nearest
+// unfinished cell that has no traffic now, leaving occupied cells, and cells already queued for a
+// revisit, for last. Nearest is by the shortest flyable path (lawnmower.hpp's shortestPath), ties
+// broken by grid index. It obeys Alg. 1 like any policy (the env enforces the pause/skip rule), so
+// it waits only where it must: where it arrives and traffic has come since.
+
+#include "env/inspection_env.hpp"
+#include "rl/policy.hpp"
+
+namespace shm::env {
+
+/// The way greedy flies from the UAV's cell, both ends included: to the nearest of the surveyable
+/// cells neither complete nor given up (the current one aside) in the first non-empty class of
+/// (no traffic, not queued), (traffic, not queued), (queued). The way to a free cell goes round
+/// unfinished cells with traffic where it can, so greedy does not pause on its way. Empty when no
+/// such cell is reachable. `flyable` and `surveyable` are per grid index, like the state's vectors.
+std::vector<deck::Cell> greedyPath(const deck::Grid& grid, const std::vector<char>& flyable,
+                                   const std::vector<char>& surveyable, const EpisodeState& state);
+
+class GreedyPolicy final : public rl::Policy {
+public:
+  /// Flies the deck of `env`, reading its state (which must outlive the policy) on every call.
+  explicit GreedyPolicy(const InspectionEnv& env) : env_(env) {}
+
+  /// The first move of greedyPath(); a pause when the rule allows one and there is nowhere to
+  /// go. Ignores `obs` and `rng`.
+  int act(const rl::Observation& obs, const rl::ActionMask& mask, core::Rng& rng) override;
+
+private:
+  const InspectionEnv& env_;
+};
+
+}  // namespace shm::env
