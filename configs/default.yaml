@@ -4,12 +4,13 @@ seed: 1                        # master seed; every random stream derives from i
 net: ""                        # SUMO net; empty = sumo_scenarios/bridge/bridge.net.xml
 
 traffic:
-  density: high                # none | low | medium | high (flows per lane and direction below)
+  density: high                # none | low | medium | high | jam (flows per lane and direction below)
   flow_per_lane_vph:           # veh/h per lane and direction. 1,800 is near a freeway lane's capacity
     none: 0                    # (HCM 2010: about 2,000-2,400 pc/h/ln); 900 busy daytime; 300 light night traffic
     low: 300
     medium: 900
     high: 1800
+    jam: 1000                  # with a signal at every deck exit (below): just above its ~900 capacity
   vehicle_mix:                 # share of each SUMO vehicle class (SUMO 1.15 default sizes)
     passenger: 0.80            # 5.0 m x 1.8 m
     van: 0.10                  # vClass delivery, 6.5 m x 2.16 m
@@ -30,6 +31,13 @@ traffic:
   step_timeout_s: 60           # s SUMO may take per step (start, route loading: 10 steps) before the run ends as
                                # hung, one line and exit 2; 0 = no limit. A step of a large city net takes well
                                # under 1 s, loading it tens of seconds; 60 s is a SUMO that stopped answering
+  jam_cycle_s: 300             # density jam: signal cycle at every deck exit, s (offsets seeded per exit)
+  jam_red_s: 150               # density jam: red per cycle, s; longer than delta pauses, so queues outlast Alg. 1's wait
+  incidents: 0                 # vehicles stopped in a deck lane per episode (breakdowns), at seeded places
+  incident_duration_s:         # each incident lasts a seeded time in [min, max], s
+    min: 60
+    max: 300
+  incident_window_s: 300       # incidents start at seeded times within this many s after warm-up
 
 deck:
   cell_size_m: 0               # survey grid cell side, m; 0 = the camera footprint (uav.scan_range_m)

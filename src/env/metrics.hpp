@@ -34,7 +34,9 @@ struct EpisodeMetrics {
   double mean_occupancy = 0.0;     ///< mean share of the deck area under vehicles
   deck::MissCounts miss_reasons{}; ///< real cracks not found, per reason (deck::MissReason); they add up to
                                    ///< cracks_total - cracks_detected once misses are tracked
-  bool completed = false;          ///< every surveyable cell complete
+  int cells_given_up = 0;          ///< cells still blocked on their revisit: not inspected because of traffic
+  int cells_revisited = 0;         ///< cells skipped, then completed on a revisit
+  bool completed = false;          ///< every surveyable cell complete or given up (env/rules.hpp)
   bool truncated = false;          ///< cut at env.max_steps
 };
 
