@@ -100,8 +100,10 @@ const CLI::Validator kPositiveSeconds(
     [](std::string& v) {
       char* end = nullptr;
       const double d = std::strtod(v.c_str(), &end);
-      if (!v.empty() && *end == '\0' && std::isfinite(d) && d > 0) return std::string();
-      return "'" + v + "' must be a positive, finite number of seconds";
+      // A year bounds it: longer is no study of a bridge's traffic, and 1e300 s would never end.
+      constexpr double kYear_s = 365.0 * 86400.0;
+      if (!v.empty() && *end == '\0' && std::isfinite(d) && d > 0 && d <= kYear_s) return std::string();
+      return "'" + v + "' must be a positive number of seconds, at most 31536000 (one year)";
     },
     "SECONDS");
 

@@ -32,7 +32,7 @@ int guard(const char* tool, const std::function<int()>& body, bool speak = true)
 
 /// Validator: a whole number >= 0 (a seed), so "-1" is refused instead of wrapping to 2^64 - 1.
 extern const CLI::Validator kNonNegativeInteger;
-/// Validator: a positive, finite number of seconds (not inf, not nan).
+/// Validator: a positive number of seconds, at most one year (not inf, not nan, not 1e300).
 extern const CLI::Validator kPositiveSeconds;
 /// Validator: a path that is not a directory (a YAML config); a missing file is the loader's to report.
 extern const CLI::Validator kNotADirectory;

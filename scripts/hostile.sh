@@ -104,6 +104,7 @@ row matrix 2 $C --config "$T" $D
 row matrix 2 $B/shm_detect --config "$T" README.md
 row matrix 2 $C --duration inf --out "$O"
 row matrix 2 $C --duration nan --out "$O"
+row extra 2 $C --duration 1e300 --out "$O"
 row matrix 2 $C --seed -1 $D
 row matrix 2 $C --config "$(yaml dup "traffic:\n  density: low\n  density: high\n")" $D
 row extra 2 $C --config "$(yaml empty "")" --episodes 0 --out "$O"

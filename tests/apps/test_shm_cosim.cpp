@@ -153,7 +153,8 @@ TEST_CASE("flags that would run forever, ignore the config or wrap around fail w
   const std::pair<std::string, std::string> cases[] = {
       {"--config " + (dir / "configs").string(), "--config: '" + (dir / "configs").string() + "' is a directory"},
       {"--seed -1", "--seed: '-1' must be a whole number >= 0"},
-      {"--duration inf", "--duration: 'inf' must be a positive, finite number of seconds"},
+      {"--duration inf", "--duration: 'inf' must be a positive number of seconds, at most 31536000 (one year)"},
+      {"--duration 1e300", "--duration: '1e300' must be a positive number of seconds"},
       {"--duration nan", "--duration: 'nan'"},
       {"--record " + (dir / "missing" / "v.mp4").string(), "--record: cannot write"},
       {"--record /proc/self/v.mp4", "--record: cannot write"},
