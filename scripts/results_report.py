@@ -422,7 +422,7 @@ def congestion(runs, fig_dir):
             md.append(f"| {dens} | {inc} | {pol} | {r['episodes']} | {r['mean_completion_time_s']:.1f} ± "
                       f"{r['mean_completion_time_s_ci95']:.1f} | {ratio} | {r['pauses']:.1f} | {r['skips']:.1f} | "
                       f"{r['revisits']:.1f} | {r['cells_revisited']:.1f} | {r['cells_given_up']:.1f} | "
-                      f"{int(r['cracks_detected'])} / {int(r['cracks_total'])} | {1 - r['completed_fraction']:.2f} |")
+                      f"{r['cracks_detected']:.1f} / {r['cracks_total']:.0f} | {1 - r['completed_fraction']:.2f} |")
     table = "\n".join(md) + "\n"
 
     fig, ax = plt.subplots(figsize=(9, 4))

@@ -110,55 +110,49 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const
 
 nlohmann::json summaryJson(const CellResult& r) {
   const config::Settings& s = r.spec.settings;
-  auto ci = [&](auto fn) {
-    MeanCi m = meanCi(collect(r, fn));
-    return std::pair{m.mean, m.half};
+  using Metric = double (*)(const env::EpisodeMetrics&);
+  // Every figure is a per-episode mean with the half-width of its 95 % interval beside it (key_ci95).
+  static const std::pair<const char*, Metric> kPerEpisode[] = {
+      {"mean_reward", [](const env::EpisodeMetrics& m) { return m.total_reward; }},
+      {"mean_completion_time_s", [](const env::EpisodeMetrics& m) { return m.completion_time_s; }},
+      {"completed_fraction", [](const env::EpisodeMetrics& m) { return double(m.completed); }},
+      {"mean_steps", [](const env::EpisodeMetrics& m) { return double(m.steps); }},
+      {"cracks_total", [](const env::EpisodeMetrics& m) { return double(m.cracks_total); }},
+      {"cracks_detected", [](const env::EpisodeMetrics& m) { return double(m.cracks_detected); }},
+      {"false_detections", [](const env::EpisodeMetrics& m) { return double(m.false_detections); }},
+      {"detection_recall",
+       [](const env::EpisodeMetrics& m) { return m.cracks_total > 0 ? double(m.cracks_detected) / m.cracks_total : 1.0; }},
+      {"coverage", [](const env::EpisodeMetrics& m) { return m.coverage; }},
+      {"pauses", [](const env::EpisodeMetrics& m) { return double(m.pauses); }},
+      {"skips", [](const env::EpisodeMetrics& m) { return double(m.skips); }},
+      {"revisits", [](const env::EpisodeMetrics& m) { return double(m.revisits); }},
+      {"cells_given_up", [](const env::EpisodeMetrics& m) { return double(m.cells_given_up); }},
+      {"cells_revisited", [](const env::EpisodeMetrics& m) { return double(m.cells_revisited); }},
+      {"mean_vehicles_on_deck", [](const env::EpisodeMetrics& m) { return m.mean_vehicles_on_deck; }},
+      {"mean_occupancy", [](const env::EpisodeMetrics& m) { return m.mean_occupancy; }},
   };
-  const auto [reward, rewardCi] = ci([](const env::EpisodeMetrics& m) { return m.total_reward; });
-  const auto [time, timeCi] = ci([](const env::EpisodeMetrics& m) { return m.completion_time_s; });
-  const auto sum = [&](auto fn) {
-    double t = 0;
-    for (double x : collect(r, fn)) t += x;
-    return t;
-  };
-  const double n = double(std::max<size_t>(1, r.episodes.size()));
-  const auto [recall, recallCi] = ci([](const env::EpisodeMetrics& m) {
-    return m.cracks_total > 0 ? double(m.cracks_detected) / m.cracks_total : 1.0;
-  });
-  nlohmann::json missReasons = nlohmann::json::object();  // per-episode means, as every count
+  nlohmann::json j = {{"density", config::toString(s.traffic.density)},
+                      {"cars", s.traffic.fixed_count},
+                      {"cracks", s.cracks.count},
+                      {"false_cracks", s.cracks.false_count},
+                      {"incidents", s.traffic.incidents},
+                      {"detector", config::toString(s.detect.kind)},
+                      {"policy", toString(r.spec.policy)},
+                      {"backend", config::toString(s.traffic.backend)},
+                      {"net", r.spec.net},
+                      {"seed", s.seed},
+                      {"episodes", r.episodes.size()}};
+  for (const auto& [key, metric] : kPerEpisode) {
+    const MeanCi m = meanCi(collect(r, metric));
+    j[key] = m.mean;
+    j[std::string(key) + "_ci95"] = m.half;
+  }
+  nlohmann::json missReasons = nlohmann::json::object();
   for (int k = 0; k < deck::kMissReasonCount; ++k)
-    missReasons[deck::toString(deck::MissReason(k))] = sum([k](const env::EpisodeMetrics& m) { return m.miss_reasons[size_t(k)]; }) / n;
-  return {{"density", config::toString(s.traffic.density)},
-          {"cars", s.traffic.fixed_count},
-          {"cracks", s.cracks.count},
-          {"false_cracks", s.cracks.false_count},
-          {"detector", config::toString(s.detect.kind)},
-          {"policy", toString(r.spec.policy)},
-          {"backend", config::toString(s.traffic.backend)},
-          {"net", r.spec.net},
-          {"seed", s.seed},
-          {"episodes", r.episodes.size()},
-          {"mean_reward", reward},
-          {"mean_reward_ci95", rewardCi},
-          {"mean_completion_time_s", time},
-          {"mean_completion_time_s_ci95", timeCi},
-          {"completed_fraction", sum([](const env::EpisodeMetrics& m) { return m.completed; }) / n},
-          {"mean_steps", sum([](const env::EpisodeMetrics& m) { return m.steps; }) / n},
-          {"cracks_total", sum([](const env::EpisodeMetrics& m) { return m.cracks_total; })},
-          {"cracks_detected", sum([](const env::EpisodeMetrics& m) { return m.cracks_detected; })},
-          {"false_detections", sum([](const env::EpisodeMetrics& m) { return m.false_detections; })},
-          {"detection_recall", recall},
-          {"detection_recall_ci95", recallCi},
-          {"miss_reasons", missReasons},
-          {"coverage", sum([](const env::EpisodeMetrics& m) { return m.coverage; }) / n},
-          {"pauses", sum([](const env::EpisodeMetrics& m) { return m.pauses; }) / n},
-          {"skips", sum([](const env::EpisodeMetrics& m) { return m.skips; }) / n},
-          {"revisits", sum([](const env::EpisodeMetrics& m) { return m.revisits; }) / n},
-          {"mean_vehicles_on_deck", sum([](const env::EpisodeMetrics& m) { return m.mean_vehicles_on_deck; }) / n},
-          {"mean_occupancy", sum([](const env::EpisodeMetrics& m) { return m.mean_occupancy; }) / n},
-          {"incidents", s.traffic.incidents},
-          {"cells_given_up", sum([](const env::EpisodeMetrics& m) { return m.cells_given_up; }) / n},
-          {"cells_revisited", sum([](const env::EpisodeMetrics& m) { return m.cells_revisited; }) / n}};
+    missReasons[deck::toString(deck::MissReason(k))] =
+        meanCi(collect(r, [k](const env::EpisodeMetrics& m) { return double(m.miss_reasons[size_t(k)]); })).mean;
+  j["miss_reasons"] = missReasons;
+  return j;
 }
 
 std::string episodesCsvHeader() {
@@ -197,8 +191,8 @@ std::string tablesMarkdownRow(const nlohmann::json& j) {
     << " | " << j["false_cracks"] << " | " << j["detector"].get<std::string>() << " | "
     << j["policy"].get<std::string>() << " | " << j["episodes"] << " | " << fmt(j["mean_reward"]) << " ± "
     << fmt(j["mean_reward_ci95"]) << " | " << fmt(j["mean_completion_time_s"], 1) << " ± "
-    << fmt(j["mean_completion_time_s_ci95"], 1) << " | " << j["cracks_detected"].get<double>() << " / "
-    << j["cracks_total"].get<double>() << " | " << j["false_detections"].get<double>() << " | "
+    << fmt(j["mean_completion_time_s_ci95"], 1) << " | " << fmt(j["cracks_detected"], 1) << " / "
+    << fmt(j["cracks_total"], 1) << " | " << fmt(j["false_detections"], 1) << " | "
     << fmt(j["coverage"], 3) << " | " << fmt(j["pauses"], 1) << " | " << fmt(j["skips"], 1) << " | "
     << fmt(j["mean_vehicles_on_deck"], 1) << " |\n";
   return o.str();

@@ -51,7 +51,15 @@ TEST_CASE("a cell's summary holds the contract's fields and the episodes' figure
     CHECK(j.contains(key));
   CHECK(j["policy"] == "lawnmower");
   CHECK(j["episodes"] == 2);
-  CHECK(j["cracks_total"].get<double>() == 6.0);
+  // Every count is a per-episode mean with its 95 % interval beside it.
+  CHECK(j["cracks_total"].get<double>() == 3.0);
+  CHECK(j["cracks_total_ci95"].get<double>() == 0.0);
+  const auto& e0 = r.episodes[0].metrics;
+  const auto& e1 = r.episodes[1].metrics;
+  CHECK(j["false_detections"].get<double>() == Approx((e0.false_detections + e1.false_detections) / 2.0));
+  CHECK(j["cracks_detected"].get<double>() == Approx((e0.cracks_detected + e1.cracks_detected) / 2.0));
+  for (const char* key : {"cracks_detected", "false_detections", "pauses", "skips", "revisits", "coverage", "detection_recall"})
+    CHECK(j.contains(std::string(key) + "_ci95"));
   CHECK(j["pauses"].get<double>() == 0.0);
   CHECK(j["mean_vehicles_on_deck"].get<double>() == 0.0);
   CHECK(j["completed_fraction"].get<double>() == 1.0);
