@@ -25,9 +25,6 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
         -DSHM_WITH_MPI=OFF "${launcher[@]}" >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 
-# Decoded images over 4 Mpixel are refused by OpenCV itself: loadSample does not yet check an
-# image's size before decoding it (issue 13, hostile images), and the fuzzer would stop at the first.
-export OPENCV_IO_MAX_IMAGE_PIXELS=4194304
 export ASAN_OPTIONS=detect_leaks=1
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp"
 export UBSAN_OPTIONS=print_stacktrace=1

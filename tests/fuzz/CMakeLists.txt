@@ -30,6 +30,3 @@ foreach(name ${SHM_FUZZ_TARGETS})
     shm_set_warnings(fuzz_${name})
   endif()
 endforeach()
-# The decoder refuses images over 4 Mpixel, as under scripts/fuzz.sh: loadSample's header check
-# admits any image up to limits.max_image_mb, and decoding one that large would make each input slow.
-set_tests_properties(fuzz:dataset PROPERTIES ENVIRONMENT "OPENCV_IO_MAX_IMAGE_PIXELS=4194304")
