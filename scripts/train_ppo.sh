@@ -1,24 +1,28 @@
 #!/usr/bin/env bash
 # Trains the shipped PPO policy (models/ppo_bridge.shmnn, the default of `shm_cosim --policy ppo`) on
-# the shipped 800 m x 600 m bridge (8 x 6 cells of 100 m) at high traffic density with Canny in the
-# loop, and copies its learning curve, evaluations and log into models/ppo_bridge/.
+# the shipped 800 m x 600 m bridge (8 x 6 cells of 100 m) over a mix of traffic settings with Canny in
+# the loop, data-parallel on two MPI ranks, and copies its learning curve, evaluations and log into
+# models/ppo_bridge/.
 #
 #   scripts/train_ppo.sh                 # build dir "build", run dir build/ppo_bridge_run
 #   BUILD=build-train scripts/train_ppo.sh
 #   RESUME=1 BUILD=build-train scripts/train_ppo.sh   # continue an interrupted run from its checkpoint
+#   RANKS=1 scripts/train_ppo.sh         # one process (a build without MPI)
 #
-# Budget: at most 60 minutes on a 2-core machine (the wall time of the shipped run ends train.log:
-# ~1 min recording traffic, then 150-370 env steps/s depending on the machine's other load).
+# Budget: at most 60 minutes on a 2-core machine (the wall time of the shipped run ends train.log).
 #
 # Settings, and why they differ from configs/default.yaml (the paper's Table II) where they do:
-# - Environment, reward, camera, detector: the defaults (Table I, Sec. IV-C, Canny), density high, so
-#   the policy is trained on the setting `shm_cosim --density high` measures. Hidden layers stay 2 x 256:
-#   shm_cosim loads the policy with the config's architecture.
-# - Traffic "recorded": SUMO runs once (one 300 s warm-up, then 3600 s recorded, ~1 minute) and every
-#   episode replays that loop from an offset its seed fixes. SUMO leaves the training loop, and the
-#   env stays deterministic per seed, which the trainer's resume and evaluation interleaving rely on.
-# - steps 300,000 (98 rollouts of 3072): what fits the budget at ~150-200 env steps/s (the paper
-#   trains 5e5 episodes; we can afford a few hundred).
+# - Environment, reward, camera, detector: the defaults (Table I, Sec. IV-C, Canny). Hidden layers stay
+#   2 x 256: shm_cosim loads the policy with the config's architecture. Canny only: the CNN costs
+#   about 5x more per frame, and the policy sees detections only through the crack channel.
+# - Traffic "recorded" over the mix MIX: every density from none to jam, incidents at low and high
+#   density, and 2 or 6 vehicles kept on the deck. SUMO runs once per variant (a 300 s warm-up,
+#   then 1800 s recorded) and every episode replays one variant from an offset its seed fixes, so
+#   SUMO leaves the training loop and the env stays deterministic per seed, which resume and the
+#   evaluation interleaving rely on. "+i6" spreads 6 incidents over the 1800 s loop: about one
+#   in a survey's time.
+# - steps 800,000 (two ranks of 3072 per update): the shipped run took 29 min (415-900 env steps/s
+#   with other work on the machine); its evaluations plateau from about 400,000 steps (eval.csv).
 # - configs/ppo_train.yaml: the reward scale, epochs, learning rate, entropy and episode limit, each
 #   with its reason.
 set -euo pipefail
@@ -29,6 +33,10 @@ BUILD="${BUILD:-build}"
 RUN="${RUN:-$BUILD/ppo_bridge_run}"
 BIN="$BUILD/apps/shm_train"
 OUT="$ROOT/models/ppo_bridge"
+RANKS="${RANKS:-2}"
+MIX="${MIX:-none,low,medium,high,jam,low+i6,high+i6,c2,c6}"
+LAUNCH=()
+[[ "$RANKS" = 1 ]] || LAUNCH=(mpirun -np "$RANKS" --allow-run-as-root --oversubscribe)
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 
 if [[ ! -x "$BIN" ]]; then
@@ -39,17 +47,17 @@ mkdir -p "$OUT"
 
 start=$(date +%s)
 if [[ "${RESUME:-0}" = 1 ]]; then
-  "$BIN" --resume "$RUN" 2>&1 | tee -a "$OUT/train.log"
+  "${LAUNCH[@]}" "$BIN" --resume "$RUN" 2>&1 | tee -a "$OUT/train.log"
 else
   rm -rf "$RUN"
   {
     echo "# scripts/train_ppo.sh on $(hostname) at $(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')"
-    echo "# $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+    echo "# $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg), $RANKS rank(s), mix $MIX"
   } > "$OUT/train.log"
-  "$BIN" --config "$ROOT/configs/ppo_train.yaml" --net "$ROOT/sumo_scenarios/bridge/bridge.net.xml" \
-    --density high --detector canny \
-    --steps 300000 --seed 1 --traffic recorded --traffic-record 3600 \
-    --checkpoint-every 30720 --eval-every 50000 --eval-episodes 3 \
+  "${LAUNCH[@]}" "$BIN" --config "$ROOT/configs/ppo_train.yaml" --net "$ROOT/sumo_scenarios/bridge/bridge.net.xml" \
+    --mix "$MIX" --detector canny \
+    --steps 800000 --seed 1 --traffic recorded --traffic-record 1800 \
+    --checkpoint-every 61440 --eval-every 100000 --eval-episodes 4 \
     --out "$RUN" 2>&1 | tee -a "$OUT/train.log"
 fi
 end=$(date +%s)

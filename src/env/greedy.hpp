@@ -18,6 +18,13 @@ namespace shm::env {
 std::vector<deck::Cell> greedyPath(const deck::Grid& grid, const std::vector<char>& flyable,
                                    const std::vector<char>& surveyable, const EpisodeState& state);
 
+/// The observation's way to work (observation.hpp): the shortest flyable way from the UAV's cell to
+/// the nearest surveyable cell neither complete nor given up (the current one aside), whatever its
+/// traffic, cells queued for a revisit only when no other is left; ties broken by grid index. Both
+/// ends included; empty when no such cell is reachable. Traffic is left to the policy, which sees it.
+std::vector<deck::Cell> wayToWork(const deck::Grid& grid, const std::vector<char>& flyable,
+                                  const std::vector<char>& surveyable, const EpisodeState& state);
+
 class GreedyPolicy final : public rl::Policy {
 public:
   /// Flies the deck of `env`, reading its state (which must outlive the policy) on every call.

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "deck/ground_truth.hpp"
 #include "deck/surface.hpp"
+#include "env/greedy.hpp"
 #include "env/vehicles.hpp"
 
 #include <algorithm>
@@ -325,6 +326,8 @@ rl::Observation InspectionEnv::observation() const {
   s.pauses = state_.pauses;
   s.pause_limit = spec_.env.pause_limit;
   s.coverage = state_.coverage ? state_.coverage->fraction() : 0.0;
+  const std::vector<deck::Cell> way = wayToWork(deck_.grid, flyable_, deck_.surveyable, state_);
+  if (way.size() >= 2) s.way = int(moveBetween(state_.uav, way[1]));
   return encodeObservation(layout_, s);
 }
 

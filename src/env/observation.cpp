@@ -28,6 +28,8 @@ Eigen::VectorXf encodeObservation(const ObservationLayout& layout, const GridSta
   out[o++] = (*s.traffic)[g.index(s.uav)] ? 1.f : 0.f;
   out[o++] = std::min(1.f, float(s.pauses) / float(std::max(1, s.pause_limit)));
   out[o++] = float(std::clamp(s.coverage, 0.0, 1.0));
+  if (s.way >= 0 && s.way < kWayFeatures) out[o + s.way] = 1.f;
+  o += kWayFeatures;
 
   // Blocks split the grid as evenly as integers allow; a grid smaller than the map leaves some empty.
   const int k = layout.coarse;

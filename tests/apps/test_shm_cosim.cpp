@@ -269,6 +269,20 @@ TEST_CASE("without --policy the shipped PPO policy flies, and settings it does n
   fs::remove_all(dir);
 }
 
+TEST_CASE("the shipped PPO policy completes the 2-car decks an earlier policy circled on", "[apps]") {
+  // Episodes 3 and 7 of this cell ran to env.max_steps with the policy shipped before the way to work
+  // entered the observation (results/ of that time: 20000 s, truncated).
+  fs::path out = scratch("two_cars") / "out";
+  Result r = run("--policy ppo --detector canny --cars 2 --cracks 10 --false-cracks 0 --episodes 8 --seed 1001 --quiet --out " +
+                 out.string());
+  REQUIRE(r.code == 0);
+  std::ifstream f(out / "summary.json");
+  const auto run0 = nlohmann::json::parse(f).at("runs").at(0);
+  CHECK(run0.at("completed_fraction").get<double>() == 1.0);
+  CHECK(run0.at("mean_completion_time_s").get<double>() < 400.0);
+  fs::remove_all(out.parent_path());
+}
+
 TEST_CASE("a TraCI SUMO that never answers or never listens, or a taken port, ends as one line, exit 2, no --out",
           "[apps]") {
   fs::path dir = scratch("traci_faults");

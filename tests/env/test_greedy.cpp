@@ -65,3 +65,32 @@ TEST_CASE("greedy waits less than the lawnmower behind a standing vehicle", "[en
   CHECK(gr.metrics.pauses == 0);
   CHECK(gr.metrics.completion_time_s < m.metrics.completion_time_s);
 }
+
+TEST_CASE("the way to work leads to the nearest unfinished cell whatever its traffic, queued ones last", "[env]") {
+  const deck::Grid g{10.0, 4, 3};
+  const std::vector<char> all(size_t(g.count()), 1);
+  EpisodeState s;
+  s.complete.assign(size_t(g.count()), 0);
+  s.queued = s.given_up = s.complete;
+  s.traffic.assign(size_t(g.count()), 0);
+  s.uav = {1, 1};
+  const auto at = [&](deck::Cell c) { return size_t(g.index(c)); };
+  // Four neighbours at distance 1: the lowest grid index, (1, 0), wins, traffic or not.
+  s.traffic[at({1, 0})] = 1;
+  CHECK(wayToWork(g, all, all, s) == std::vector<deck::Cell>{{1, 1}, {1, 0}});
+  // Done and given-up cells are no work; a queued one waits while any other is left.
+  s.complete[at({1, 0})] = s.given_up[at({0, 1})] = 1;
+  s.queued[at({2, 1})] = 1;
+  CHECK(wayToWork(g, all, all, s) == std::vector<deck::Cell>{{1, 1}, {1, 2}});
+  std::fill(s.complete.begin(), s.complete.end(), 1);
+  s.complete[at({2, 1})] = 0;
+  CHECK(wayToWork(g, all, all, s) == std::vector<deck::Cell>{{1, 1}, {2, 1}});
+  // A way goes round unflyable cells; none when no unfinished cell can be reached.
+  s.complete[at({2, 1})] = 1;
+  s.complete[at({3, 1})] = 0;
+  std::vector<char> flyable = all;
+  flyable[at({2, 1})] = 0;
+  CHECK(wayToWork(g, flyable, all, s).size() == 5);
+  flyable[at({3, 0})] = flyable[at({3, 2})] = 0;
+  CHECK(wayToWork(g, flyable, all, s).empty());
+}

@@ -41,7 +41,7 @@ TEST_CASE("grid and observation size and mask on a 5 x 3 deck", "[env]") {
   InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
   CHECK(env.deck().grid.cols == 5);
   CHECK(env.deck().grid.rows == 3);
-  CHECK(env.observationSize() == 5 * 25 + 5 + 16);
+  CHECK(env.observationSize() == 5 * 25 + 5 + 4 + 16);
   CHECK(env.numActions() == 5);
   const rl::Observation o = env.reset(3);
   CHECK(o.size() == env.observationSize());
@@ -53,6 +53,22 @@ TEST_CASE("grid and observation size and mask on a 5 x 3 deck", "[env]") {
   // The base is inspected by the reset frame: with no traffic, complete.
   CHECK(env.state().complete[0]);
   CHECK(env.state().visited[0]);
+}
+
+TEST_CASE("the observation's way to work is wayToWork's first move", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
+  const int way = kWindowChannels * 25 + kScalarFeatures;
+  const auto wayOf = [&](const rl::Observation& o) {
+    const Eigen::VectorXf flags = o.segment(way, kWayFeatures);
+    REQUIRE(flags.sum() == 1.f);
+    return Action(std::max_element(flags.data(), flags.data() + kWayFeatures) - flags.data());
+  };
+  // From the base corner the nearest unfinished cells are (1, 0) and (0, 1); ties go by grid index.
+  CHECK(wayOf(env.reset(3)) == Action::Right);
+  CHECK(wayOf(act(env, Action::Up).observation) == Action::Right);  // (1, 1) beside (0, 1), index first
+  for (int i = 0; i < 3; ++i) act(env, Action::Right);             // (3, 1): (4, 1) and (3, 0), (3, 2) left
+  CHECK(wayOf(env.observation()) == Action::Down);                  // (3, 0) has the lowest index
 }
 
 TEST_CASE("a move takes cell / speed and advances traffic by it", "[env]") {

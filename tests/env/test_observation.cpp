@@ -1,4 +1,5 @@
 #include "core/error.hpp"
+#include "env/action.hpp"
 #include "env/observation.hpp"
 
 #include <catch2/catch.hpp>
@@ -24,7 +25,7 @@ struct World {
     traffic.assign(n, 0);
   }
   GridState at(deck::Cell uav, int pauses = 0) const {
-    return {&grid, &surveyable, &complete, &crack, &traffic, &queued, &given_up, uav, pauses, 200, 0.25};
+    return {&grid, &surveyable, &complete, &crack, &traffic, &queued, &given_up, uav, pauses, 200, 0.25, -1};
   }
 };
 
@@ -32,7 +33,7 @@ struct World {
 
 TEST_CASE("observation size is fixed whatever the grid size", "[env]") {
   const ObservationLayout layout{5, 4};
-  CHECK(layout.size() == 5 * 25 + 5 + 16);
+  CHECK(layout.size() == 5 * 25 + 5 + 4 + 16);
   for (auto [cols, rows] : {std::pair{1, 1}, {3, 2}, {8, 6}, {40, 3}}) {
     const World w(cols, rows);
     const Eigen::VectorXf o = encodeObservation(layout, w.at({0, 0}));
@@ -88,6 +89,18 @@ TEST_CASE("scalars: position s_t pause counter and coverage", "[env]") {
   CHECK(encodeObservation({3, 2}, w.at({0, 0}, 999))[s + 3] == 1.f);  // capped
 }
 
+TEST_CASE("the way to work is one flag for its first move, none without a way", "[env]") {
+  World w(5, 3);
+  GridState s = w.at({2, 1});
+  const ObservationLayout layout{3, 2};
+  const int way = kWindowChannels * 9 + kScalarFeatures;
+  CHECK(encodeObservation(layout, s).segment(way, kWayFeatures).sum() == 0.f);
+  s.way = int(Action::Left);
+  const Eigen::VectorXf o = encodeObservation(layout, s);
+  CHECK(o.segment(way, kWayFeatures).sum() == 1.f);
+  CHECK(o[way + int(Action::Left)] == 1.f);
+}
+
 TEST_CASE("the coarse map pools unfinished work so far cells can be found", "[env]") {
   World w(8, 6);
   for (size_t i = 0; i < w.complete.size(); ++i) w.complete[i] = 1;
@@ -120,7 +133,7 @@ TEST_CASE("a cell given up for traffic reads as done in the window and the poole
   // With every other cell complete, the given-up one leaves no work at all.
   std::fill(w.complete.begin(), w.complete.end(), 1);
   w.complete[lost] = 0;
-  const int coarse = kWindowChannels * plane + 5;
+  const int coarse = kWindowChannels * plane + kScalarFeatures + kWayFeatures;
   CHECK(encodeObservation(layout, w.at(uav)).segment(coarse, 16).maxCoeff() == 0.f);
   w.given_up[lost] = 0;
   CHECK(encodeObservation(layout, w.at(uav)).segment(coarse, 16).maxCoeff() > 0.f);
