@@ -13,18 +13,22 @@
 #   the checkout; skipped when absent) are cut into 128 px patches split by photo: the training
 #   photos' patches join steps 2 and 4, the held-out photos' patches are only measured (last line
 #   of the log), so the shipped net has seen real texture and is scored on photos it never saw;
-#   3. 64 px tiles cut from 200 simulator frames with traffic, false cracks, lane markings and
+#   3. 64 px tiles cut from 600 simulator frames with traffic, false cracks, lane markings and
 #      carriageway edges (seed 2);
-#   4. fine-tuning on a mix of the simulator tiles, the seed-1 close-ups and the photo patches (the same 20 % of each
-#      held out, so the close-ups held out in step 2 are never trained on): the first five
-#      convolution blocks frozen, the last one and a new head trained, 10 epochs. Training on the
-#      mix keeps the close-up accuracy that fine-tuning on tiles alone loses; mixing in both
-#      close-up sets instead tipped the net towards close-ups and it lost its edge over Canny on
-#      rendered frames (tests/detect/test_cnn.cpp).
-# About 15-25 minutes on the project's 2-core machine under load (models/crack_cnn.log ends with
-# the wall time). Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
+#   4. fine-tuning the whole net on a mix of the simulator tiles, the close-ups and the photo patches
+#      (the same 20 % of each held out, so the close-ups held out in step 2 are never trained on),
+#      10 epochs. With the convolutions frozen (only the last block and a new head trained) the net
+#      kept calling lane lines and carriageway edges cracks: 0.81 held-out accuracy on the tiles,
+#      34-44 false reports per survey; training every layer reaches 0.90-0.91 on tiles and halves
+#      them. Keeping the close-ups in the mix keeps the close-up accuracy fine-tuning on tiles alone
+#      loses;
+#   5. the threshold: detect.cnn.threshold in configs/default.yaml is calibrated on lawnmower surveys
+#      with seeds the evaluation never uses (scripts/calibrate_cnn.sh), not here.
+# The whole run from scratch has not been timed since the fine-tune stage trains every layer (it took
+# 15-25 minutes under load before); models/crack_cnn.log ends with the wall time. Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
 # SHM_CNN_PRETRAINED=FILE skips step 2 (and the seed-3 close-ups) and fine-tunes FILE, e.g. the
-# shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model in minutes.
+# shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model in minutes (344 s for
+# the shipped one, beside another job).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"
@@ -45,6 +49,7 @@ start=$(date +%s)
 if [[ -n "${SHM_CNN_PRETRAINED:-}" ]]; then
   cp "$SHM_CNN_PRETRAINED" "$WORK/pretrained.shmnn"
   run --make-dataset "$WORK/closeups" --images 18000 --seed 1
+  CLOSEUPS=(--dataset "$WORK/closeups")
 else
   # The two halves of the close-ups are generated in parallel; their logs are appended in order.
   "$TOOL" --quiet --make-dataset "$WORK/closeups_b" --images 18000 --seed 3 > "$WORK/closeups_b.log" &
@@ -53,6 +58,7 @@ else
   wait "$gen_b"
   echo "+ shm_train_cnn --make-dataset $WORK/closeups_b --images 18000 --seed 3" | tee -a "$LOG"
   tee -a "$LOG" < "$WORK/closeups_b.log"
+  CLOSEUPS=(--dataset "$WORK/closeups" --dataset "$WORK/closeups_b")
 fi
 REAL=() REAL4=()
 if [[ -d "$PHOTOS/images" && -d "$PHOTOS/masks" ]]; then
@@ -66,9 +72,9 @@ else
 fi
 [[ -n "${SHM_CNN_PRETRAINED:-}" ]] ||
   run --dataset "$WORK/closeups" --dataset "$WORK/closeups_b" "${REAL4[@]}" --epochs 25 --seed 1 --out "$WORK/pretrained.shmnn"
-run --make-tiles "$WORK/tiles" --frames 200 --seed 2
-run --dataset "$WORK/tiles" --dataset "$WORK/closeups" "${REAL4[@]}" --init "$WORK/pretrained.shmnn" \
-    --freeze-conv --train-last-conv --epochs 10 --lr 1e-3 --seed 2 --out "$WORK/crack_cnn.shmnn"
+run --make-tiles "$WORK/tiles" --frames 600 --seed 2
+run --dataset "$WORK/tiles" "${CLOSEUPS[@]}" "${REAL4[@]}" --init "$WORK/pretrained.shmnn" \
+    --epochs 10 --lr 1e-3 --seed 2 --out "$WORK/crack_cnn.shmnn"
 if [[ ${#REAL[@]} -gt 0 ]]; then
   echo "+ shm_detect --detector cnn --dataset $WORK/photos/heldout" | tee -a "$LOG"
   "$BUILD/apps/shm_detect" --quiet --detector cnn --model "$WORK/crack_cnn.shmnn" --dataset "$WORK/photos/heldout" | tee -a "$LOG"

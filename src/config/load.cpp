@@ -157,6 +157,7 @@ void read(R r, DetectConfig& d) {
   n.string("model", d.cnn.model);
   n.integer("tile_px", d.cnn.tile_px, 8, 1024);
   n.number("threshold", d.cnn.threshold, 0.0, 1.0, true, true);
+  n.number("frame_threshold", d.cnn.frame_threshold, 0.0, 1.0, true, true);
   n.choice("backend", d.cnn.backend, {"opencv_dnn", "eigen"});
   n.finish();
   r.finish();

@@ -105,7 +105,7 @@ std::vector<Detection> CnnDetector::detect(const deck::Image& frame, const core:
   std::vector<int> group(p.size(), -1);
   std::vector<Detection> out;
   for (size_t seed = 0; seed < p.size(); ++seed) {
-    if (group[seed] >= 0 || p[seed] < cfg_.threshold) continue;
+    if (group[seed] >= 0 || p[seed] < cfg_.frame_threshold) continue;
     // Flood fill over 4-connected crack tiles: one crack across several tiles is one detection.
     int r0 = frame.height, c0 = frame.width, r1 = 0, c1 = 0, tiles = 0;
     float best = 0.0f;
@@ -124,7 +124,7 @@ std::vector<Detection> CnnDetector::detect(const deck::Image& frame, const core:
         const int ni = i + di[d], nj = j + dj[d];
         if (ni < 0 || nj < 0 || ni >= down || nj >= across) continue;
         const size_t nk = size_t(ni) * across + nj;
-        if (group[nk] < 0 && p[nk] >= cfg_.threshold) group[nk] = int(out.size()), stack.push_back(nk);
+        if (group[nk] < 0 && p[nk] >= cfg_.frame_threshold) group[nk] = int(out.size()), stack.push_back(nk);
       }
     }
     Detection d;

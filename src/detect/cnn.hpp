@@ -42,7 +42,7 @@ public:
   /// Uses a trained net directly (its input must be 1 x tile_px x tile_px).
   CnnDetector(const config::CnnConfig& cfg, nn::Sequential<float> net);
 
-  /// Merged groups of tiles with crack probability >= cfg.threshold; confidence = the group's best.
+  /// Merged groups of tiles with crack probability >= cfg.frame_threshold; confidence = the group's best.
   std::vector<Detection> detect(const deck::Image& frame, const core::Mask* occlusion,
                                 const FrameGeometry& where) const override;
   /// The image resized to one tile; crack when its probability reaches the threshold.

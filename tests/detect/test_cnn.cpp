@@ -40,11 +40,11 @@ TEST_CASE("tile input removes the mean and blanks hidden pixels", "[detect]") {
 
 TEST_CASE("the CNN detector maps tile probabilities to merged detections in deck coordinates", "[detect]") {
   // A net whose head says "crack" exactly for tiles darker in the middle is hard to build by
-  // hand; instead check the geometry with the threshold: at 0 every tile is a crack, so the whole
+  // hand; instead check the geometry with the frame threshold: at 0 every tile is a crack, so the whole
   // frame is one detection, and above 1 there is none.
   core::Rng rng(1);
   config::CnnConfig cfg = tiles32();
-  cfg.threshold = 0.0;
+  cfg.frame_threshold = 0.0;
   const detect::CnnDetector all(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
   const deck::Image frame(96, 64, 1, 120);
   const detect::FrameGeometry where{core::Vec2(10, 20), 0.5};
@@ -55,16 +55,22 @@ TEST_CASE("the CNN detector maps tile probabilities to merged detections in deck
   CHECK(d[0].region.length == Approx(48));
   CHECK(d[0].region.width == Approx(32));
   CHECK(all.tileProbabilities(frame, nullptr).size() == 6);
-  cfg.threshold = 1.01;
+  cfg.frame_threshold = 1.01;
   const detect::CnnDetector none(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
   CHECK(none.detect(frame, nullptr, where).empty());
   // A tile mostly hidden by a vehicle is never reported.
   core::Mask occ(96, 64, 0.5);
   for (int r = 0; r < 64; ++r)
     for (int c = 0; c < 96; ++c) occ.at(r, c) = 1;
-  cfg.threshold = 0.0;
+  cfg.frame_threshold = 0.0;
   const detect::CnnDetector hidden(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
   for (float p : hidden.tileProbabilities(frame, &occ)) CHECK(p == 0.0f);
+  // Frames report by frame_threshold, whole images are called by threshold.
+  cfg.frame_threshold = 0.0;
+  cfg.threshold = 1.01;
+  const detect::CnnDetector split(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
+  CHECK(split.detect(frame, nullptr, where).size() == 1);
+  CHECK_FALSE(split.classify(frame).crack);
 }
 
 TEST_CASE("the CNN detector rejects bad model files naming them", "[detect]") {
