@@ -13,7 +13,8 @@
 # processes, default nproc), EPISODES (per PPO/lawnmower cell, default 10), RANDOM_EPISODES (per
 # random cell, default 3: random episodes are ~10x longer), TRAIN_STEPS (per reward-convergence run,
 # default 30720 = 10 rollouts of 3072), HELDOUT_IMAGES (Table III close-ups, default 1000),
-# CONGESTION_EPISODES (per congestion cell, default 3: jam episodes are ~5x longer), EVAL_SEED
+# CONGESTION_EPISODES (per congestion cell, default 5, as the congestion targets are stated; jam
+# episodes are ~5x longer), EVAL_SEED
 # (master seed of every evaluation episode, default 1001), TRAIN_SEED (default 11; the shipped policy
 # was trained with seed 1).
 # Training and evaluation seeds differ, so no evaluation deck was seen in training.
@@ -30,7 +31,7 @@ TRAIN_STEPS="${TRAIN_STEPS:-30720}"
 EVAL_SEED="${EVAL_SEED:-1001}"
 TRAIN_SEED="${TRAIN_SEED:-11}"
 HELDOUT_IMAGES="${HELDOUT_IMAGES:-1000}"
-CONGESTION_EPISODES="${CONGESTION_EPISODES:-3}"
+CONGESTION_EPISODES="${CONGESTION_EPISODES:-5}"
 PY=/usr/bin/python3  # Debian's interpreter, the one with matplotlib
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 
