@@ -473,6 +473,25 @@ def congestion(runs, fig_dir):
     return table, "congestion_time.png", rows
 
 
+def miss_reasons_table(runs):
+    """Why real cracks were missed over the Tables IV/V cells: per survey, the mean count per reason of each
+    crack map's misses (summary.json's miss_reasons; they add up to the cracks not found)."""
+    rows = []
+    for path in sorted(glob.glob(os.path.join(runs, "cars_*_ppo_cars*", "summary.json"))):
+        with open(path) as f:
+            rows += json.load(f)["runs"]
+    if not rows:
+        return ""
+    reasons = sorted(rows[0]["miss_reasons"])
+    lines = ["| detector | cars | false cracks | found / real | recall | " + " | ".join(r.replace("_", " ") for r in reasons) + " |",
+             "|---|---|---|---|---|" + "---|" * len(reasons)]
+    for r in sorted(rows, key=lambda r: (r["detector"], r["cars"], r["false_cracks"])):
+        lines.append(f"| {r['detector']} | {r['cars']} | {r['false_cracks']} | {r['cracks_detected']:.1f} / {r['cracks_total']:.0f} | "
+                     f"{r['detection_recall']:.2f} ± {r['detection_recall_ci95']:.2f} | " +
+                     " | ".join(f"{r['miss_reasons'][k]:.1f}" for k in reasons) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def machine():
     cpu = "?"
     try:
@@ -525,6 +544,7 @@ def main():
                                                                      "Canny, 10 cracks, PPO policy, live traffic")
     tables["density_cnn_false_cracks_x_density.md"] = scheme_table(cells, "cnn", "density", "CNN, 10 cracks, PPO policy, live traffic")
     tables["policies_by_density.md"] = policies_table(cells)
+    tables["miss_reasons.md"] = miss_reasons_table(a.runs)
     for name, text in tables.items():
         with open(os.path.join(a.out, "tables", name), "w") as f:
             f.write(text)
@@ -598,6 +618,8 @@ def main():
            "on; false cracks among the negatives) by `shm_detect`; time per frame and the frame figures by `shm_bench`.", "",
            tables["table3_detectors.md"], "## Tables IV and V: false cracks x cars", "",
            tables["table4_canny_false_cracks_x_cars.md"], tables["table5_cnn_false_cracks_x_cars.md"],
+           "Why the cracks were missed in those cells (`misses.csv` of each crack map; per survey, the mean count per "
+           "reason, which add up to the cracks not found):", "", tables["miss_reasons.md"],
            "## The same tables over traffic density", "",
            tables["density_canny_false_cracks_x_density.md"], tables["density_cnn_false_cracks_x_density.md"],
            "## Policies by density (10 cracks, no false cracks)", "", tables["policies_by_density.md"], "## Figures", "",
