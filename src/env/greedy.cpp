@@ -3,7 +3,6 @@
 #include "env/lawnmower.hpp"
 
 #include <algorithm>
-#include <deque>
 #include <limits>
 
 namespace shm::env {
@@ -38,43 +37,21 @@ std::vector<deck::Cell> greedyPath(const deck::Grid& g, const std::vector<char>&
 
 std::vector<deck::Cell> wayToWork(const deck::Grid& g, const std::vector<char>& flyable, const std::vector<char>& surveyable,
                                   const EpisodeState& s) {
-  // One breadth-first search from the UAV gives every cell's distance and way (the same ways as
-  // shortestPath: same expansion order).
-  const int n = g.count(), start = g.index(s.uav);
-  std::vector<int> parent(size_t(n), -1), dist(size_t(n), -1);
-  parent[size_t(start)] = start;
-  dist[size_t(start)] = 0;
-  std::deque<int> open{start};
-  while (!open.empty()) {
-    const int i = open.front();
-    open.pop_front();
-    for (Action a : kMoves) {
-      const deck::Cell c = target(g.cell(i), a);
-      if (!g.inside(c)) continue;
-      const int j = g.index(c);
-      if (parent[size_t(j)] >= 0 || !flyable[size_t(j)]) continue;
-      parent[size_t(j)] = i;
-      dist[size_t(j)] = dist[size_t(i)] + 1;
-      open.push_back(j);
-    }
-  }
+  // One search from the UAV gives every cell's distance and way.
+  const FlyableWays ways = searchFlyable(g, flyable, s.uav);
+  const int start = g.index(s.uav);
   int best = -1;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < g.count(); ++i) {
     const size_t k = size_t(i);
-    if (i == start || dist[k] < 0 || !surveyable[k] || s.complete[k] || s.given_up[k]) continue;
+    if (i == start || ways.hops[k] < 0 || !surveyable[k] || s.complete[k] || s.given_up[k]) continue;
     if (best < 0) {
       best = i;
       continue;
     }
     const size_t b = size_t(best);
-    if (s.queued[k] != s.queued[b] ? !s.queued[k] : dist[k] < dist[b]) best = i;
+    if (s.queued[k] != s.queued[b] ? !s.queued[k] : ways.hops[k] < ways.hops[b]) best = i;
   }
-  if (best < 0) return {};
-  std::vector<deck::Cell> way;
-  for (int i = best; i != start; i = parent[size_t(i)]) way.push_back(g.cell(i));
-  way.push_back(s.uav);
-  std::reverse(way.begin(), way.end());
-  return way;
+  return best < 0 ? std::vector<deck::Cell>{} : wayTo(g, ways, g.cell(best));
 }
 
 int GreedyPolicy::act(const rl::Observation&, const rl::ActionMask& mask, core::Rng&) {

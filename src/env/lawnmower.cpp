@@ -24,31 +24,43 @@ std::vector<deck::Cell> serpentineOrder(const deck::DeckModel& model) {
   return out;
 }
 
-std::vector<deck::Cell> shortestPath(const deck::Grid& grid, const std::vector<char>& flyable, const deck::Cell& from,
-                                     const deck::Cell& to) {
-  if (!grid.inside(from) || !grid.inside(to)) return {};
-  std::vector<int> parent(size_t(grid.count()), -1);
-  const int start = grid.index(from), goal = grid.index(to);
-  parent[size_t(start)] = start;
+FlyableWays searchFlyable(const deck::Grid& grid, const std::vector<char>& flyable, const deck::Cell& from) {
+  FlyableWays w{std::vector<int>(size_t(grid.count()), -1), std::vector<int>(size_t(grid.count()), -1)};
+  const int start = grid.index(from);
+  w.parent[size_t(start)] = start;
+  w.hops[size_t(start)] = 0;
   std::deque<int> open{start};
-  while (!open.empty() && parent[size_t(goal)] < 0) {
+  while (!open.empty()) {
     const int i = open.front();
     open.pop_front();
     for (Action a : kMoves) {
       const deck::Cell n = target(grid.cell(i), a);
       if (!grid.inside(n)) continue;
       const int j = grid.index(n);
-      if (parent[size_t(j)] >= 0 || !flyable[size_t(j)]) continue;
-      parent[size_t(j)] = i;
+      if (w.parent[size_t(j)] >= 0 || !flyable[size_t(j)]) continue;
+      w.parent[size_t(j)] = i;
+      w.hops[size_t(j)] = w.hops[size_t(i)] + 1;
       open.push_back(j);
     }
   }
-  if (parent[size_t(goal)] < 0) return {};
+  return w;
+}
+
+std::vector<deck::Cell> wayTo(const deck::Grid& grid, const FlyableWays& ways, const deck::Cell& to) {
+  const int goal = grid.index(to);
+  if (ways.parent[size_t(goal)] < 0) return {};
   std::vector<deck::Cell> path;
-  for (int i = goal; i != start; i = parent[size_t(i)]) path.push_back(grid.cell(i));
-  path.push_back(from);
+  int i = goal;
+  for (; ways.parent[size_t(i)] != i; i = ways.parent[size_t(i)]) path.push_back(grid.cell(i));
+  path.push_back(grid.cell(i));
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+std::vector<deck::Cell> shortestPath(const deck::Grid& grid, const std::vector<char>& flyable, const deck::Cell& from,
+                                     const deck::Cell& to) {
+  if (!grid.inside(from) || !grid.inside(to)) return {};
+  return wayTo(grid, searchFlyable(grid, flyable, from), to);
 }
 
 LawnmowerPolicy::LawnmowerPolicy(const InspectionEnv& env) : env_(env), order_(serpentineOrder(env.deck())) {}

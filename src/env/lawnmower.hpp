@@ -18,6 +18,18 @@ namespace shm::env {
 /// along -x on the next, and so on over the rows above the base, then over those below it.
 std::vector<deck::Cell> serpentineOrder(const deck::DeckModel& model);
 
+/// A breadth-first search over `flyable` cells from one cell (4-connected, moves in action order).
+struct FlyableWays {
+  std::vector<int> parent;  ///< per grid index, the previous cell on a shortest way; the start's own index; -1 unreached
+  std::vector<int> hops;    ///< per grid index, moves from the start; -1 unreached
+};
+
+/// Every shortest way from `from` over `flyable` cells (`from` must be inside the grid).
+FlyableWays searchFlyable(const deck::Grid& grid, const std::vector<char>& flyable, const deck::Cell& from);
+
+/// The way to `to` that `ways` holds, both ends included; empty when `to` was not reached.
+std::vector<deck::Cell> wayTo(const deck::Grid& grid, const FlyableWays& ways, const deck::Cell& to);
+
 /// Shortest 4-connected path over `flyable` cells from `from` to `to`, both ends included; empty
 /// when `to` cannot be reached.
 std::vector<deck::Cell> shortestPath(const deck::Grid& grid, const std::vector<char>& flyable, const deck::Cell& from,
