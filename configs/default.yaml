@@ -80,6 +80,7 @@ env:
     scale: 1                   # > 0, multiplies the reward the learner receives; metrics stay unscaled
   pause_limit: 200             # Alg. 1 delta: pauses before a cell is skipped and queued for a revisit
   cell_complete_fraction: 0.98 # share of a cell's deck pixels seen unoccluded to complete it
+  max_unseen_patch_m2: 4       # and no connected unseen patch of it larger than this, m^2: a standing car (9 m^2) holds the cell
   max_steps: 5000              # episode truncation, steps
   mask_vehicles: true          # drop detections on vehicles (body and shadow)
   vehicle_mask_margin_m: 0.5   # margin around a vehicle's drawn body and shadow when masking, m

@@ -19,6 +19,9 @@ struct EnvConfig {
   RewardConfig reward;
   int pause_limit = 200;             ///< delta: pauses before a cell is skipped (Alg. 1)
   double cell_complete_fraction = 0.98; ///< share of a cell's deck pixels seen unoccluded to complete it
+  double max_unseen_patch_m2 = 4.0;  ///< and no connected unseen patch of it larger than this, m^2 (project
+                                     ///< choice: under a standing passenger car's 9 m^2, above what passing
+                                     ///< traffic leaves after a pause or two)
   int max_steps = 5000;              ///< truncation limit per episode, steps
   bool mask_vehicles = true;         ///< vehicles are not cracks: the detector is blind over each vehicle's
                                      ///< drawn extent (body, windows, shadow) grown by vehicle_mask_margin_m, and

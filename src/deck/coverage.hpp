@@ -1,7 +1,9 @@
 #pragma once
 // What the UAV has really seen: a deck pixel (coverage resolution, 0.5 m by default) is
 // inspected once a frame has shown it unoccluded. Mutable state of an episode, beside the fixed
-// DeckModel; cells complete when a given fraction of their deck pixels is inspected.
+// DeckModel. A cell completes when a given fraction of its deck pixels is inspected and no
+// connected patch of the rest is larger than a given area: the slivers that passing traffic
+// leaves are accepted, the deck under a vehicle standing there (a passenger car is 9 m^2) is not.
 
 #include "core/geometry.hpp"
 #include "core/raster.hpp"
@@ -22,8 +24,11 @@ public:
 
   /// Inspected share of the deck pixels of a cell, 0-1 (1 for a cell without deck area).
   double cellFraction(const Cell& cell) const;
-  /// True when at least `fraction` (config env.cell_complete_fraction) of the cell is inspected.
-  bool cellComplete(const Cell& cell, double fraction) const;
+  /// Deck area of the largest 4-connected patch of the cell's deck pixels not inspected, m^2.
+  double largestUnseenPatch_m2(const Cell& cell) const;
+  /// True when at least `fraction` (env.cell_complete_fraction) of the cell is inspected and no
+  /// unseen patch of it exceeds `max_patch_m2` (env.max_unseen_patch_m2).
+  bool cellComplete(const Cell& cell, double fraction, double max_patch_m2) const;
   /// Inspected share of the whole deck area, 0-1.
   double fraction() const;
   /// Inspected deck pixels so far.
@@ -37,6 +42,8 @@ private:
   core::Mask scratch_;            // occluder pixels of the current observation, cleared after
   std::vector<int> cell_seen_;    // per grid index
   std::vector<int> col_cell_, row_cell_;  // grid column / row of each pixel column / row (-1 outside)
+  std::vector<int> col_first_, row_first_;  // first pixel column / row of each grid column / row
+  std::vector<int> col_end_, row_end_;      // one past the last
   size_t total_ = 0;
   size_t deck_total_ = 0;
 };

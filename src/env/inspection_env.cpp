@@ -113,7 +113,8 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   state_.metrics.begin(int(model_.truth.cracks.size()));
   state_.metrics.trackMisses(model_.truth.cracks, camera_.gsd_m, spec_.camera.noise_sigma, spec_.match_tolerance_m);
   for (size_t i = 0; i < n; ++i)
-    state_.complete[i] = state_.coverage->cellComplete(deck_.grid.cell(int(i)), spec_.env.cell_complete_fraction);
+    state_.complete[i] = state_.coverage->cellComplete(deck_.grid.cell(int(i)), spec_.env.cell_complete_fraction,
+                                                            spec_.env.max_unseen_patch_m2);
   state_.visited[size_t(deck_.grid.index(deck_.base))] = 1;
   state_.path = {deck_.base};
   last_ = StepRecord{};
@@ -184,7 +185,8 @@ int InspectionEnv::observe(const core::Vec2& motion) {
   for (int r = r0; r <= r1; ++r)
     for (int c = c0; c <= c1; ++c) {
       const size_t i = size_t(g.index({c, r}));
-      if (state_.complete[i] || !state_.coverage->cellComplete({c, r}, spec_.env.cell_complete_fraction)) continue;
+      if (state_.complete[i] || !state_.coverage->cellComplete({c, r}, spec_.env.cell_complete_fraction,
+                                                                            spec_.env.max_unseen_patch_m2)) continue;
       state_.complete[i] = 1;
       if (state_.queued[i] || state_.given_up[i]) state_.revisited[i] = 1;
       state_.queued[i] = 0;

@@ -24,8 +24,8 @@ TEST_CASE("coverage grows only by unoccluded deck pixels", "[deck]") {
   const core::OrientedBox car{core::Vec2(10, 10), 4, 2, 0};      // 8 x 4 px
   CHECK(cov.observe(view, {car}) == 40 * 40 - 32);
   CHECK(cov.cellFraction({0, 0}) == Approx(1.0 - 32.0 / 1600));
-  CHECK_FALSE(cov.cellComplete({0, 0}, 0.99));
-  CHECK(cov.cellComplete({0, 0}, 0.98));
+  CHECK_FALSE(cov.cellComplete({0, 0}, 0.99, 100.0));
+  CHECK(cov.cellComplete({0, 0}, 0.98, 100.0));
   CHECK(cov.cellFraction({1, 0}) == 0.0);
   // Same view and car again: nothing new. Car gone: exactly the pixels it hid.
   CHECK(cov.observe(view, {car}) == 0);
@@ -58,4 +58,24 @@ TEST_CASE("off-deck pixels never count, the deck fraction is of deck area", "[de
   CHECK(cov.observe({core::Vec2(30, 20), 60, 40, 0}, {}) == 120 * 40);
   CHECK(cov.fraction() == 1.0);
   CHECK(cov.cellFraction({0, 1}) == 1.0);  // no deck area: nothing left to do
+}
+
+TEST_CASE("a cell is not complete while a standing vehicle hides a patch larger than allowed", "[deck]") {
+  const DeckModel m = threeByTwo();
+  Coverage cov(m);
+  const core::OrientedBox view{core::Vec2(10, 10), 20, 20, 0};
+  const core::OrientedBox car{core::Vec2(6, 6), 5, 1.8, 0};  // 10 x 4 px = 10 m^2 of 400 m^2
+  cov.observe(view, {car});
+  CHECK(cov.cellFraction({0, 0}) >= 0.97);
+  CHECK(cov.largestUnseenPatch_m2({0, 0}) == Approx(10.0));
+  CHECK_FALSE(cov.cellComplete({0, 0}, 0.97, 4.0));
+  CHECK(cov.cellComplete({0, 0}, 0.97, 10.0));
+  // Passing traffic: the car moved on and another one overlaps a corner of its old place.
+  const core::OrientedBox later{core::Vec2(9, 7), 5, 1.8, 0};
+  cov.observe(view, {later});
+  CHECK(cov.largestUnseenPatch_m2({0, 0}) == Approx(2.0));  // 4 x 2 px left
+  CHECK(cov.cellComplete({0, 0}, 0.97, 4.0));
+  // Patches are per cell: the cell beside was never seen, this one stays as it is.
+  CHECK(cov.largestUnseenPatch_m2({1, 0}) == Approx(400.0));
+  CHECK(cov.largestUnseenPatch_m2({0, 1}) == Approx(400.0));
 }

@@ -88,11 +88,11 @@ private:
   std::vector<traffic::Footprint> now_;
 };
 
-/// One truck parked over the middle of a cell-sized square from time 0 until `leave_s`, then gone.
+/// One truck (a 12 m x 8 m box unless sized) parked over `where` from time 0 until `leave_s`, then gone.
 class ParkedTraffic final : public traffic::TrafficSource {
 public:
-  ParkedTraffic(const core::Vec2& where, double leave_s, double step_s = 0.5)
-      : box_{where, 12.0, 8.0, 0.0}, leave_(leave_s), step_(step_s) {
+  ParkedTraffic(const core::Vec2& where, double leave_s, double length_m = 12.0, double width_m = 8.0)
+      : box_{where, length_m, width_m, 0.0}, leave_(leave_s) {
     place();
   }
   void advance(double seconds) override {
@@ -109,7 +109,7 @@ private:
     if (time() < leave_) now_.push_back({"parked", "truck", box_, 0.0});
   }
   core::OrientedBox box_;
-  double leave_, step_;
+  double leave_, step_ = 0.5;
   long steps_ = 0;
   std::vector<traffic::Footprint> now_;
 };

@@ -144,6 +144,23 @@ TEST_CASE("traffic over an unfinished cell overrides a move with a pause and say
   CHECK(env.metrics().forced_pauses == 2);
 }
 
+TEST_CASE("a standing vehicle holds its cell even when it hides less than the completion share allows", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  s.env.cell_complete_fraction = 0.95;  // a 7.1 m x 2.4 m truck hides about 4 % of the base cell's 400 m^2
+  auto parked = [](std::uint64_t) { return std::make_unique<test::ParkedTraffic>(core::Vec2(10, 10), 10.0, 7.1, 2.4); };
+  InspectionEnv held(s, deck, parked, test::canny());
+  held.reset(2);
+  CHECK(held.state().coverage->cellFraction({0, 0}) >= 0.95);
+  CHECK_FALSE(held.state().complete[0]);
+  CHECK(held.actionMask()[size_t(Action::Pause)]);
+  s.env.max_unseen_patch_m2 = 20.0;  // larger than the truck's 17 m^2: the share alone decides
+  InspectionEnv lenient(s, deck, parked, test::canny());
+  lenient.reset(2);
+  CHECK(lenient.state().complete[0]);
+  CHECK_FALSE(lenient.actionMask()[size_t(Action::Pause)]);
+}
+
 TEST_CASE("same seed - same actions: the same trajectory; another seed: another deck", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::laneTraffic(deck, 8), test::canny());
