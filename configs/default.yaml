@@ -68,6 +68,8 @@ cracks:
   fork_max_deg: 70
   min_separation_m: 5          # clearance between any two features, m
   false_count: 0               # Tables IV/V: false cracks 0, 1, 2 or 5
+  count_max: -1                # > count: each episode draws its real cracks from [count, count_max]; -1 = exactly count
+  false_count_max: -1          # > false_count: each episode draws its false cracks from [false_count, false_count_max]
 
 env:
   reward:                      # Sec. IV-C

@@ -23,8 +23,8 @@
 #   in a survey's time.
 # - steps 800,000 (two ranks of 3072 per update): the shipped run took 29 min (415-900 env steps/s
 #   with other work on the machine); its evaluations plateau from about 400,000 steps (eval.csv).
-# - configs/ppo_train.yaml: the reward scale, epochs, learning rate, entropy and episode limit, each
-#   with its reason.
+# - configs/ppo_train.yaml: the reward scale, epochs, learning rate, entropy and episode limit, and
+#   decks of 5-10 real and 0-5 false cracks, each with its reason.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

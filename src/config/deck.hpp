@@ -30,6 +30,10 @@ struct CrackConfig {
   double fork_max_deg = 70.0;   ///< forked cracks: largest branch angle to the stem, deg (project choice)
   double min_separation_m = 5.0;///< clearance between any two features, m
   int false_count = 0;          ///< false cracks per episode (Tables IV/V: 0, 1, 2, 5)
+  int count_max = -1;           ///< > count: each episode draws its real cracks from [count, count_max]
+                                ///< (variety for training); else exactly count
+  int false_count_max = -1;     ///< > false_count: each episode draws its false cracks from
+                                ///< [false_count, false_count_max]; else exactly false_count
 };
 
 struct DeckConfig {

@@ -106,6 +106,8 @@ void read(R r, CrackConfig& c) {
   if (c.fork_min_deg > c.fork_max_deg) r.fail("fork_min_deg", "must not exceed cracks.fork_max_deg");
   r.number("min_separation_m", c.min_separation_m, 0.0, 1000.0);
   r.integer("false_count", c.false_count, 0, 1000);
+  r.integer("count_max", c.count_max, -1, 1000);
+  r.integer("false_count_max", c.false_count_max, -1, 1000);
   r.finish();
 }
 

@@ -144,7 +144,12 @@ bool insideDeck(const DeckModel& model, const Marking& m) {
   return true;
 }
 
-GroundTruth placeFeatures(const DeckModel& model, const config::CrackConfig& cfg, core::Rng& rng) {
+GroundTruth placeFeatures(const DeckModel& model, const config::CrackConfig& drawn, core::Rng& rng) {
+  config::CrackConfig cfg = drawn;
+  // Ranges draw first and only when set, so a fixed count keeps the stream of every other draw.
+  if (cfg.count_max > cfg.count) cfg.count += int(rng.index(size_t(cfg.count_max - cfg.count + 1)));
+  if (cfg.false_count_max > cfg.false_count)
+    cfg.false_count += int(rng.index(size_t(cfg.false_count_max - cfg.false_count + 1)));
   GroundTruth t;
   std::vector<Placed> others;
   t.cracks.reserve(cfg.count);

@@ -22,7 +22,8 @@ struct GroundTruth {
 inline constexpr std::uint8_t kMaskCrack = 1;
 inline constexpr std::uint8_t kMaskFalse = 2;
 
-/// Places cfg.count cracks (kinds at random) and cfg.false_count false cracks (kinds cycling
+/// Places cfg.count cracks (kinds at random) and cfg.false_count false cracks (each a count drawn
+/// from [count, count_max] / [false_count, false_count_max] where those are set; kinds cycling
 /// through all seven from a random start, so N of them show min(N, 7) different kinds) at
 /// random positions and angles, each wholly on the deck area and at least
 /// cfg.min_separation_m from every other. Joints, skid marks and worn markings keep to the deck

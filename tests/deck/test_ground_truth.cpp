@@ -72,6 +72,36 @@ TEST_CASE("placed cracks and false cracks are on the deck and apart", "[deck]") 
   CHECK(kinds.size() == 7);  // seven false cracks cycle through every kind
 }
 
+TEST_CASE("count ranges draw each deck's counts; without them the draws are as before", "[deck]") {
+  const DeckModel m = smallDeck(200, 120);
+  config::CrackConfig fixed;
+  fixed.count = 3;
+  fixed.false_count = 1;
+  config::CrackConfig ranged = fixed;
+  ranged.count_max = 6;
+  ranged.false_count_max = 4;
+  std::set<size_t> counts, falses;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    core::Rng rng(seed);
+    const GroundTruth t = placeFeatures(m, ranged, rng);
+    CHECK(t.cracks.size() >= 3);
+    CHECK(t.cracks.size() <= 6);
+    CHECK(t.false_cracks.size() >= 1);
+    CHECK(t.false_cracks.size() <= 4);
+    counts.insert(t.cracks.size());
+    falses.insert(t.false_cracks.size());
+  }
+  CHECK(counts.size() == 4);  // every count of the range occurs in 40 decks
+  CHECK(falses.size() == 4);
+  // A maximum at or below the count is no range: the same deck as the fixed settings.
+  config::CrackConfig same = fixed;
+  same.count_max = 3;
+  core::Rng a(7), b(7);
+  const GroundTruth ta = placeFeatures(m, fixed, a), tb = placeFeatures(m, same, b);
+  REQUIRE(ta.cracks.size() == tb.cracks.size());
+  for (size_t i = 0; i < ta.cracks.size(); ++i) CHECK(outlinePoints(ta.cracks[i].marking) == outlinePoints(tb.cracks[i].marking));
+}
+
 TEST_CASE("placement keeps to an irregular deck area", "[deck]") {
   // A narrow 12 m deck strip along the middle of a 100 x 60 m frame.
   core::BridgeGeometry g = test::rectangleDeck(100, 60);
