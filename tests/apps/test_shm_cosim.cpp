@@ -6,10 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -283,6 +285,22 @@ TEST_CASE("the shipped PPO policy completes the 2-car decks an earlier policy ci
   fs::remove_all(out.parent_path());
 }
 
+namespace {
+
+/// Whether process `pid` has ended (gone, or a zombie its new parent has not reaped yet), within 5 s.
+bool gone(int pid) {
+  for (int i = 0; i < 500; ++i) {
+    std::string stat;
+    std::getline(std::ifstream("/proc/" + std::to_string(pid) + "/stat"), stat);
+    const size_t paren = stat.rfind(')');
+    if (stat.empty() || (paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z')) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+}  // namespace
+
 TEST_CASE("a TraCI SUMO that never answers or never listens, or a taken port, ends as one line, exit 2, no --out",
           "[apps]") {
   fs::path dir = scratch("traci_faults");
@@ -320,7 +338,33 @@ TEST_CASE("a TraCI SUMO that never answers or never listens, or a taken port, en
   CHECK(r.code == 2);
   CHECK(lines(r.err) == 1);
   CHECK_THAT(r.err, Catch::Matchers::Contains("SUMO could not load"));
+  CHECK_THAT(r.err, Catch::Matchers::Contains("sumo ended (exit status 1) before it accepted a connection"));
   CHECK_FALSE(fs::exists(dir / "out"));
+
+  // A `sumo` that hangs for good, also after its client has gone: the run ends and kills it.
+  fs::create_directories(dir / "bin_hung");
+  std::ofstream(dir / "bin_hung" / "sumo") << "#!/usr/bin/python3\n"
+                                              "import os, socket, sys, time\n"
+                                              "open('" << (dir / "hung.pid").string() << "', 'w').write(str(os.getpid()))\n"
+                                              "port = int(sys.argv[sys.argv.index('--remote-port') + 1])\n"
+                                              "s = socket.socket()\n"
+                                              "s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)\n"
+                                              "s.bind(('127.0.0.1', port))\n"
+                                              "s.listen(1)\n"
+                                              "c, _ = s.accept()\n"
+                                              "while True:\n"
+                                              "    time.sleep(1)\n";
+  fs::permissions(dir / "bin_hung" / "sumo", fs::perms::owner_all);
+  r = shm::test::runTool("env PATH=" + (dir / "bin_hung").string() + ":$PATH " + std::string(SHM_COSIM),
+                         "--traci --config " + (dir / "timeout.yaml").string() + " --duration 5 --out " +
+                             (dir / "out").string());
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("TraCI: SUMO gave no answer while starting"));
+  int hung = 0;
+  std::ifstream(dir / "hung.pid") >> hung;
+  REQUIRE(hung > 0);
+  CHECK(gone(hung));
 
   // A port something else holds.
   const int taker = socket(AF_INET, SOCK_STREAM, 0);

@@ -8,6 +8,6 @@ shm_add_test(test_traffic
 if(SHM_WITH_SUMO)
   shm_add_test(test_traffic_sumo
     SOURCES test_traffic.cpp sumo/test_deck_search.cpp sumo/test_sumo_source.cpp sumo/test_traci_client.cpp
-            sumo/test_step_watchdog.cpp
+            sumo/test_step_watchdog.cpp sumo/test_sumo_process.cpp
     DEPS shm::traffic_sumo)
 endif()

@@ -16,7 +16,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <optional>
 
@@ -256,19 +255,6 @@ private:
   SourceTimes times_;               ///< time in SUMO's step and in the vehicle read, s
 };
 
-// libtraci prints "Could not connect ... Retrying" on stdout while SUMO opens its port; that is
-// expected start-up, not something to show the user.
-class MuteStdout {
-public:
-  MuteStdout() : old_(std::cout.rdstate()) { std::cout.setstate(std::ios::failbit); }
-  ~MuteStdout() { std::cout.clear(old_); }
-  MuteStdout(const MuteStdout&) = delete;
-  MuteStdout& operator=(const MuteStdout&) = delete;
-
-private:
-  std::ios::iostate old_;
-};
-
 }  // namespace
 
 std::unique_ptr<SumoSource> startEmbedded(const config::TrafficConfig& cfg, const TrafficRun& run) {
@@ -283,7 +269,6 @@ std::unique_ptr<SumoSource> startTraci(const config::TrafficConfig& cfg, const T
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if (cfg.gui && (!display || !*display) && (!wayland || !*wayland))
     throw core::Error("traffic", "--gui needs a display: DISPLAY is not set (run without --gui, or under xvfb-run)");
-  MuteStdout mute;
   return std::make_unique<Source>(traciClient(cfg.port), cfg, run, cfg.gui ? "sumo-gui" : "sumo");
 }
 

@@ -1,12 +1,17 @@
-// SumoClient over TraCI: libtraci starts `sumo` or `sumo-gui` as a separate process on a loopback
-// port; every call is a socket round trip, so vehicles come from one context subscription.
+// SumoClient over TraCI: `sumo` or `sumo-gui` runs as a child process (sumo_process.hpp) on a
+// loopback port; every call is a socket round trip, so vehicles come from one context subscription.
 #include <libsumo/libtraci.h>
 
 #include "core/number_text.hpp"
 #include "traffic/sumo/deck_search.hpp"
 #include "traffic/sumo/sumo_client.hpp"
+#include "traffic/sumo/sumo_process.hpp"
 
+#include <chrono>
 #include <csignal>
+#include <memory>
+#include <stdexcept>
+#include <thread>
 
 namespace shm::traffic::sumo {
 namespace {
@@ -23,15 +28,33 @@ public:
     // A SUMO that dies mid-run must surface as an exception from the next call, not kill this
     // process by SIGPIPE on the socket write.
     std::signal(SIGPIPE, SIG_IGN);
-    Simulation::start(cmd, port_ > 0 ? port_ : -1, 20);
+    const int port = port_ > 0 ? port_ : freeLoopbackPort();
+    process_ = std::make_unique<SumoProcess>(cmd, port);
+    // Until SUMO listens; the step watchdog bounds the wait (traffic.step_timeout_s).
+    for (;;) {
+      if (const auto how = process_->ended()) {
+        const std::string said = process_->lastError();
+        throw std::runtime_error(cmd[0] + " ended (" + *how + ") before it accepted a connection on port " +
+                                 std::to_string(port) + (said.empty() ? "" : ": " + said));
+      }
+      try {
+        Simulation::init(port, 0);
+        return;
+      } catch (const std::exception&) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    }
   }
   void load(const std::vector<std::string>& args) override { Simulation::load(args); }
   void close() noexcept override {
     try {
-      Simulation::close();
+      if (Simulation::isLoaded()) Simulation::close();
     } catch (...) {
       // Closing a simulation SUMO already ended has nothing left to report.
     }
+    // SUMO ends by itself once its client has gone (after writing its outputs); a hung one is killed.
+    if (process_) process_->stop(5.0);
+    process_.reset();
   }
   // Several steps are asked as a target time: one round trip.
   void step(long n, double end_s) override { n == 1 ? Simulation::step() : Simulation::step(end_s); }
@@ -104,6 +127,7 @@ public:
 private:
   static constexpr const char* kPoi = "shm.deck";
   int port_;
+  std::unique_ptr<SumoProcess> process_;
   bool poi_ = false;
   bool laneData_ = false;
 };
