@@ -17,14 +17,6 @@ env:
   # evaluations that loop cost at most 2000 steps each.
   max_steps: 2000
 
-cracks:
-  # Every deck of the evaluations (5 or 10 real cracks, 0-5 false ones) is a training deck: the policy
-  # trained on 5 real cracks alone circled on a deck with 10 and a false one (make_results.sh, seed 1001).
-  count: 5
-  count_max: 10
-  false_count: 0
-  false_count_max: 5
-
 ppo:
   epochs: 10                   # instead of 20: with so few rollouts, half the passes halve the update
                                # time while approx_kl and the clip fraction show each update still moving

@@ -23,8 +23,12 @@
 #   in a survey's time.
 # - steps 800,000 (two ranks of 3072 per update): the shipped run took 29 min (415-900 env steps/s
 #   with other work on the machine); its evaluations plateau from about 400,000 steps (eval.csv).
-# - configs/ppo_train.yaml: the reward scale, epochs, learning rate, entropy and episode limit, and
-#   decks of 5-10 real and 0-5 false cracks, each with its reason.
+# - configs/ppo_train.yaml: the reward scale, epochs, learning rate, entropy and episode limit, each
+#   with its reason.
+# - Decks of 5 real cracks and no false ones (configs/default.yaml). Decks of 5-10 real and 0-5 false
+#   cracks (cracks.count_max, false_count_max) were tried: that policy no longer circled on the deck
+#   of make_results.sh that this one circles on (10 real cracks and a false one, seed 1001, episode 7),
+#   but flew 1.13-1.15x the lawnmower's time in free flow (low..high, eval_ppo.sh) against 1.02-1.03x.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
