@@ -203,6 +203,8 @@ int InspectionEnv::observe(const core::Vec2& motion) {
 
 bool InspectionEnv::allComplete() const { return surveyDone(deck_.surveyable, state_.complete, state_.given_up); }
 
+double InspectionEnv::surveyShare() const { return env::surveyShare(deck_.surveyable, state_.complete, state_.given_up); }
+
 CellStatus InspectionEnv::cellStatus() const {
   const size_t i = size_t(deck_.grid.index(state_.uav));
   // A cell given up for traffic is done for the rule: flying over it later costs no pauses.

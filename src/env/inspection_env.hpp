@@ -109,6 +109,8 @@ public:
   const PhaseTimes& phaseTimes() const { return times_; }
   /// True once the episode terminated or was truncated.
   bool done() const { return state_.completed || state_.truncated; }
+  /// Share of the surveyable cells complete or given up so far, 0-1 (rules.hpp surveyShare).
+  double surveyShare() const;
 
 private:
   // Traffic has moved: refresh occupancy, then frame, detections and coverage at the UAV cell.

@@ -20,6 +20,16 @@ bool surveyDone(const std::vector<char>& surveyable, const std::vector<char>& co
   return true;
 }
 
+double surveyShare(const std::vector<char>& surveyable, const std::vector<char>& complete, const std::vector<char>& given_up) {
+  size_t cells = 0, done = 0;
+  for (size_t i = 0; i < surveyable.size(); ++i) {
+    if (!surveyable[i]) continue;
+    ++cells;
+    done += complete[i] || given_up[i];
+  }
+  return cells > 0 ? double(done) / double(cells) : 1.0;
+}
+
 double stepDuration(Action taken, double cell_m, double speed_mps, double traffic_step_s) {
   return taken == Action::Pause ? traffic_step_s : cell_m / speed_mps;
 }

@@ -43,6 +43,8 @@ SkipOutcome skipOutcome(bool queued_before);
 
 /// Whether the survey is over: every surveyable cell is complete or given up (per grid index).
 bool surveyDone(const std::vector<char>& surveyable, const std::vector<char>& complete, const std::vector<char>& given_up);
+/// The share of surveyable cells that are done in that sense, 0-1 (1 with none): progress of a survey.
+double surveyShare(const std::vector<char>& surveyable, const std::vector<char>& complete, const std::vector<char>& given_up);
 
 /// Simulated seconds a step takes: a move flies one cell at the UAV's speed (cell_m / speed),
 /// a pause waits one traffic step. Traffic is advanced by exactly this.

@@ -92,7 +92,7 @@ MeanCi meanCi(const std::vector<double>& xs) {
 }
 
 CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const EnvCallback& onEnv,
-                   const env::FrameCallback& onFrame) {
+                   const env::FrameCallback& onFrame, const ProgressCallback& onProgress) {
   const config::Settings& s = spec.settings;
   EnvBundle bundle = makeEnv(s, spec.net);
   env::InspectionEnv& env = *bundle.env;
@@ -100,8 +100,13 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const
 
   CellResult result{spec, {}};
   for (int i = 0; i < spec.episodes; ++i) {
-    result.episodes.push_back(env::runEpisode(env, *policy, episodeSeed(s.seed, i),
-                                              withGuiView(s.traffic.gui, i == 0 ? onFrame : env::FrameCallback{})));
+    env::FrameCallback frame = withGuiView(s.traffic.gui, i == 0 ? onFrame : env::FrameCallback{});
+    if (onProgress)
+      frame = [i, &onProgress, inner = std::move(frame)](const env::InspectionEnv& e) {
+        if (inner) inner(e);
+        onProgress(double(i) + e.surveyShare());
+      };
+    result.episodes.push_back(env::runEpisode(env, *policy, episodeSeed(s.seed, i), frame));
     if (onEnv) onEnv(env, result.episodes.back(), i);
     if (onEpisode) onEpisode(i + 1, result.episodes.back());
   }

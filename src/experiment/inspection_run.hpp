@@ -44,10 +44,14 @@ using EpisodeCallback = std::function<void(int, const env::EpisodeResult&)>;
 /// Called after each episode (index from 0) with the env still holding it, for its crack map.
 using EnvCallback = std::function<void(const env::InspectionEnv&, const env::EpisodeResult&, int)>;
 
+/// Called after every step with the episodes done so far, the current one's surveyed share
+/// counted as a fraction (e.g. 2.4): progress of a long survey.
+using ProgressCallback = std::function<void(double)>;
+
 /// Runs the cell's episodes one after another; `onFrame` (optional) sees every step of the
 /// first episode, for recording video.
 CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode = {}, const EnvCallback& onEnv = {},
-                   const env::FrameCallback& onFrame = {});
+                   const env::FrameCallback& onFrame = {}, const ProgressCallback& onProgress = {});
 
 /// The summary.json object: the sweep values and the means (95 % intervals where they help).
 nlohmann::json summaryJson(const CellResult& r);

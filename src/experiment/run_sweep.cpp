@@ -74,7 +74,9 @@ nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, Ou
     auto onEnv = [&](const env::InspectionEnv& e, const env::EpisodeResult& r, int index) {
       if (index == 0) writeCrackMap(dir, name + "/crack_map", e, r, specs[i].net, specs[i].settings.geo);
     };
-    const CellResult r = runCell(specs[i], onEpisode, onEnv, onFrame);
+    // A survey of a large deck takes minutes: the line moves with its cells, not only per episode.
+    auto onProgress = [&](double episodes) { progress.update(double(done * size_t(plan.episodes)) + episodes, name); };
+    const CellResult r = runCell(specs[i], onEpisode, onEnv, onFrame, plan.progress && root ? onProgress : ProgressCallback{});
     local.push_back({{"cell", i}, {"summary", summaryJson(r)}, {"csv", episodesCsvRows(r)}});
     ++done;
   }

@@ -87,4 +87,9 @@ TEST_CASE("the survey is done when every surveyable cell is complete or given up
   CHECK(surveyDone(surveyable, {1, 0, 0, 1}, {0, 1, 0, 0}));
   CHECK(surveyDone(surveyable, {1, 1, 0, 1}, {0, 0, 0, 0}));  // off-deck cells do not count
   CHECK_FALSE(surveyDone(surveyable, {0, 1, 1, 1}, {0, 0, 1, 0}));
+  // The share counts the same cells.
+  CHECK(surveyShare(surveyable, {1, 0, 0, 1}, {0, 0, 0, 0}) == Approx(2.0 / 3.0));
+  CHECK(surveyShare(surveyable, {1, 0, 0, 1}, {0, 1, 0, 0}) == 1.0);
+  CHECK(surveyShare(surveyable, {0, 0, 1, 0}, {0, 0, 1, 0}) == 0.0);
+  CHECK(surveyShare({0, 0}, {0, 0}, {0, 0}) == 1.0);
 }

@@ -3,7 +3,9 @@
 #include "core/error.hpp"
 #include "experiment/inspection_run.hpp"
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 using namespace shm;
 
@@ -39,6 +41,21 @@ TEST_CASE("policies parse by name", "[experiment]") {
   CHECK(experiment::parsePolicy("lawnmower") == experiment::PolicyKind::Lawnmower);
   CHECK(experiment::parsePolicy("greedy") == experiment::PolicyKind::Greedy);
   CHECK_THROWS_WITH(experiment::parsePolicy("sweep"), Catch::Matchers::Contains("'sweep' must be one of random, lawnmower, ppo, greedy"));
+}
+
+TEST_CASE("progress moves within an episode, with the surveyed share of its cells", "[experiment]") {
+  std::vector<double> seen;
+  const auto r = experiment::runCell(emptyRoadCell(experiment::PolicyKind::Lawnmower, 2), {}, {}, {},
+                                     [&](double episodes) { seen.push_back(episodes); });
+  REQUIRE(seen.size() == size_t(r.episodes[0].metrics.steps + r.episodes[1].metrics.steps + 2));  // resets too
+  CHECK(std::is_sorted(seen.begin(), seen.begin() + r.episodes[0].metrics.steps + 1));
+  CHECK(seen.front() > 0.0);  // the base cell is complete after the reset's frame
+  CHECK(seen.front() < 0.1);  // of the shipped bridge's 48 cells
+  size_t within = 0;
+  for (double x : seen) within += x > 0.3 && x < 0.7;
+  CHECK(within > 10);  // not only the ends: the line moves during the survey
+  CHECK(seen[size_t(r.episodes[0].metrics.steps)] == 1.0);  // the first survey done
+  CHECK(seen.back() == 2.0);
 }
 
 TEST_CASE("a cell's summary holds the contract's fields and the episodes' figures", "[experiment]") {
