@@ -299,30 +299,41 @@ bool gone(int pid) {
   return false;
 }
 
-}  // namespace
-
-TEST_CASE("a TraCI SUMO that never answers or never listens, or a taken port, ends as one line, exit 2, no --out",
-          "[apps]") {
-  fs::path dir = scratch("traci_faults");
-  fs::path bin = dir / "bin";
+/// A fake `sumo` in DIR/bin: a python script that runs `before`, opens the TraCI port it is given,
+/// accepts one client and then runs `after`. Returns DIR/bin, for PATH.
+fs::path fakeSumo(const fs::path& dir, const std::string& before, const std::string& after) {
+  const fs::path bin = dir / "bin";
   fs::create_directories(bin);
-  // A `sumo` that opens the TraCI port it is given, accepts, reads and never answers; it ends when
-  // the client goes.
   std::ofstream(bin / "sumo") << "#!/usr/bin/python3\n"
-                                 "import socket, sys\n"
-                                 "port = int(sys.argv[sys.argv.index('--remote-port') + 1])\n"
+                                 "import os, socket, sys, time\n"
+                              << before
+                              << "port = int(sys.argv[sys.argv.index('--remote-port') + 1])\n"
                                  "s = socket.socket()\n"
                                  "s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)\n"
                                  "s.bind(('127.0.0.1', port))\n"
                                  "s.listen(1)\n"
                                  "c, _ = s.accept()\n"
-                                 "while c.recv(4096):\n"
-                                 "    pass\n";
+                              << after;
   fs::permissions(bin / "sumo", fs::perms::owner_all);
+  return bin;
+}
+
+/// shm_cosim with `bin` first on PATH, so its `sumo` is the one started.
+Result cosimWithSumo(const fs::path& bin, const std::string& args) {
+  return shm::test::runTool("env PATH=" + bin.string() + ":$PATH " + std::string(SHM_COSIM), args);
+}
+
+}  // namespace
+
+TEST_CASE("a TraCI SUMO that never answers or never listens, or a taken port, ends as one line, exit 2, no --out",
+          "[apps]") {
+  fs::path dir = scratch("traci_faults");
+  // A `sumo` that accepts, reads and never answers; it ends when the client goes.
+  const fs::path bin = fakeSumo(dir / "silent", "", "while c.recv(4096):\n    pass\n");
   std::ofstream(dir / "timeout.yaml") << "traffic:\n  step_timeout_s: 0.2\n";
-  Result r = shm::test::runTool("env PATH=" + bin.string() + ":$PATH " + std::string(SHM_COSIM),
-                                "--traci --config " + (dir / "timeout.yaml").string() + " --duration 5 --out " +
-                                    (dir / "out").string());
+  const std::string timedOut = "--traci --config " + (dir / "timeout.yaml").string() + " --duration 5 --out " +
+                               (dir / "out").string();
+  Result r = cosimWithSumo(bin, timedOut);
   CHECK(r.code == 2);
   CHECK(lines(r.err) == 1);
   CHECK_THAT(r.err, Catch::Matchers::Contains("TraCI: SUMO gave no answer while starting within 2 s (traffic.step_timeout_s: 0.2 s per step)"));
@@ -333,8 +344,7 @@ TEST_CASE("a TraCI SUMO that never answers or never listens, or a taken port, en
   fs::create_directories(dir / "bin_dead");
   std::ofstream(dir / "bin_dead" / "sumo") << "#!/bin/sh\nexit 1\n";
   fs::permissions(dir / "bin_dead" / "sumo", fs::perms::owner_all);
-  r = shm::test::runTool("env PATH=" + (dir / "bin_dead").string() + ":$PATH " + std::string(SHM_COSIM),
-                         "--traci --duration 5 --out " + (dir / "out").string());
+  r = cosimWithSumo(dir / "bin_dead", "--traci --duration 5 --out " + (dir / "out").string());
   CHECK(r.code == 2);
   CHECK(lines(r.err) == 1);
   CHECK_THAT(r.err, Catch::Matchers::Contains("SUMO could not load"));
@@ -342,22 +352,9 @@ TEST_CASE("a TraCI SUMO that never answers or never listens, or a taken port, en
   CHECK_FALSE(fs::exists(dir / "out"));
 
   // A `sumo` that hangs for good, also after its client has gone: the run ends and kills it.
-  fs::create_directories(dir / "bin_hung");
-  std::ofstream(dir / "bin_hung" / "sumo") << "#!/usr/bin/python3\n"
-                                              "import os, socket, sys, time\n"
-                                              "open('" << (dir / "hung.pid").string() << "', 'w').write(str(os.getpid()))\n"
-                                              "port = int(sys.argv[sys.argv.index('--remote-port') + 1])\n"
-                                              "s = socket.socket()\n"
-                                              "s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)\n"
-                                              "s.bind(('127.0.0.1', port))\n"
-                                              "s.listen(1)\n"
-                                              "c, _ = s.accept()\n"
-                                              "while True:\n"
-                                              "    time.sleep(1)\n";
-  fs::permissions(dir / "bin_hung" / "sumo", fs::perms::owner_all);
-  r = shm::test::runTool("env PATH=" + (dir / "bin_hung").string() + ":$PATH " + std::string(SHM_COSIM),
-                         "--traci --config " + (dir / "timeout.yaml").string() + " --duration 5 --out " +
-                             (dir / "out").string());
+  const fs::path hungBin = fakeSumo(dir / "hung", "open('" + (dir / "hung.pid").string() + "', 'w').write(str(os.getpid()))\n",
+                                    "while True:\n    time.sleep(1)\n");
+  r = cosimWithSumo(hungBin, timedOut);
   CHECK(r.code == 2);
   CHECK(lines(r.err) == 1);
   CHECK_THAT(r.err, Catch::Matchers::Contains("TraCI: SUMO gave no answer while starting"));

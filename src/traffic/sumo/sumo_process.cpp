@@ -15,6 +15,7 @@
 #include <netinet/in.h>
 #include <spawn.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -110,8 +111,9 @@ std::optional<std::string> SumoProcess::ended() {
 
 std::string SumoProcess::lastError() const {
   constexpr off_t kTail = 64 * 1024;
-  const off_t size = lseek(log_, 0, SEEK_END);
-  if (size <= 0) return "";
+  struct stat st {};
+  if (fstat(log_, &st) != 0 || st.st_size <= 0) return "";
+  const off_t size = st.st_size;
   const off_t from = size > kTail ? size - kTail : 0;
   std::string text(size_t(size - from), '\0');
   const ssize_t n = pread(log_, text.data(), text.size(), from);
