@@ -2,8 +2,7 @@
 
 #include "core/error.hpp"
 #include "deck/camera.hpp"
-
-#include <libsumo/libtraci.h>
+#include "traffic/sumo/gui_canvas.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,9 +11,7 @@
 namespace shm::experiment {
 namespace {
 
-using libtraci::GUI;
-using libtraci::POI;
-using libtraci::Polygon;
+namespace gui = traffic::sumo::gui;
 
 // Layers above the roads (0), the cells under the footprint under the detections.
 constexpr int kCellLayer = 10;
@@ -22,21 +19,12 @@ constexpr int kFootprintLayer = 20;
 constexpr int kDetectionLayer = 30;
 constexpr const char* kUav = "shm.uav";
 constexpr const char* kFootprint = "shm.footprint";
-constexpr const char* kView = "View #0";  // sumo-gui's first view
 
-libsumo::TraCIColor traci(const Rgba& c) { return libsumo::TraCIColor(c.r, c.g, c.b, c.a); }
-
-// Deck-coordinate points as a TraCI shape in net coordinates.
+// Deck-coordinate points in net coordinates.
 template <typename Points>
-libsumo::TraCIPositionVector netShape(const deck::DeckModel& deck, const Points& points) {
-  libsumo::TraCIPositionVector out;
-  for (const core::Vec2& p : points) {
-    const core::Vec2 n = deck.geometry.frame.toParent(p);
-    libsumo::TraCIPosition t;
-    t.x = n.x();
-    t.y = n.y();
-    out.value.push_back(t);
-  }
+std::vector<core::Vec2> netShape(const deck::DeckModel& deck, const Points& points) {
+  std::vector<core::Vec2> out;
+  for (const core::Vec2& p : points) out.push_back(deck.geometry.frame.toParent(p));
   return out;
 }
 
@@ -58,13 +46,13 @@ std::string cellId(int index) { return "shm.cell." + std::to_string(index); }
 
 // The net-coordinate bounding box of deck points.
 void setBoundary(const deck::DeckModel& deck, const std::array<core::Vec2, 4>& corners) {
-  const libsumo::TraCIPositionVector net = netShape(deck, corners);
-  double x0 = net.value[0].x, x1 = x0, y0 = net.value[0].y, y1 = y0;
-  for (const auto& p : net.value) {
-    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  const std::vector<core::Vec2> net = netShape(deck, corners);
+  double x0 = net[0].x(), x1 = x0, y0 = net[0].y(), y1 = y0;
+  for (const core::Vec2& p : net) {
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
   }
-  GUI::setBoundary(kView, x0, y0, x1, y1);
+  gui::showBox(x0, y0, x1, y1);
 }
 
 }  // namespace
@@ -104,23 +92,23 @@ void GuiView::draw(const env::InspectionEnv& env) {
       if (!deck.surveyable[size_t(i)]) continue;
       const int look = int(cellLook(s, i));
       if (drawn_[size_t(i)] == look) continue;
-      const libsumo::TraCIColor colour = traci(lookColour(CellLook(look)));
-      if (drawn_[size_t(i)] < 0) Polygon::add(cellId(i), netShape(deck, cellSquare(grid, grid.cell(i))), colour, true, "shm.cell", kCellLayer);
-      else Polygon::setColor(cellId(i), colour);
+      const Rgba colour = lookColour(CellLook(look));
+      if (drawn_[size_t(i)] < 0) gui::addPolygon(cellId(i), netShape(deck, cellSquare(grid, grid.cell(i))), colour, true, "shm.cell", kCellLayer);
+      else gui::setPolygonColour(cellId(i), colour);
       drawn_[size_t(i)] = look;
     }
 
-    const libsumo::TraCIPositionVector footprint = netShape(deck, deck::footprintAt(env.camera(), uav).corners());
-    const libsumo::TraCIPositionVector marker = netShape(deck, diamond(uav, 0.08 * grid.cell_m));
+    const std::vector<core::Vec2> footprint = netShape(deck, deck::footprintAt(env.camera(), uav).corners());
+    const std::vector<core::Vec2> marker = netShape(deck, diamond(uav, 0.08 * grid.cell_m));
     const core::Vec2 uavNet = deck.geometry.frame.toParent(uav);
     if (fresh) {
-      Polygon::add(kFootprint, footprint, traci(kFootprintColour), false, "shm.footprint", kFootprintLayer, 0.05 * grid.cell_m);
-      Polygon::add(std::string(kUav) + ".marker", marker, traci(kFootprintColour), true, "shm.uav", kFootprintLayer);
-      POI::add(kUav, uavNet.x(), uavNet.y(), traci(kFootprintColour), "shm.uav", kFootprintLayer);
+      gui::addPolygon(kFootprint, footprint, kFootprintColour, false, "shm.footprint", kFootprintLayer, 0.05 * grid.cell_m);
+      gui::addPolygon(std::string(kUav) + ".marker", marker, kFootprintColour, true, "shm.uav", kFootprintLayer);
+      gui::addPoi(kUav, uavNet, kFootprintColour, "shm.uav", kFootprintLayer);
     } else {
-      Polygon::setShape(kFootprint, footprint);
-      Polygon::setShape(std::string(kUav) + ".marker", marker);
-      POI::setPosition(kUav, uavNet.x(), uavNet.y());
+      gui::setPolygonShape(kFootprint, footprint);
+      gui::setPolygonShape(std::string(kUav) + ".marker", marker);
+      gui::setPoiPosition(kUav, uavNet);
     }
 
     const std::vector<env::LoggedDetection>& logged = s.detections.all();
@@ -131,9 +119,8 @@ void GuiView::draw(const env::InspectionEnv& env) {
       core::OrientedBox shown = d.region;
       shown.length = std::max(shown.length, 0.1 * grid.cell_m);
       shown.width = std::max(shown.width, 0.1 * grid.cell_m);
-      Polygon::add(id, netShape(deck, shown.corners()), traci(kDetectionColour), true, "shm.detection", kDetectionLayer);
-      const core::Vec2 at = deck.geometry.frame.toParent(d.region.center);
-      POI::add(id, at.x(), at.y(), traci(kDetectionColour), "shm.detection", kDetectionLayer);
+      gui::addPolygon(id, netShape(deck, shown.corners()), kDetectionColour, true, "shm.detection", kDetectionLayer);
+      gui::addPoi(id, deck.geometry.frame.toParent(d.region.center), kDetectionColour, "shm.detection", kDetectionLayer);
     }
 
     const double reach = (margin_ + 0.5) * grid.cell_m;
@@ -157,7 +144,7 @@ env::FrameCallback withGuiView(bool gui, env::FrameCallback inner) {
 
 void guiScreenshot(const std::string& path, int width, int height) {
   try {
-    GUI::screenshot(kView, path, width, height);
+    gui::screenshot(path, width, height);
   } catch (const std::exception& e) {
     throw core::Error("gui", "screenshot " + path + ": " + e.what());
   }

@@ -4,13 +4,13 @@
 // occupied by traffic, queued for a revisit, visited, pending), the camera footprint as an
 // outline, the UAV as a marker and point of interest, each logged detection as its region and a
 // POI; the view keeps the UAV's cell and its neighbours in sight. Net coordinates, m. It draws
-// into the TraCI connection the env's traffic source opened (traffic.backend traci); SUMO types
-// stay out of this header.
+// into the TraCI connection the env's traffic source opened (traffic.backend traci), through
+// traffic/sumo's gui canvas.
 
 #include "env/inspection_env.hpp"
 #include "env/run_episode.hpp"
+#include "traffic/sumo/gui_canvas.hpp"
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,10 +23,7 @@ enum class CellLook { Complete, Occupied, Queued, Visited, Pending };
 /// no longer matters there), occupied before queued and visited (what blocks the survey now).
 CellLook cellLook(const env::EpisodeState& s, int index);
 
-/// A colour, 0-255 per channel, alpha 255 opaque.
-struct Rgba {
-  std::uint8_t r = 0, g = 0, b = 0, a = 255;
-};
+using traffic::sumo::Rgba;
 
 /// The fill of a cell of `look` (half transparent, so traffic shows through).
 Rgba lookColour(CellLook look);

@@ -10,7 +10,7 @@ shm_add_module(traffic
 if(SHM_WITH_SUMO)
   shm_add_module(traffic_sumo
     SOURCES traffic.cpp sumo/sumo_call.cpp sumo/deck_search.cpp sumo/net_reader.cpp sumo/fixed_count.cpp
-            sumo/sumo_source.cpp sumo/libsumo_client.cpp sumo/traci_client.cpp sumo/sumo_process.cpp sumo/step_watchdog.cpp
+            sumo/sumo_source.cpp sumo/libsumo_client.cpp sumo/traci_client.cpp sumo/sumo_process.cpp sumo/step_watchdog.cpp sumo/gui_canvas.cpp
     PUBLIC_DEPS shm::traffic
     PRIVATE_DEPS SUMO::libsumocpp SUMO::libtracicpp)
   # SUMO's data directory (schemas, vType defaults) for runs started without SUMO_HOME.
