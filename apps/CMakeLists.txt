@@ -11,6 +11,12 @@ target_link_libraries(shm_cosim PRIVATE shm_apps_cli shm::experiment shm::dist)
 target_compile_definitions(shm_cosim PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shm_set_warnings(shm_cosim)
 
+# The results tables and claims from the sweeps' summaries (scripts/make_results.sh).
+add_executable(shm_report shm_report.cpp)
+target_link_libraries(shm_report PRIVATE shm_apps_cli shm::experiment)
+target_compile_definitions(shm_report PRIVATE SHM_VERSION="${PROJECT_VERSION}")
+shm_set_warnings(shm_report)
+
 # shm_bench collects every bench/bench_*.cpp; each registers its benchmarks by name.
 file(GLOB SHM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
 add_executable(shm_bench ${SHM_BENCH_SOURCES})

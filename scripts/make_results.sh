@@ -35,7 +35,7 @@ CONGESTION_EPISODES="${CONGESTION_EPISODES:-5}"
 PY=/usr/bin/python3  # Debian's interpreter, the one with matplotlib
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 
-for tool in shm_cosim shm_train shm_detect shm_train_cnn shm_bench; do
+for tool in shm_cosim shm_train shm_detect shm_train_cnn shm_bench shm_report; do
   if [[ ! -x "$BUILD/apps/$tool" ]]; then
     echo "make_results.sh: $BUILD/apps/$tool not found; build first: bash scripts/install.sh" >&2
     exit 2
@@ -132,9 +132,13 @@ done < "$jobs_file"
 while (( ${#running_name[@]} > 0 )); do finish_one; done
 (( failed == 0 )) || { echo "make_results.sh: stopped; $OUT is unchanged" >&2; exit 1; }
 
-# Tables, figures and README into a staging folder, then moved into $OUT file by file.
+# Tables and claims (shm_report, from the sweeps' summaries), then figures and README around them
+# into a staging folder, moved into $OUT file by file. The video's run repeats a table cell and the
+# congestion sweeps have a table of their own, so neither is among the table cells.
+"$BUILD/apps/shm_report" --cells "$WORK"/runs/cars_* "$WORK"/runs/density_* --congestion "$WORK"/runs/congestion_* \
+  --detectors "$WORK/runs/detectors.jsonl" --bench "$WORK/runs/bench_detect.jsonl" --out "$WORK/report"
 stage="$WORK/stage"
-"$PY" "$ROOT/scripts/results_report.py" --runs "$WORK/runs" --out "$stage" --root "$ROOT" \
+"$PY" "$ROOT/scripts/results_report.py" --runs "$WORK/runs" --report "$WORK/report" --out "$stage" --root "$ROOT" \
   --episodes "$EPISODES" --random-episodes "$RANDOM_EPISODES" --train-steps "$TRAIN_STEPS" \
   --eval-seed "$EVAL_SEED" --train-seed "$TRAIN_SEED" --wall-seconds $(( $(date +%s) - start )) --jobs "$JOBS"
 mkdir -p "$OUT"

@@ -1,7 +1,6 @@
 #include "experiment/inspection_run.hpp"
 
 #include "core/error.hpp"
-#include "core/number_text.hpp"
 #include "core/seed_mix.hpp"
 #include "env/greedy.hpp"
 #include "env/lawnmower.hpp"
@@ -57,8 +56,6 @@ std::vector<double> collect(const CellResult& r, Fn&& fn) {
   for (const auto& e : r.episodes) xs.push_back(double(fn(e.metrics)));
   return xs;
 }
-
-std::string fmt(double v, int digits = 2) { return core::fixed(v, digits); }
 
 }  // namespace
 
@@ -180,26 +177,6 @@ std::string episodesCsvRows(const CellResult& r) {
       << ',' << m.cracks_detected << ',' << m.detections << ',' << m.false_detections << ',' << m.coverage << ','
       << m.mean_vehicles_on_deck << ',' << m.mean_occupancy << ',' << m.completed << ',' << m.truncated << '\n';
   }
-  return o.str();
-}
-
-std::string tablesMarkdownHeader() {
-  return "| density | cars | false cracks | detector | policy | episodes | reward (95 % CI) | completion time s (95 % CI) "
-         "| cracks detected / total | false detections | coverage | pauses | skips | vehicles on deck |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-}
-
-std::string tablesMarkdownRow(const nlohmann::json& j) {
-  std::ostringstream o;
-  const int cars = j["cars"].get<int>();
-  o << "| " << j["density"].get<std::string>() << " | " << (cars < 0 ? std::string("-") : std::to_string(cars))
-    << " | " << j["false_cracks"] << " | " << j["detector"].get<std::string>() << " | "
-    << j["policy"].get<std::string>() << " | " << j["episodes"] << " | " << fmt(j["mean_reward"]) << " ± "
-    << fmt(j["mean_reward_ci95"]) << " | " << fmt(j["mean_completion_time_s"], 1) << " ± "
-    << fmt(j["mean_completion_time_s_ci95"], 1) << " | " << fmt(j["cracks_detected"], 1) << " / "
-    << fmt(j["cracks_total"], 1) << " | " << fmt(j["false_detections"], 1) << " | "
-    << fmt(j["coverage"], 3) << " | " << fmt(j["pauses"], 1) << " | " << fmt(j["skips"], 1) << " | "
-    << fmt(j["mean_vehicles_on_deck"], 1) << " |\n";
   return o.str();
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // One sweep cell of the main job: `episodes` inspection episodes of one policy under one
-// setting, each with its own SUMO run, summarised for summary.json, episodes.csv and tables.md.
+// setting, each with its own SUMO run, summarised for summary.json and episodes.csv.
 
 #include "experiment/settings.hpp"
 #include "env/run_episode.hpp"
@@ -59,11 +59,6 @@ nlohmann::json summaryJson(const CellResult& r);
 /// The header of episodes.csv and one line per episode of a cell.
 std::string episodesCsvHeader();
 std::string episodesCsvRows(const CellResult& r);
-
-/// tables.md: its header lines, then one row per cell with the headline figures of the cell's
-/// summary (summaryJson), so rows are made wherever the summaries were gathered.
-std::string tablesMarkdownHeader();
-std::string tablesMarkdownRow(const nlohmann::json& run);
 
 /// Mean and the half-width of its 95 % confidence interval (Student t) over `xs`.
 struct MeanCi {

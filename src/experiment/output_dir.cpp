@@ -36,26 +36,25 @@ void removeStale(const fs::path& parent, const std::string& prefix) {
   }
 }
 
-/// An existing --out may be replaced: empty, or a previous run's results.
-void checkReplaceable(const fs::path& out) {
+/// An existing --out may be replaced: empty, or a previous run's results (it holds `marker`).
+void checkReplaceable(const fs::path& out, const std::string& marker) {
   std::error_code ec;
   if (!fs::exists(out, ec)) return;
   if (!fs::is_directory(out, ec)) throw core::Error("--out", "'" + out.string() + "' exists and is not a directory");
   if (access(out.c_str(), W_OK) != 0) throw core::Error("--out", "cannot write to '" + out.string() + "'");
-  if (fs::is_empty(out, ec) || fs::is_regular_file(out / "summary.json", ec)) return;
-  throw core::Error("--out", "'" + out.string() +
-                                 "' holds files but no summary.json of an earlier run, and --out is replaced whole; "
-                                 "give a new or empty folder");
+  if (fs::is_empty(out, ec) || fs::is_regular_file(out / marker, ec)) return;
+  throw core::Error("--out", "'" + out.string() + "' holds files but no " + marker +
+                                 " of an earlier run, and --out is replaced whole; give a new or empty folder");
 }
 
 }  // namespace
 
-OutputDir::OutputDir(fs::path out) : out_(std::move(out)), owner_(true) {
+OutputDir::OutputDir(fs::path out, std::string marker) : out_(std::move(out)), marker_(std::move(marker)), owner_(true) {
   std::error_code ec;
   const fs::path abs = fs::weakly_canonical(fs::absolute(out_, ec), ec);
   if (abs.filename().empty() || abs == abs.root_path())
     throw core::Error("--out", "'" + out_.string() + "' must name a folder of its own");
-  checkReplaceable(out_);
+  checkReplaceable(out_, marker_);
   const fs::path parent = abs.parent_path();
   fs::create_directories(parent, ec);
   if (ec || access(parent.c_str(), W_OK) != 0)
@@ -76,7 +75,7 @@ OutputDir OutputDir::join(fs::path out, fs::path staging) {
 }
 
 OutputDir::OutputDir(OutputDir&& o) noexcept
-    : out_(std::move(o.out_)), staging_(std::move(o.staging_)), owner_(std::exchange(o.owner_, false)),
+    : out_(std::move(o.out_)), staging_(std::move(o.staging_)), marker_(std::move(o.marker_)), owner_(std::exchange(o.owner_, false)),
       onSignal_(std::move(o.onSignal_)) {}
 
 OutputDir::~OutputDir() {
@@ -106,7 +105,7 @@ void OutputDir::writeText(const std::string& name, const std::string& text) {
 
 void OutputDir::commit() {
   if (!owner_) throw std::logic_error("OutputDir::commit on a joined staging folder");
-  checkReplaceable(out_);
+  checkReplaceable(out_, marker_);
   std::error_code ec;
   if (!fs::exists(out_, ec)) {
     fs::rename(staging_, out_, ec);

@@ -5,7 +5,8 @@
 // earlier run's. The staging folder is removed on every exit that runs code (an exception, a
 // return, SIGINT, SIGTERM, SIGHUP); one left by a killed run (its pid no longer alive) is removed
 // by the next run into the same --out. An existing --out is replaced only if it is empty or holds a
-// previous run's summary.json, so a mistyped --out never deletes unrelated files.
+// previous run's marker file (summary.json for a sweep), so a mistyped --out never deletes unrelated
+// files.
 
 #include "experiment/remove_on_signal.hpp"
 
@@ -18,8 +19,9 @@ namespace shm::experiment {
 class OutputDir {
 public:
   /// Checks that `out` can be written and replaced, removes stale staging folders of dead runs and
-  /// creates this run's; throws core::Error("--out", ...) if not.
-  explicit OutputDir(std::filesystem::path out);
+  /// creates this run's; throws core::Error("--out", ...) if not. `marker` is the file every run of
+  /// the tool writes: an existing --out holding it is a previous run's, which may be replaced.
+  explicit OutputDir(std::filesystem::path out, std::string marker = "summary.json");
   /// Writes into the staging folder `staging` that another process of the same run created (the
   /// other MPI ranks write into rank 0's); such an OutputDir neither commits nor removes it.
   static OutputDir join(std::filesystem::path out, std::filesystem::path staging);
@@ -44,6 +46,7 @@ public:
 private:
   OutputDir() = default;
   std::filesystem::path out_, staging_;
+  std::string marker_;  ///< the file that shows an existing --out to be a previous run's
   bool owner_ = false;  ///< this object created the staging folder: it commits or removes it
   std::unique_ptr<RemoveOnSignal> onSignal_;
 };

@@ -6,6 +6,7 @@
 #include "experiment/output_dir.hpp"
 #include "experiment/plot.hpp"
 #include "experiment/recorder.hpp"
+#include "experiment/report.hpp"
 #include "experiment/traffic_run.hpp"
 
 #include <nlohmann/json.hpp>

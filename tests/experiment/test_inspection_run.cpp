@@ -92,7 +92,6 @@ TEST_CASE("a cell's summary holds the contract's fields and the episodes' figure
   CHECK(std::count(rows.begin(), rows.end(), '\n') == 2);
   const std::string header = experiment::episodesCsvHeader();
   CHECK(std::count(header.begin(), header.end(), ',') == std::count(rows.begin(), rows.begin() + long(rows.find('\n')), ','));
-  CHECK(experiment::tablesMarkdownRow(j).find("| none | - | 0 | canny | lawnmower | 2 |") != std::string::npos);
 }
 
 TEST_CASE("the random policy takes longer than the lawnmower on the same decks", "[experiment][slow]") {

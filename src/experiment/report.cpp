@@ -1,0 +1,256 @@
+#include "experiment/report.hpp"
+
+#include "core/error.hpp"
+#include "core/number_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace shm::experiment {
+namespace {
+
+using core::fixed;
+using nlohmann::json;
+
+constexpr int kTableCracks = 10;  ///< Tables IV/V and the density tables: 10 real cracks
+const std::vector<int> kFalseCracks = {0, 1, 2, 5};
+const std::vector<std::string> kCongestionPolicies = {"lawnmower", "greedy", "ppo"};
+
+/// "mean ± half" of a summary key and its _ci95 partner; "-" where the mean is not a number.
+std::string meanCi(double mean, double half, int digits = 1) {
+  if (std::isnan(mean)) return "-";
+  return fixed(mean, digits) + " ± " + fixed(half, digits);
+}
+
+std::string meanCi(const json& run, const std::string& key, int digits = 1) {
+  return meanCi(figure(run, key), figure(run, key + "_ci95"), digits);
+}
+
+std::string detectedOfTotal(const json& run) {
+  return fixed(figure(run, "cracks_detected"), 1) + " / " + fixed(figure(run, "cracks_total"), 0);
+}
+
+std::string text(const json& run, const char* key) {
+  return run.contains(key) && run[key].is_string() ? run[key].get<std::string>() : std::string("?");
+}
+
+int whole(const json& run, const char* key) { return run.contains(key) ? run[key].get<int>() : 0; }
+
+std::string joinLines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (size_t i = 0; i < lines.size(); ++i) out += (i ? "\n" : "") + lines[i];
+  return out + "\n";
+}
+
+}  // namespace
+
+double truncatedShare(const json& run) { return 1.0 - figure(run, "completed_fraction"); }
+
+const std::vector<std::string>& reportDensities() {
+  static const std::vector<std::string> d = {"none", "low", "medium", "high"};
+  return d;
+}
+
+const std::vector<std::string>& reportDetectors() {
+  static const std::vector<std::string> d = {"canny", "cnn"};
+  return d;
+}
+
+double figure(const json& run, const std::string& key) {
+  const auto it = run.find(key);
+  return it != run.end() && it->is_number() ? it->get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+ReportCells::Key ReportCells::keyOf(const json& run) {
+  const int cars = whole(run, "cars");
+  return {cars >= 0 ? std::string("cars") : text(run, "density"), cars, whole(run, "cracks"), whole(run, "false_cracks"),
+          text(run, "detector"), text(run, "policy")};
+}
+
+ReportCells::ReportCells(const std::vector<json>& runs) {
+  std::map<Key, json> byKey;
+  for (const json& run : runs) {
+    const Key key = keyOf(run);
+    if (!byKey.emplace(key, run).second)
+      throw core::Error("report", "two cells with the setting density " + std::get<0>(key) + ", cars " +
+                                      std::to_string(std::get<1>(key)) + ", cracks " + std::to_string(std::get<2>(key)) +
+                                      ", false cracks " + std::to_string(std::get<3>(key)) + ", detector " +
+                                      std::get<4>(key) + ", policy " + std::get<5>(key) +
+                                      ": give each sweep folder once, and the congestion sweeps apart");
+  }
+  cells_.assign(byKey.begin(), byKey.end());
+}
+
+const json* ReportCells::find(const Key& key) const {
+  const auto it = std::lower_bound(cells_.begin(), cells_.end(), key,
+                                   [](const std::pair<Key, json>& c, const Key& k) { return c.first < k; });
+  return it != cells_.end() && it->first == key ? &it->second : nullptr;
+}
+
+std::string schemeTable(const ReportCells& cells, const std::string& detector, const std::string& axis,
+                        const std::string& title) {
+  const bool byCars = axis == "cars";
+  auto cell = [&](const std::string& v, int false_cracks) {
+    return byCars ? cells.find({"cars", std::stoi(v), kTableCracks, false_cracks, detector, "ppo"})
+                  : cells.find({v, -1, kTableCracks, false_cracks, detector, "ppo"});
+  };
+  std::vector<std::string> lines = {
+      "**" + title + "**", "",
+      std::string("| false cracks | ") + (byCars ? "cars" : "density") +
+          " | episodes | average reward | completion time (% of reference) | completion time s | "
+          "cracks detected / total | false detections | pauses | skips |",
+      "|---|---|---|---|---|---|---|---|---|---|"};
+  const json* ref = cell(byCars ? "0" : "none", 0);
+  const double refTime = ref ? figure(*ref, "mean_completion_time_s") : std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::string> values = byCars ? std::vector<std::string>{"0", "2"} : reportDensities();
+  for (int false_cracks : kFalseCracks)
+    for (const std::string& v : values) {
+      const json* c = cell(v, false_cracks);
+      if (!c) continue;
+      const double t = figure(*c, "mean_completion_time_s"), half = figure(*c, "mean_completion_time_s_ci95");
+      lines.push_back("| " + std::to_string(false_cracks) + " | " + v + " | " + std::to_string(whole(*c, "episodes")) +
+                      " | " + meanCi(*c, "mean_reward") + " | " + meanCi(100 * t / refTime, 100 * half / refTime) +
+                      " | " + meanCi(t, half) + " | " + detectedOfTotal(*c) + " | " + meanCi(*c, "false_detections") +
+                      " | " + meanCi(*c, "pauses") + " | " + meanCi(*c, "skips") + " |");
+    }
+  lines.push_back("");
+  lines.push_back(std::string("Reference (100 %): false cracks 0, ") + (byCars ? "cars 0" : "density none") + ", " +
+                  fixed(refTime, 1) +
+                  " s. Intervals are 95 % Student t over episodes; the relative time's interval treats the reference "
+                  "as exact.");
+  return joinLines(lines);
+}
+
+std::string policiesTable(const ReportCells& cells) {
+  std::vector<std::string> lines = {
+      "| density | detector | policy | episodes | reward | completion time s | cracks detected / total | "
+      "false detections | coverage | pauses | skips | vehicles on deck |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|"};
+  for (const std::string& density : reportDensities())
+    for (const std::string& detector : reportDetectors())
+      for (const char* policy : {"ppo", "lawnmower", "random"}) {
+        const json* c = cells.find({density, -1, kTableCracks, 0, detector, policy});
+        if (!c) continue;
+        lines.push_back("| " + density + " | " + detector + " | " + policy + " | " + std::to_string(whole(*c, "episodes")) +
+                        " | " + meanCi(*c, "mean_reward") + " | " + meanCi(*c, "mean_completion_time_s") + " | " +
+                        detectedOfTotal(*c) + " | " + meanCi(*c, "false_detections") + " | " +
+                        fixed(figure(*c, "coverage"), 3) + " | " + meanCi(*c, "pauses") + " | " + meanCi(*c, "skips") +
+                        " | " + fixed(figure(*c, "mean_vehicles_on_deck"), 0) + " |");
+      }
+  return joinLines(lines);
+}
+
+std::string detectorsTable(const std::vector<json>& evaluations, const std::vector<json>& bench) {
+  std::map<std::string, json> byDetector, byName;
+  for (const json& e : evaluations) byDetector[text(e, "detector")] = e;
+  for (const json& b : bench) byName[text(b, "name")] = b;
+  // The paper's Table III: ms per image and accuracy of each detector.
+  const std::map<std::string, std::pair<std::string, std::string>> paper = {{"canny", {"22", "0.87"}},
+                                                                            {"cnn", {"60", "0.996"}}};
+  std::vector<std::string> lines = {
+      "| detector | ms per 512 x 512 frame (1 core) | paper ms per image | close-up accuracy | precision | recall | "
+      "F1 | paper accuracy | held-out images | crack recall on rendered frames | false detections per frame |",
+      "|---|---|---|---|---|---|---|---|---|---|---|"};
+  for (const std::string& d : reportDetectors()) {
+    const json e = byDetector.count(d) ? byDetector[d] : json::object();
+    auto benchValue = [&](const std::string& suffix) {
+      const auto it = byName.find(d + suffix);
+      return it == byName.end() ? std::numeric_limits<double>::quiet_NaN() : figure(it->second, "value");
+    };
+    lines.push_back("| " + d + " | " + fixed(benchValue("_frame_ms"), 2) + " | " + paper.at(d).first + " | " +
+                    fixed(figure(e, "accuracy"), 3) + " | " + fixed(figure(e, "precision"), 3) + " | " +
+                    fixed(figure(e, "recall"), 3) + " | " + fixed(figure(e, "f1"), 3) + " | " + paper.at(d).second +
+                    " | " + std::to_string(whole(e, "images")) + " | " + fixed(benchValue("_frame_crack_recall"), 3) +
+                    " | " + fixed(benchValue("_frame_false_detections"), 2) + " |");
+  }
+  return joinLines(lines);
+}
+
+std::string congestionTable(const std::vector<json>& runs) {
+  if (runs.empty()) return "";
+  using Setting = std::pair<std::string, int>;  // density, incidents
+  std::map<std::tuple<std::string, int, std::string>, json> by;
+  std::vector<Setting> settings;
+  for (const json& r : runs) {
+    const Setting s{text(r, "density"), whole(r, "incidents")};
+    by[{s.first, s.second, text(r, "policy")}] = r;
+    if (std::find(settings.begin(), settings.end(), s) == settings.end()) settings.push_back(s);
+  }
+  auto rank = [](const Setting& s) {
+    const auto& d = reportDensities();
+    const auto it = std::find(d.begin(), d.end(), s.first);
+    return (it == d.end() ? int(d.size()) : int(it - d.begin())) * 100 + s.second;  // jam after the free-flow levels
+  };
+  std::stable_sort(settings.begin(), settings.end(), [&](const Setting& a, const Setting& b) { return rank(a) < rank(b); });
+  std::vector<std::string> lines = {
+      "| density | incidents | policy | episodes | completion time s (95 % CI) | x lawnmower | pauses | skips | revisits "
+      "| cells revisited | cells given up | cracks found | truncated |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|"};
+  for (const auto& [density, incidents] : settings) {
+    const auto base = by.find({density, incidents, "lawnmower"});
+    for (const std::string& policy : kCongestionPolicies) {
+      const auto it = by.find({density, incidents, policy});
+      if (it == by.end()) continue;
+      const json& r = it->second;
+      const std::string ratio =
+          base == by.end() ? "-" : fixed(figure(r, "mean_completion_time_s") / figure(base->second, "mean_completion_time_s"), 2);
+      lines.push_back("| " + density + " | " + std::to_string(incidents) + " | " + policy + " | " +
+                      std::to_string(whole(r, "episodes")) + " | " + meanCi(r, "mean_completion_time_s") + " | " + ratio +
+                      " | " + fixed(figure(r, "pauses"), 1) + " | " + fixed(figure(r, "skips"), 1) + " | " +
+                      fixed(figure(r, "revisits"), 1) + " | " + fixed(figure(r, "cells_revisited"), 1) + " | " +
+                      fixed(figure(r, "cells_given_up"), 1) + " | " + detectedOfTotal(r) + " | " +
+                      fixed(truncatedShare(r), 2) + " |");
+    }
+  }
+  return joinLines(lines);
+}
+
+std::string missReasonsTable(const ReportCells& cells) {
+  std::vector<const json*> rows;
+  for (const auto& [key, run] : cells.all())
+    if (std::get<1>(key) >= 0 && std::get<5>(key) == "ppo" && run.contains("miss_reasons")) rows.push_back(&run);
+  if (rows.empty()) return "";
+  std::stable_sort(rows.begin(), rows.end(), [](const json* a, const json* b) {
+    return std::make_tuple(text(*a, "detector"), whole(*a, "cars"), whole(*a, "false_cracks")) <
+           std::make_tuple(text(*b, "detector"), whole(*b, "cars"), whole(*b, "false_cracks"));
+  });
+  std::vector<std::string> reasons;
+  for (const auto& [reason, count] : (*rows[0])["miss_reasons"].items()) reasons.push_back(reason);  // sorted keys
+  std::string header = "| detector | cars | false cracks | found / real | recall | ", rule = "|---|---|---|---|---|";
+  for (size_t i = 0; i < reasons.size(); ++i) {
+    std::string label = reasons[i];
+    std::replace(label.begin(), label.end(), '_', ' ');
+    header += (i ? " | " : "") + label;
+    rule += "---|";
+  }
+  std::vector<std::string> lines = {header + " |", rule};
+  for (const json* r : rows) {
+    std::string line = "| " + text(*r, "detector") + " | " + std::to_string(whole(*r, "cars")) + " | " +
+                       std::to_string(whole(*r, "false_cracks")) + " | " + detectedOfTotal(*r) + " | " +
+                       meanCi(*r, "detection_recall", 2) + " | ";
+    for (size_t i = 0; i < reasons.size(); ++i) line += (i ? " | " : "") + fixed(figure((*r)["miss_reasons"], reasons[i]), 1);
+    lines.push_back(line + " |");
+  }
+  return joinLines(lines);
+}
+
+std::string tablesMarkdownHeader() {
+  return "| density | cars | false cracks | detector | policy | episodes | reward (95 % CI) | completion time s (95 % CI) "
+         "| cracks detected / total | false detections | coverage | pauses | skips | vehicles on deck |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+std::string tablesMarkdownRow(const json& j) {
+  const int cars = whole(j, "cars");
+  return "| " + text(j, "density") + " | " + (cars < 0 ? std::string("-") : std::to_string(cars)) + " | " +
+         std::to_string(whole(j, "false_cracks")) + " | " + text(j, "detector") + " | " + text(j, "policy") + " | " +
+         std::to_string(whole(j, "episodes")) + " | " + meanCi(j, "mean_reward", 2) + " | " +
+         meanCi(j, "mean_completion_time_s") + " | " + fixed(figure(j, "cracks_detected"), 1) + " / " +
+         fixed(figure(j, "cracks_total"), 1) + " | " + fixed(figure(j, "false_detections"), 1) + " | " +
+         fixed(figure(j, "coverage"), 3) + " | " + fixed(figure(j, "pauses"), 1) + " | " + fixed(figure(j, "skips"), 1) +
+         " | " + fixed(figure(j, "mean_vehicles_on_deck"), 1) + " |\n";
+}
+
+}  // namespace shm::experiment

@@ -1,0 +1,70 @@
+#pragma once
+// The tables of results/ as Markdown, made from the sweeps' summary.json cells (every figure a
+// per-episode mean with its 95 % interval, as summaryJson writes it): the paper's Table III
+// (detectors), Tables IV and V (false cracks x cars) and the same over traffic density, policies by
+// density, the congestion table (density x incidents x policy) and why real cracks were missed. The
+// one place a results table is laid out: shm_cosim's tables.md rows are made here too.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace shm::experiment {
+
+/// The traffic densities of the tables, in their order, and the two detectors.
+const std::vector<std::string>& reportDensities();
+const std::vector<std::string>& reportDetectors();
+
+/// Sweep cells (summary.json runs[] objects) by setting. A fixed-count cell (cars >= 0) is keyed by
+/// density "cars", a live-traffic cell by its density, as the tables label them.
+class ReportCells {
+public:
+  /// (density or "cars", cars, cracks, false cracks, detector, policy)
+  using Key = std::tuple<std::string, int, int, int, std::string, std::string>;
+
+  /// Throws core::Error("report", ...) when two cells share a setting (a sweep passed twice).
+  explicit ReportCells(const std::vector<nlohmann::json>& runs);
+
+  /// The cell of a setting, or nullptr.
+  const nlohmann::json* find(const Key& key) const;
+  /// Every cell with its key, in key order.
+  const std::vector<std::pair<Key, nlohmann::json>>& all() const { return cells_; }
+
+  static Key keyOf(const nlohmann::json& run);
+
+private:
+  std::vector<std::pair<Key, nlohmann::json>> cells_;
+};
+
+/// Tables IV/V in the paper's layout over false cracks x `axis` ("cars": 0 and 2, or "density": none
+/// .. high) for one detector, 10 real cracks, the PPO policy; completion time also relative to the
+/// reference cell (no false cracks, no cars or density none).
+std::string schemeTable(const ReportCells& cells, const std::string& detector, const std::string& axis,
+                        const std::string& title);
+
+/// Every policy's figures by density and detector (10 cracks, no false cracks).
+std::string policiesTable(const ReportCells& cells);
+
+/// Table III: `evaluations` are shm_detect's --dataset lines, `bench` shm_bench's detector lines.
+std::string detectorsTable(const std::vector<nlohmann::json>& evaluations, const std::vector<nlohmann::json>& bench);
+
+/// The congestion table from the congestion sweeps' cells; "" without any.
+std::string congestionTable(const std::vector<nlohmann::json>& runs);
+
+/// Why real cracks were missed in the Tables IV/V cells (fixed cars, PPO): the mean count per
+/// reason per survey, which add up to the cracks not found; "" without such cells.
+std::string missReasonsTable(const ReportCells& cells);
+
+/// shm_cosim's tables.md: its header lines, then one row per cell with the cell's headline figures.
+std::string tablesMarkdownHeader();
+std::string tablesMarkdownRow(const nlohmann::json& run);
+
+/// A number of a summary cell, NaN when the key is missing.
+double figure(const nlohmann::json& run, const std::string& key);
+
+/// The share of a cell's episodes cut at env.max_steps: an episode ends complete or truncated.
+double truncatedShare(const nlohmann::json& run);
+
+}  // namespace shm::experiment

@@ -1,0 +1,65 @@
+#include "experiment/results_report.hpp"
+
+#include "core/error.hpp"
+#include "experiment/claims.hpp"
+#include "experiment/output_dir.hpp"
+#include "experiment/report.hpp"
+
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace shm::experiment {
+
+std::vector<nlohmann::json> readSummaryRuns(const fs::path& dir) {
+  const fs::path file = dir / "summary.json";
+  std::ifstream in(file);
+  if (!in) throw core::Error("report", "cannot read " + file.string() + ": give a folder a shm_cosim run wrote (--out)");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("runs") || !j["runs"].is_array())
+    throw core::Error("report", file.string() + " is not a shm_cosim summary (an object with a \"runs\" array)");
+  return j["runs"].get<std::vector<nlohmann::json>>();
+}
+
+std::vector<nlohmann::json> readJsonLines(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw core::Error("report", "cannot read " + file.string());
+  std::vector<nlohmann::json> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line[start] != '{') continue;
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) throw core::Error("report", file.string() + ":" + std::to_string(n) + ": not a JSON object");
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+void writeReport(const ReportInputs& in, const fs::path& out) {
+  const ReportCells cells(in.cells);
+  OutputDir dir(out, "report.json");
+  dir.writeText("tables/table3_detectors.md", detectorsTable(in.detectors, in.bench));
+  for (const std::string& d : reportDetectors()) {
+    const std::string name = d == "cnn" ? "CNN" : "Canny";
+    dir.writeText(std::string("tables/") + (d == "cnn" ? "table5" : "table4") + "_" + d + "_false_cracks_x_cars.md",
+                  schemeTable(cells, d, "cars", std::string("Table ") + (d == "cnn" ? "V" : "IV") + ": " + name +
+                                                     ", 10 cracks, PPO policy"));
+    dir.writeText("tables/density_" + d + "_false_cracks_x_density.md",
+                  schemeTable(cells, d, "density", name + ", 10 cracks, PPO policy, live traffic"));
+  }
+  dir.writeText("tables/policies_by_density.md", policiesTable(cells));
+  dir.writeText("tables/miss_reasons.md", missReasonsTable(cells));
+  const std::string congestion = congestionTable(in.congestion);
+  if (!congestion.empty()) dir.writeText("tables/congestion.md", congestion);
+
+  std::vector<Claim> claims = tableClaims(cells);
+  for (Claim& c : congestionClaims(in.congestion)) claims.push_back(std::move(c));
+  nlohmann::json cellList = nlohmann::json::array();
+  for (const auto& [key, run] : cells.all()) cellList.push_back(run);
+  const nlohmann::json report = {{"cells", cellList}, {"congestion", in.congestion}, {"claims", toJson(claims)}};
+  dir.writeText("report.json", report.dump(1) + "\n");
+  dir.commit();
+}
+
+}  // namespace shm::experiment

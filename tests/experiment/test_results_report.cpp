@@ -1,0 +1,66 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.hpp"
+#include "experiment/results_report.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+namespace ex = shm::experiment;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("shm_test_report_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST_CASE("report inputs: a sweep's runs, JSON lines with notes skipped, errors naming the file", "[experiment]") {
+  const fs::path dir = freshDir("inputs");
+  write(dir / "summary.json", R"({"tool": "shm_cosim", "runs": [{"density": "low"}, {"density": "high"}]})");
+  CHECK(ex::readSummaryRuns(dir).size() == 2);
+  write(dir / "lines.jsonl", "shm_bench: note\n{\"name\": \"a\", \"value\": 1}\n\n{\"name\": \"b\", \"value\": 2}\n");
+  CHECK(ex::readJsonLines(dir / "lines.jsonl").size() == 2);
+  write(dir / "bad.jsonl", "{\"name\": \"a\"}\n{\"name\": \n");
+  CHECK_THROWS_WITH(ex::readJsonLines(dir / "bad.jsonl"), Catch::Contains("bad.jsonl:2: not a JSON object"));
+  CHECK_THROWS_WITH(ex::readSummaryRuns(dir / "missing"), Catch::Contains("missing/summary.json"));
+  write(dir / "summary.json", R"({"runs": 3})");
+  CHECK_THROWS_WITH(ex::readSummaryRuns(dir), Catch::Contains("is not a shm_cosim summary"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("report: every table file and report.json with the cells and the claims", "[experiment]") {
+  const fs::path dir = freshDir("write");
+  ex::ReportInputs in;
+  for (const char* det : {"canny", "cnn"})
+    in.cells.push_back({{"density", "high"}, {"cars", 0}, {"cracks", 10}, {"false_cracks", 0}, {"detector", det},
+                        {"policy", "ppo"}, {"episodes", 2}, {"mean_completion_time_s", 100.0}, {"mean_reward", 50.0}});
+  ex::writeReport(in, dir / "report");
+  for (const char* t : {"table3_detectors", "table4_canny_false_cracks_x_cars", "table5_cnn_false_cracks_x_cars",
+                        "density_canny_false_cracks_x_density", "density_cnn_false_cracks_x_density", "policies_by_density",
+                        "miss_reasons"})
+    CHECK(fs::is_regular_file(dir / "report" / "tables" / (std::string(t) + ".md")));
+  CHECK_FALSE(fs::exists(dir / "report" / "tables" / "congestion.md"));  // no congestion sweeps given
+  CHECK(read(dir / "report" / "tables" / "table5_cnn_false_cracks_x_cars.md").starts_with("**Table V: CNN, 10 cracks, PPO policy**"));
+  const nlohmann::json j = nlohmann::json::parse(read(dir / "report" / "report.json"));
+  CHECK(j["cells"].size() == 2);
+  CHECK(j["claims"][0]["verdict"] == "does not hold");  // equal times: no reduction
+  // A rerun replaces its own earlier report; a folder of other files is refused.
+  ex::writeReport(in, dir / "report");
+  write(dir / "other.txt", "x");
+  CHECK_THROWS_WITH(ex::writeReport(in, dir), Catch::Contains("holds files but no report.json"));
+  fs::remove_all(dir);
+}
