@@ -2,8 +2,8 @@
 // faster than TraCI), one simulation per process, which libsumo itself reports (isLoaded).
 #include <libsumo/libsumo.h>
 
-#include "core/number_text.hpp"
 #include "traffic/sumo/deck_search.hpp"
+#include "traffic/sumo/net_calls.hpp"
 #include "traffic/sumo/sumo_client.hpp"
 
 #include <algorithm>
@@ -14,7 +14,15 @@ namespace {
 
 using namespace libsumo;
 
-class LibsumoClient final : public SumoClient {
+/// libsumo's classes for the calls both libraries spell alike.
+struct Api {
+  using Edge = libsumo::Edge;
+  using Lane = libsumo::Lane;
+  using VehicleType = libsumo::VehicleType;
+  using Vehicle = libsumo::Vehicle;
+};
+
+class LibsumoClient final : public NetCalls<Api> {
 public:
   const char* name() const override { return "libsumo"; }
   bool running() const override { return Simulation::isLoaded(); }
@@ -33,37 +41,6 @@ public:
       for (auto& id : Simulation::getParkingStartingVehiclesIDList()) parked_.insert(std::move(id));
       for (const auto& id : Simulation::getParkingEndingVehiclesIDList()) parked_.erase(id);
     }
-  }
-
-  std::vector<std::string> edgeIds() override { return Edge::getIDList(); }
-  std::string edgeParameter(const std::string& edge, const std::string& key) override { return Edge::getParameter(edge, key); }
-  int laneCount(const std::string& edge) override { return Edge::getLaneNumber(edge); }
-  std::vector<std::string> laneIds() override { return Lane::getIDList(); }
-  std::vector<core::Vec2> laneShape(const std::string& lane) override {
-    std::vector<core::Vec2> out;
-    for (const auto& p : Lane::getShape(lane).value) out.push_back({p.x, p.y});
-    return out;
-  }
-  double laneWidth(const std::string& lane) override { return Lane::getWidth(lane); }
-  double laneLength(const std::string& lane) override { return Lane::getLength(lane); }
-  std::vector<std::string> laneAllowed(const std::string& lane) override { return Lane::getAllowed(lane); }
-  std::vector<LaneLink> laneLinks(const std::string& lane) override {
-    std::vector<LaneLink> out;
-    for (const auto& l : Lane::getLinks(lane)) out.push_back({l.approachedLane, l.approachedInternal});
-    return out;
-  }
-
-  std::vector<std::string> typeIds() override { return VehicleType::getIDList(); }
-  Size typeSize(const std::string& type) override { return {VehicleType::getLength(type), VehicleType::getWidth(type)}; }
-  Size vehicleSize(const std::string& id) override { return {Vehicle::getLength(id), Vehicle::getWidth(id)}; }
-  void addVehicle(const std::string& id, const std::string& route, const std::string& type, int lane, double pos_m) override {
-    Vehicle::add(id, route, type, "now", std::to_string(lane), core::significant(pos_m, 12), "max");
-  }
-  void moveVehicle(const std::string& id, const std::string& lane, double pos_m) override { Vehicle::moveTo(id, lane, pos_m); }
-  void addStoppedVehicle(const std::string& id, const std::string& route, const std::string& edge, int lane,
-                         double pos_m, double duration_s) override {
-    Vehicle::add(id, route, "passenger", "now", std::to_string(lane), core::significant(pos_m, 12), "0");
-    Vehicle::setStop(id, edge, pos_m, lane, duration_s);
   }
 
   void watch(const DeckWatch& area) override {
