@@ -1,14 +1,18 @@
 #!/usr/bin/python3
 """Re-measures the Python package's speed figures (run under nice on a quiet machine):
 
-  1. binding overhead: BridgeInspectionEnv steps/s from Python against the same C++ env stepped in
-     C++ alone (same settings, same uniform valid actions, one process);
+  1. binding overhead: BridgeInspectionEnv steps/s from Python against the same C++ env flying the
+     same trajectory (the episode seeds and actions the Python loop used) in C++ alone; both sides
+     interleaved over several repeats, the median ratio reported. The Python loop's own choice of
+     actions is outside the binding and outside its clock;
   2. VectorEnv(2) steps/s against one env (recorded traffic steps in threads, live SUMO in worker
-     processes: 2 cores give at most 2x);
+     processes: 2 cores give at most 2x), the median of interleaved repeats, next to what the machine
+     gives C++ alone: two envs replaying their trajectories in two threads against one;
   3. examples/torch_ppo.py against the C++ trainer (shm_traffic.train): steps/s and the mean
      training-episode reward after the same number of steps.
 
-  PYTHONPATH=build/python nice /usr/bin/python3 examples/measure_python.py [--steps N] [--train-steps N]
+  PYTHONPATH=build/python nice /usr/bin/python3 examples/measure_python.py [--steps N] [--repeats N]
+      [--train-steps N] [--no-training]
 
 Prints one JSON object per figure (name, value, unit, and what it was compared with).
 """
@@ -19,6 +23,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -29,16 +34,28 @@ def emit(name, value, unit, **extra):
     print(json.dumps(dict(name=name, value=round(value, 3), unit=unit, **extra)), flush=True)
 
 
+def core_seed(seed):
+    """The C++ episode seed of reset(seed=seed): the env draws it from a generator seeded so."""
+    return int(np.random.default_rng(seed).integers(0, 2**63))
+
+
 def python_steps(env, steps, seed):
+    """Uniform valid actions from Python: (seconds inside reset/step, seconds of the whole loop with
+    its action choice, episode seeds, actions)."""
     rng = np.random.default_rng(seed)
+    seeds, actions, clock = [seed], [], 0.0
     obs, info = env.reset(seed=seed)
-    t0 = time.perf_counter()
+    start = time.perf_counter()
     for _ in range(steps):
         a = int(rng.choice(np.flatnonzero(info["action_mask"])))
+        actions.append(a)
+        t0 = time.perf_counter()
         obs, r, term, trunc, info = env.step(a)
         if term or trunc:
-            obs, info = env.reset()
-    return time.perf_counter() - t0
+            seeds.append(seeds[-1] + 1)
+            obs, info = env.reset(seed=seeds[-1])
+        clock += time.perf_counter() - t0
+    return clock, time.perf_counter() - start, [core_seed(s) for s in seeds], actions
 
 
 def vector_steps(venv, steps, seed):
@@ -54,7 +71,9 @@ def vector_steps(venv, steps, seed):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=2000, help="env steps per speed figure")
+    ap.add_argument("--repeats", type=int, default=5, help="interleaved Python / C++ repeats of the binding figure")
     ap.add_argument("--train-steps", type=int, default=6144, help="steps of each PPO run (whole rollouts of 3072)")
+    ap.add_argument("--no-training", action="store_true", help="leave out figure 3 (the two PPO runs)")
     ap.add_argument("--density", default="high")
     ap.add_argument("--traffic-mode", default="recorded")
     args = ap.parse_args()
@@ -63,22 +82,52 @@ def main():
 
     env = shm_traffic.BridgeInspectionEnv(**kw)
     python_steps(env, 200, 0)  # warm caches and the recording's first pass
-    t_cpp = env._core.run_steps(args.steps, 1)
-    t_py = python_steps(env, args.steps, 1)
-    env.close()
+    ratios, loop_ratios, t_pys, t_cpps = [], [], [], []
+    for rep in range(args.repeats):
+        t_py, t_loop, seeds, actions = python_steps(env, args.steps, 1 + 1000 * rep)
+        after_python = env.metrics()
+        t_cpp = env._core.replay(seeds, actions)
+        if env.metrics() != after_python:
+            raise SystemExit("measure_python.py: the C++ replay did not fly the Python loop's trajectory")
+        ratios.append(t_py / t_cpp), loop_ratios.append(t_loop / t_cpp), t_pys.append(t_py), t_cpps.append(t_cpp)
+    # The machine's own ceiling for two envs: C++ alone, two trajectories in two threads (the C++
+    # step releases the GIL) against one of them alone.
+    other = shm_traffic.BridgeInspectionEnv(**kw)
+    python_steps(other, 200, 0)
+    trajectories = [python_steps(e, args.steps, 7 + i)[2:] for i, e in enumerate((env, other))]
+    ceilings = []
+    for rep in range(args.repeats):
+        t_one = env._core.replay(*trajectories[0])
+        with ThreadPoolExecutor(2) as pool:
+            t0 = time.perf_counter()
+            list(pool.map(lambda p: p[0]._core.replay(*p[1]), zip((env, other), trajectories)))
+            t_two = time.perf_counter() - t0
+        ceilings.append(2 * t_one / t_two)
+    env.close(), other.close()
+    t_py, t_cpp = float(np.median(t_pys)), float(np.median(t_cpps))
     emit("python_env_steps_per_s", args.steps / t_py, "steps/s", cpp_steps_per_s=round(args.steps / t_cpp, 1),
-         overhead_pct=round(100 * (t_py / t_cpp - 1), 1), density=args.density, traffic=args.traffic_mode)
+         overhead_pct=round(100 * (float(np.median(ratios)) - 1), 1),
+         loop_overhead_pct=round(100 * (float(np.median(loop_ratios)) - 1), 1), repeats=args.repeats,
+         density=args.density, traffic=args.traffic_mode)
 
     one = shm_traffic.VectorEnv(1, **kw)
     two = shm_traffic.VectorEnv(2, **kw)
     vector_steps(one, 100, 0), vector_steps(two, 100, 0)
-    t1 = vector_steps(one, args.steps, 2)
-    t2 = vector_steps(two, args.steps, 2)
+    speedups, t1s, t2s = [], [], []
+    for rep in range(args.repeats):
+        t1 = vector_steps(one, args.steps, 2 + rep)
+        t2 = vector_steps(two, args.steps, 2 + rep)
+        speedups.append(2 * t1 / t2), t1s.append(t1), t2s.append(t2)
     one.close(), two.close()
-    emit("vector_env_2_speedup", (2 * args.steps / t2) / (args.steps / t1), "x",
-         one_env_steps_per_s=round(args.steps / t1, 1), two_envs_steps_per_s=round(2 * args.steps / t2, 1),
-         cores=os.cpu_count(), backend=two.backend)
+    t1, t2 = float(np.median(t1s)), float(np.median(t2s))
+    emit("vector_env_2_speedup", float(np.median(speedups)), "x", one_env_steps_per_s=round(args.steps / t1, 1),
+         two_envs_steps_per_s=round(2 * args.steps / t2, 1), repeats=args.repeats, cores=os.cpu_count(),
+         backend=two.backend)
+    emit("cpp_2_threads_speedup", float(np.median(ceilings)), "x", repeats=args.repeats,
+         what="two C++ envs in two threads against one: the machine's ceiling for vector_env_2_speedup")
 
+    if args.no_training:
+        return
     logs = []
     with tempfile.TemporaryDirectory() as out:
         shm_traffic.train(args.train_steps, out, eval_episodes=0, callback=logs.append, density=args.density,

@@ -125,17 +125,18 @@ public:
     return a;
   }
 
-  // `steps` steps of uniform valid actions in C++ alone (reset on each end), for measuring what the
-  // binding costs against the same env: wall seconds.
-  double runSteps(long steps, std::uint64_t seed) {
+  // The trajectory a Python loop flew, flown again in C++ alone, for measuring what the binding
+  // costs on the same work: reset(seeds[0]) outside the clock, then `actions` in order, each episode
+  // end resetting with the next seed inside it (as the Python loop does). Wall seconds.
+  double replay(const std::vector<std::uint64_t>& seeds, const std::vector<int>& actions) {
+    if (seeds.empty()) throw core::Error("env", "replay needs at least one episode seed");
     py::gil_scoped_release release;
-    core::Rng rng(seed);
-    rl::RandomPolicy policy;
-    rl::Observation obs = env().reset(seed);  // outside the clock, as the Python side resets before timing
+    size_t episode = 0;
+    env().reset(seeds[0]);
     const auto t0 = std::chrono::steady_clock::now();
-    for (long i = 0; i < steps; ++i) {
-      const rl::StepResult r = env().step(policy.act(obs, env().actionMask(), rng));
-      obs = (r.terminated || r.truncated) ? env().reset(seed + std::uint64_t(i) + 1) : r.observation;
+    for (const int a : actions) {
+      const rl::StepResult r = env().step(a);
+      if ((r.terminated || r.truncated) && episode + 1 < seeds.size()) env().reset(seeds[++episode]);
     }
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -268,7 +269,7 @@ PYBIND11_MODULE(_core, m) {
       .def("action_mask", &CoreEnv::actionMask)
       .def("frame", &CoreEnv::frame)
       .def("metrics", &CoreEnv::metrics)
-      .def("run_steps", &CoreEnv::runSteps, py::arg("steps"), py::arg("seed"))
+      .def("replay", &CoreEnv::replay, py::arg("seeds"), py::arg("actions"))
       .def("describe", &CoreEnv::describe)
       .def_property_readonly("observation_size", &CoreEnv::observationSize)
       .def_property_readonly("num_actions", &CoreEnv::numActions);

@@ -12,7 +12,7 @@ from .spaces import HAVE_GYMNASIUM, Box, Discrete, gymnasium
 
 _Base = gymnasium.Env if HAVE_GYMNASIUM else object
 
-DENSITIES = ("none", "low", "medium", "high")
+DENSITIES = ("none", "low", "medium", "high", "jam")
 DETECTORS = ("canny", "cnn")
 TRAFFIC_MODES = ("per-episode", "recorded", "continuing")
 
@@ -32,15 +32,12 @@ def config_overrides(density="high", cars=-1, cracks=5, false_cracks=0, detector
     ``overrides`` are further config keys with ``__`` for the dots (``env__max_steps=500`` sets
     ``env.max_steps``). Values are checked by the C++ config reader, which names key, value and range.
     """
-    if incidents:
-        raise ValueError(f"incidents={incidents!r}: lane-blocking incidents are not supported by the "
-                         "C++ env yet; use incidents=0")
     if density not in DENSITIES:
         raise ValueError(f"density={density!r}: must be one of {', '.join(DENSITIES)}")
     if detector not in DETECTORS:
         raise ValueError(f"detector={detector!r}: must be one of {', '.join(DETECTORS)}")
     kv = [("traffic.density", density), ("traffic.fixed_count", cars), ("cracks.count", cracks),
-          ("cracks.false_count", false_cracks), ("detect.detector", detector)]
+          ("cracks.false_count", false_cracks), ("detect.detector", detector), ("traffic.incidents", incidents)]
     kv += [(k.replace("__", "."), v) for k, v in overrides.items()]
     return [(k, _yaml(v)) for k, v in kv]
 
@@ -49,7 +46,9 @@ class BridgeInspectionEnv(_Base):
     """The inspection env; see the module docstring.
 
     ``net``: a SUMO .net.xml (default: the shipped 800 m x 600 m bridge). ``cars`` >= 0 keeps exactly
-    that many vehicles on the deck (paper: 2), -1 uses ``density``. ``config``: a YAML file as for
+    that many vehicles on the deck (paper: 2), -1 uses ``density`` ("jam": a signal at every deck exit,
+    so queues stand on the deck). ``incidents``: vehicles stopped in deck lanes per episode, each for a
+    seeded 60-300 s (traffic.incident_duration_s), as shm_cosim --incidents. ``config``: a YAML file as for
     shm_cosim. ``traffic_mode``: "per-episode" (a fresh SUMO run per episode, the main job's way),
     "recorded" (one run recorded once and replayed; SUMO leaves the loop) or "continuing".
     libsumo holds one simulation per process: one live env per process (VectorEnv uses workers).

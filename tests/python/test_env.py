@@ -6,6 +6,7 @@ import unittest
 import numpy as np
 
 import shm_traffic
+from shm_traffic.env import config_overrides
 from small import SMALL
 
 
@@ -116,15 +117,20 @@ class EnvContract(unittest.TestCase):
 
 
 class EnvArguments(unittest.TestCase):
-    def test_unsupported_and_bad_values_are_named(self):
-        with self.assertRaisesRegex(ValueError, "incidents"):
-            shm_traffic.BridgeInspectionEnv(incidents=1, **SMALL)
+    def test_bad_values_are_named(self):
+        with self.assertRaisesRegex(ValueError, "traffic.incidents"):
+            shm_traffic.BridgeInspectionEnv(incidents=-1, **SMALL)
         with self.assertRaisesRegex(ValueError, "density"):
             shm_traffic.BridgeInspectionEnv(density="rush", **SMALL)
         with self.assertRaisesRegex(ValueError, "cracks.count"):
             shm_traffic.BridgeInspectionEnv(cracks=-3, **SMALL)
         with self.assertRaisesRegex(ValueError, "max_steps"):
             shm_traffic.BridgeInspectionEnv(env__max_stepz=3, traffic__backend="none")
+
+    def test_congestion_settings_are_config_keys(self):
+        kv = dict(config_overrides(density="jam", incidents=2))
+        self.assertEqual(kv["traffic.density"], "jam")
+        self.assertEqual(kv["traffic.incidents"], "2")
 
     def test_settings_reach_the_env(self):
         env = shm_traffic.BridgeInspectionEnv(cracks=0, env__max_steps=2, traffic__backend="none", camera__frame_px=64)
