@@ -2,7 +2,8 @@
 # What a kill -9 of shm_train costs: one run trains uninterrupted; a second, with the same settings,
 # is killed by SIGKILL at the given moments and resumed (--resume) after each. For every kill it
 # prints how long before it the last checkpoint was written (the training lost), and at the end
-# whether the resumed run's policy and learning curve are byte-identical to the uninterrupted one's.
+# whether the resumed run's policy, evaluations and learning curve (but its wall-clock steps per
+# second) are byte-identical to the uninterrupted one's.
 #
 #   scripts/kill_resume.sh                      # build dir "build"
 #   BUILD=build-dev EVERY_S=300 KILLS="200 500 800" STEPS=600000 scripts/kill_resume.sh
@@ -62,9 +63,14 @@ for t in $KILLS; do
 done
 wait "$pid"
 
+# The learning curve's sps column is wall-clock throughput, which no two runs share: it is left out.
+without_sps() { awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "sps") c = i }
+                        { out = ""; for (i = 1; i <= NF; ++i) if (i != c) out = out (out == "" ? "" : ",") $i; print out }' "$1"; }
 same=yes
-for f in policy.shmnn learning_curve.csv eval.csv; do
+for f in policy.shmnn eval.csv; do
   cmp -s "$WORK/whole/$f" "$WORK/killed/$f" || { same=no; echo "differs: $f"; }
 done
-echo "resumed run byte-identical to the uninterrupted one (policy, learning curve, evaluations): $same"
+cmp -s <(without_sps "$WORK/whole/learning_curve.csv") <(without_sps "$WORK/killed/learning_curve.csv") ||
+  { same=no; echo "differs: learning_curve.csv (beyond its sps column)"; }
+echo "resumed run byte-identical to the uninterrupted one (policy, evaluations, learning curve but its wall-clock sps): $same"
 [[ "$same" = yes ]]
