@@ -14,15 +14,8 @@ namespace {
 
 using namespace libsumo;
 
-/// libsumo's classes for the calls both libraries spell alike.
-struct Api {
-  using Edge = libsumo::Edge;
-  using Lane = libsumo::Lane;
-  using VehicleType = libsumo::VehicleType;
-  using Vehicle = libsumo::Vehicle;
-};
-
-class LibsumoClient final : public NetCalls<Api> {
+// The net, type and insertion calls, written once for both libraries (net_calls.hpp).
+class LibsumoClient final : public NetCalls<Edge, Lane, VehicleType, Vehicle> {
 public:
   const char* name() const override { return "libsumo"; }
   bool running() const override { return Simulation::isLoaded(); }

@@ -18,15 +18,8 @@ namespace {
 
 using namespace libtraci;
 
-/// libtraci's classes for the calls both libraries spell alike.
-struct Api {
-  using Edge = libtraci::Edge;
-  using Lane = libtraci::Lane;
-  using VehicleType = libtraci::VehicleType;
-  using Vehicle = libtraci::Vehicle;
-};
-
-class TraciClient final : public NetCalls<Api> {
+// The net, type and insertion calls, written once for both libraries (net_calls.hpp).
+class TraciClient final : public NetCalls<Edge, Lane, VehicleType, Vehicle> {
 public:
   explicit TraciClient(int port) : port_(port) {}
 
