@@ -218,7 +218,7 @@ def congestion_figure(report, fig_dir):
     if not runs_:
         return None
     by = {(r["density"], r["incidents"], r["policy"]): r for r in runs_}
-    settings = sorted({(r["density"], r["incidents"]) for r in runs_}, key=lambda k: (DENSITIES + ["jam"]).index(k[0]) * 100 + k[1])
+    settings = list(dict.fromkeys((r["density"], r["incidents"]) for r in runs_))  # shm_report's table order
     fig, ax = plt.subplots(figsize=(9, 4))
     width = 0.8 / len(CONGESTION_POLICIES)
     for j, pol in enumerate(CONGESTION_POLICIES):

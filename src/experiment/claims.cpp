@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace shm::experiment {
 namespace {
@@ -141,8 +140,8 @@ void policyClaims(const ReportCells& cells, std::vector<Claim>& out) {
   int n = 0;
   for (const std::string& density : reportDensities())
     for (const std::string& detector : reportDetectors()) {
-      const json* p = cells.find({density, -1, 10, 0, detector, "ppo"});
-      const json* l = cells.find({density, -1, 10, 0, detector, "lawnmower"});
+      const json* p = cells.find({density, -1, kTableCracks, 0, detector, "ppo"});
+      const json* l = cells.find({density, -1, kTableCracks, 0, detector, "lawnmower"});
       if (!p || !l) continue;
       ++n;
       worst = std::max(worst, time(*p) / time(*l));
@@ -164,23 +163,11 @@ std::vector<Claim> tableClaims(const ReportCells& cells) {
   return out;
 }
 
-std::vector<Claim> congestionClaims(const std::vector<json>& runs) {
-  using Setting = std::pair<std::string, int>;  // density, incidents
-  std::map<Setting, std::map<std::string, const json*>> by;
-  for (const json& r : runs)
-    by[{r.value("density", std::string("?")), r.value("incidents", 0)}][r.value("policy", std::string("?"))] = &r;
-  auto rank = [](const Setting& s) {
-    const auto& d = reportDensities();
-    return int(std::find(d.begin(), d.end(), s.first) - d.begin()) * 100 + s.second;  // jam after the free-flow levels
-  };
-  std::vector<Setting> settings;
-  for (const auto& [s, policies] : by) settings.push_back(s);
-  std::stable_sort(settings.begin(), settings.end(), [&](const Setting& a, const Setting& b) { return rank(a) < rank(b); });
-
+std::vector<Claim> congestionClaims(const CongestionCells& cells) {
   std::vector<Claim> out;
   std::vector<const json*> mower;
-  for (const Setting& s : settings)
-    if (by[s].count("lawnmower")) mower.push_back(by[s]["lawnmower"]);
+  for (const CongestionCells::Setting& s : cells.settings())
+    if (const json* m = cells.find(s, "lawnmower")) mower.push_back(m);
   if (!mower.empty()) {
     double pLo = 1e300, pHi = -1e300, sLo = 1e300, sHi = -1e300, back = 0, lost = 0;
     size_t skipped = 0;
@@ -206,10 +193,10 @@ std::vector<Claim> congestionClaims(const std::vector<json>& runs) {
   }
   std::vector<std::string> parts;
   double lo = 1e300, hi = -1e300;
-  for (const Setting& s : settings) {
-    auto& p = by[s];
-    if (!p.count("ppo") || !p.count("lawnmower")) continue;
-    const double q = time(*p["ppo"]) / time(*p["lawnmower"]);
+  for (const CongestionCells::Setting& s : cells.settings()) {
+    const json *ppo = cells.find(s, "ppo"), *mowed = cells.find(s, "lawnmower");
+    if (!ppo || !mowed) continue;
+    const double q = time(*ppo) / time(*mowed);
     lo = std::min(lo, q), hi = std::max(hi, q);
     parts.push_back(s.first + "+" + std::to_string(s.second) + " incidents " + fixed(q, 2) + "x");
   }

@@ -22,7 +22,7 @@ struct Claim {
 std::vector<Claim> tableClaims(const ReportCells& cells);
 
 /// Alg. 1's claims and the congestion target, from the congestion sweeps' cells; none without any.
-std::vector<Claim> congestionClaims(const std::vector<nlohmann::json>& runs);
+std::vector<Claim> congestionClaims(const CongestionCells& cells);
 
 /// [{"claim", "measured", "verdict", "why"}, ...]
 nlohmann::json toJson(const std::vector<Claim>& claims);

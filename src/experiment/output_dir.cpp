@@ -49,7 +49,8 @@ void checkReplaceable(const fs::path& out, const std::string& marker) {
 
 }  // namespace
 
-OutputDir::OutputDir(fs::path out, std::string marker) : out_(std::move(out)), marker_(std::move(marker)), owner_(true) {
+OutputDir::OutputDir(fs::path out, std::string marker)
+    : out_(std::move(out)), marker_(std::move(marker)), owner_(true) {
   std::error_code ec;
   const fs::path abs = fs::weakly_canonical(fs::absolute(out_, ec), ec);
   if (abs.filename().empty() || abs == abs.root_path())
@@ -75,8 +76,8 @@ OutputDir OutputDir::join(fs::path out, fs::path staging) {
 }
 
 OutputDir::OutputDir(OutputDir&& o) noexcept
-    : out_(std::move(o.out_)), staging_(std::move(o.staging_)), marker_(std::move(o.marker_)), owner_(std::exchange(o.owner_, false)),
-      onSignal_(std::move(o.onSignal_)) {}
+    : out_(std::move(o.out_)), staging_(std::move(o.staging_)), marker_(std::move(o.marker_)),
+      owner_(std::exchange(o.owner_, false)), onSignal_(std::move(o.onSignal_)) {}
 
 OutputDir::~OutputDir() {
   if (!owner_) return;

@@ -14,18 +14,16 @@ namespace {
 using core::fixed;
 using nlohmann::json;
 
-constexpr int kTableCracks = 10;  ///< Tables IV/V and the density tables: 10 real cracks
 const std::vector<int> kFalseCracks = {0, 1, 2, 5};
-const std::vector<std::string> kCongestionPolicies = {"lawnmower", "greedy", "ppo"};
 
 /// "mean ± half" of a summary key and its _ci95 partner; "-" where the mean is not a number.
-std::string meanCi(double mean, double half, int digits = 1) {
+std::string plusMinus(double mean, double half, int digits = 1) {
   if (std::isnan(mean)) return "-";
   return fixed(mean, digits) + " ± " + fixed(half, digits);
 }
 
-std::string meanCi(const json& run, const std::string& key, int digits = 1) {
-  return meanCi(figure(run, key), figure(run, key + "_ci95"), digits);
+std::string plusMinus(const json& run, const std::string& key, int digits = 1) {
+  return plusMinus(figure(run, key), figure(run, key + "_ci95"), digits);
 }
 
 std::string detectedOfTotal(const json& run) {
@@ -111,9 +109,9 @@ std::string schemeTable(const ReportCells& cells, const std::string& detector, c
       if (!c) continue;
       const double t = figure(*c, "mean_completion_time_s"), half = figure(*c, "mean_completion_time_s_ci95");
       lines.push_back("| " + std::to_string(false_cracks) + " | " + v + " | " + std::to_string(whole(*c, "episodes")) +
-                      " | " + meanCi(*c, "mean_reward") + " | " + meanCi(100 * t / refTime, 100 * half / refTime) +
-                      " | " + meanCi(t, half) + " | " + detectedOfTotal(*c) + " | " + meanCi(*c, "false_detections") +
-                      " | " + meanCi(*c, "pauses") + " | " + meanCi(*c, "skips") + " |");
+                      " | " + plusMinus(*c, "mean_reward") + " | " + plusMinus(100 * t / refTime, 100 * half / refTime) +
+                      " | " + plusMinus(t, half) + " | " + detectedOfTotal(*c) + " | " + plusMinus(*c, "false_detections") +
+                      " | " + plusMinus(*c, "pauses") + " | " + plusMinus(*c, "skips") + " |");
     }
   lines.push_back("");
   lines.push_back(std::string("Reference (100 %): false cracks 0, ") + (byCars ? "cars 0" : "density none") + ", " +
@@ -134,9 +132,9 @@ std::string policiesTable(const ReportCells& cells) {
         const json* c = cells.find({density, -1, kTableCracks, 0, detector, policy});
         if (!c) continue;
         lines.push_back("| " + density + " | " + detector + " | " + policy + " | " + std::to_string(whole(*c, "episodes")) +
-                        " | " + meanCi(*c, "mean_reward") + " | " + meanCi(*c, "mean_completion_time_s") + " | " +
-                        detectedOfTotal(*c) + " | " + meanCi(*c, "false_detections") + " | " +
-                        fixed(figure(*c, "coverage"), 3) + " | " + meanCi(*c, "pauses") + " | " + meanCi(*c, "skips") +
+                        " | " + plusMinus(*c, "mean_reward") + " | " + plusMinus(*c, "mean_completion_time_s") + " | " +
+                        detectedOfTotal(*c) + " | " + plusMinus(*c, "false_detections") + " | " +
+                        fixed(figure(*c, "coverage"), 3) + " | " + plusMinus(*c, "pauses") + " | " + plusMinus(*c, "skips") +
                         " | " + fixed(figure(*c, "mean_vehicles_on_deck"), 0) + " |");
       }
   return joinLines(lines);
@@ -168,36 +166,54 @@ std::string detectorsTable(const std::vector<json>& evaluations, const std::vect
   return joinLines(lines);
 }
 
-std::string congestionTable(const std::vector<json>& runs) {
-  if (runs.empty()) return "";
-  using Setting = std::pair<std::string, int>;  // density, incidents
-  std::map<std::tuple<std::string, int, std::string>, json> by;
-  std::vector<Setting> settings;
+const std::vector<std::string>& congestionPolicies() {
+  static const std::vector<std::string> p = {"lawnmower", "greedy", "ppo"};
+  return p;
+}
+
+CongestionCells::CongestionCells(const std::vector<json>& runs) {
   for (const json& r : runs) {
     const Setting s{text(r, "density"), whole(r, "incidents")};
-    by[{s.first, s.second, text(r, "policy")}] = r;
-    if (std::find(settings.begin(), settings.end(), s) == settings.end()) settings.push_back(s);
+    if (!cells_.count(s)) settings_.push_back(s);
+    cells_[s][text(r, "policy")] = r;
   }
   auto rank = [](const Setting& s) {
     const auto& d = reportDensities();
-    const auto it = std::find(d.begin(), d.end(), s.first);
-    return (it == d.end() ? int(d.size()) : int(it - d.begin())) * 100 + s.second;  // jam after the free-flow levels
+    return int(std::find(d.begin(), d.end(), s.first) - d.begin()) * 100 + s.second;  // jam after the free-flow levels
   };
-  std::stable_sort(settings.begin(), settings.end(), [&](const Setting& a, const Setting& b) { return rank(a) < rank(b); });
+  std::stable_sort(settings_.begin(), settings_.end(), [&](const Setting& a, const Setting& b) { return rank(a) < rank(b); });
+}
+
+const json* CongestionCells::find(const Setting& setting, const std::string& policy) const {
+  const auto s = cells_.find(setting);
+  if (s == cells_.end()) return nullptr;
+  const auto p = s->second.find(policy);
+  return p == s->second.end() ? nullptr : &p->second;
+}
+
+std::vector<json> CongestionCells::ordered() const {
+  std::vector<json> out;
+  for (const Setting& s : settings_)
+    for (const auto& [policy, run] : cells_.at(s)) out.push_back(run);
+  return out;
+}
+
+std::string congestionTable(const CongestionCells& cells) {
+  if (cells.settings().empty()) return "";
   std::vector<std::string> lines = {
       "| density | incidents | policy | episodes | completion time s (95 % CI) | x lawnmower | pauses | skips | revisits "
       "| cells revisited | cells given up | cracks found | truncated |",
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|"};
-  for (const auto& [density, incidents] : settings) {
-    const auto base = by.find({density, incidents, "lawnmower"});
-    for (const std::string& policy : kCongestionPolicies) {
-      const auto it = by.find({density, incidents, policy});
-      if (it == by.end()) continue;
-      const json& r = it->second;
+  for (const CongestionCells::Setting& s : cells.settings()) {
+    const json* base = cells.find(s, "lawnmower");
+    for (const std::string& policy : congestionPolicies()) {
+      const json* found = cells.find(s, policy);
+      if (!found) continue;
+      const json& r = *found;
       const std::string ratio =
-          base == by.end() ? "-" : fixed(figure(r, "mean_completion_time_s") / figure(base->second, "mean_completion_time_s"), 2);
-      lines.push_back("| " + density + " | " + std::to_string(incidents) + " | " + policy + " | " +
-                      std::to_string(whole(r, "episodes")) + " | " + meanCi(r, "mean_completion_time_s") + " | " + ratio +
+          base ? fixed(figure(r, "mean_completion_time_s") / figure(*base, "mean_completion_time_s"), 2) : "-";
+      lines.push_back("| " + s.first + " | " + std::to_string(s.second) + " | " + policy + " | " +
+                      std::to_string(whole(r, "episodes")) + " | " + plusMinus(r, "mean_completion_time_s") + " | " + ratio +
                       " | " + fixed(figure(r, "pauses"), 1) + " | " + fixed(figure(r, "skips"), 1) + " | " +
                       fixed(figure(r, "revisits"), 1) + " | " + fixed(figure(r, "cells_revisited"), 1) + " | " +
                       fixed(figure(r, "cells_given_up"), 1) + " | " + detectedOfTotal(r) + " | " +
@@ -229,7 +245,7 @@ std::string missReasonsTable(const ReportCells& cells) {
   for (const json* r : rows) {
     std::string line = "| " + text(*r, "detector") + " | " + std::to_string(whole(*r, "cars")) + " | " +
                        std::to_string(whole(*r, "false_cracks")) + " | " + detectedOfTotal(*r) + " | " +
-                       meanCi(*r, "detection_recall", 2) + " | ";
+                       plusMinus(*r, "detection_recall", 2) + " | ";
     for (size_t i = 0; i < reasons.size(); ++i) line += (i ? " | " : "") + fixed(figure((*r)["miss_reasons"], reasons[i]), 1);
     lines.push_back(line + " |");
   }
@@ -246,8 +262,8 @@ std::string tablesMarkdownRow(const json& j) {
   const int cars = whole(j, "cars");
   return "| " + text(j, "density") + " | " + (cars < 0 ? std::string("-") : std::to_string(cars)) + " | " +
          std::to_string(whole(j, "false_cracks")) + " | " + text(j, "detector") + " | " + text(j, "policy") + " | " +
-         std::to_string(whole(j, "episodes")) + " | " + meanCi(j, "mean_reward", 2) + " | " +
-         meanCi(j, "mean_completion_time_s") + " | " + fixed(figure(j, "cracks_detected"), 1) + " / " +
+         std::to_string(whole(j, "episodes")) + " | " + plusMinus(j, "mean_reward", 2) + " | " +
+         plusMinus(j, "mean_completion_time_s") + " | " + fixed(figure(j, "cracks_detected"), 1) + " / " +
          fixed(figure(j, "cracks_total"), 1) + " | " + fixed(figure(j, "false_detections"), 1) + " | " +
          fixed(figure(j, "coverage"), 3) + " | " + fixed(figure(j, "pauses"), 1) + " | " + fixed(figure(j, "skips"), 1) +
          " | " + fixed(figure(j, "mean_vehicles_on_deck"), 1) + " |\n";

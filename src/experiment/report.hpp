@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -16,6 +17,9 @@ namespace shm::experiment {
 /// The traffic densities of the tables, in their order, and the two detectors.
 const std::vector<std::string>& reportDensities();
 const std::vector<std::string>& reportDetectors();
+
+/// Real cracks on the deck in Tables IV/V and the density tables.
+inline constexpr int kTableCracks = 10;
 
 /// Sweep cells (summary.json runs[] objects) by setting. A fixed-count cell (cars >= 0) is keyed by
 /// density "cars", a live-traffic cell by its density, as the tables label them.
@@ -50,8 +54,31 @@ std::string policiesTable(const ReportCells& cells);
 /// Table III: `evaluations` are shm_detect's --dataset lines, `bench` shm_bench's detector lines.
 std::string detectorsTable(const std::vector<nlohmann::json>& evaluations, const std::vector<nlohmann::json>& bench);
 
-/// The congestion table from the congestion sweeps' cells; "" without any.
-std::string congestionTable(const std::vector<nlohmann::json>& runs);
+/// The congestion sweeps' cells by setting (density, incidents) and policy. Settings are in table
+/// order: the free-flow densities, then jam, each by incidents; a setting and policy given twice
+/// keeps the later cell.
+class CongestionCells {
+public:
+  using Setting = std::pair<std::string, int>;
+
+  explicit CongestionCells(const std::vector<nlohmann::json>& runs);
+
+  const std::vector<Setting>& settings() const { return settings_; }
+  /// The cell of a setting and policy, or nullptr.
+  const nlohmann::json* find(const Setting& setting, const std::string& policy) const;
+  /// Every cell, settings in table order.
+  std::vector<nlohmann::json> ordered() const;
+
+private:
+  std::vector<Setting> settings_;
+  std::map<Setting, std::map<std::string, nlohmann::json>> cells_;
+};
+
+/// The policies of the congestion table, in its order.
+const std::vector<std::string>& congestionPolicies();
+
+/// The congestion table; "" without cells.
+std::string congestionTable(const CongestionCells& cells);
 
 /// Why real cracks were missed in the Tables IV/V cells (fixed cars, PPO): the mean count per
 /// reason per survey, which add up to the cracks not found; "" without such cells.

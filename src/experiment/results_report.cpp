@@ -50,14 +50,15 @@ void writeReport(const ReportInputs& in, const fs::path& out) {
   }
   dir.writeText("tables/policies_by_density.md", policiesTable(cells));
   dir.writeText("tables/miss_reasons.md", missReasonsTable(cells));
-  const std::string congestion = congestionTable(in.congestion);
-  if (!congestion.empty()) dir.writeText("tables/congestion.md", congestion);
+  const CongestionCells congestion(in.congestion);
+  const std::string congestionMd = congestionTable(congestion);
+  if (!congestionMd.empty()) dir.writeText("tables/congestion.md", congestionMd);
 
   std::vector<Claim> claims = tableClaims(cells);
-  for (Claim& c : congestionClaims(in.congestion)) claims.push_back(std::move(c));
+  for (Claim& c : congestionClaims(congestion)) claims.push_back(std::move(c));
   nlohmann::json cellList = nlohmann::json::array();
   for (const auto& [key, run] : cells.all()) cellList.push_back(run);
-  const nlohmann::json report = {{"cells", cellList}, {"congestion", in.congestion}, {"claims", toJson(claims)}};
+  const nlohmann::json report = {{"cells", cellList}, {"congestion", congestion.ordered()}, {"claims", toJson(claims)}};
   dir.writeText("report.json", report.dump(1) + "\n");
   dir.commit();
 }

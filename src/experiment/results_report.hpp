@@ -28,8 +28,8 @@ std::vector<nlohmann::json> readSummaryRuns(const std::filesystem::path& dir);
 std::vector<nlohmann::json> readJsonLines(const std::filesystem::path& file);
 
 /// Writes into `out` (replaced whole, as every --out): tables/*.md, one file per results table, and
-/// report.json {"cells", "congestion", "claims"}: the cells the tables were made of and the claims'
-/// verdicts, for the figures and the README.
+/// report.json {"cells", "congestion", "claims"}: the cells the tables were made of (congestion cells
+/// with their settings in table order) and the claims' verdicts, for the figures and the README.
 void writeReport(const ReportInputs& in, const std::filesystem::path& out);
 
 }  // namespace shm::experiment

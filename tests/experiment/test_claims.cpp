@@ -88,9 +88,9 @@ TEST_CASE("congestion claims: skips and revisits of the lawnmower, PPO's time ag
     j["cells_given_up"] = 0.5;
     return j;
   };
-  const std::vector<ex::Claim> claims = ex::congestionClaims(
+  const std::vector<ex::Claim> claims = ex::congestionClaims(ex::CongestionCells(
       {run("jam", 0, "lawnmower", 1000, 2.5), run("jam", 0, "ppo", 800, 1), run("high", 2, "lawnmower", 350, 0.5),
-       run("high", 2, "ppo", 310, 0)});
+       run("high", 2, "ppo", 310, 0)}));
   REQUIRE(claims.size() == 3);
   CHECK(claims[0].measured == "lawnmower: pauses 75-140 and skips 0.5-2.5 per episode over 2 congested settings");
   CHECK(claims[0].verdict == "holds");
@@ -99,7 +99,7 @@ TEST_CASE("congestion claims: skips and revisits of the lawnmower, PPO's time ag
   CHECK(claims[1].verdict == "holds");
   CHECK(claims[2].measured == "high+2 incidents 0.89x, jam+0 incidents 0.80x");
   CHECK(claims[2].verdict == "in part");
-  CHECK(ex::congestionClaims({}).empty());
+  CHECK(ex::congestionClaims(ex::CongestionCells({})).empty());
 }
 
 TEST_CASE("claims as JSON: one object per claim with its four fields", "[experiment]") {

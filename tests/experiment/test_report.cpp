@@ -76,13 +76,13 @@ TEST_CASE("congestion table: jam after the free-flow levels, time against the la
   high["incidents"] = 2;
   for (json* j : {&jam, &jamPpo, &high})
     (*j)["revisits"] = 1.5, (*j)["cells_revisited"] = 1.0, (*j)["cells_given_up"] = 0.25;
-  const std::string t = ex::congestionTable({jamPpo, jam, high});
+  const std::string t = ex::congestionTable(ex::CongestionCells({jamPpo, jam, high}));
   const size_t h = t.find("| high | 2 | greedy | 5 | 300.0 ± 0.0 | - |"), m = t.find("| jam | 0 | lawnmower | 5 | 1000.0 ± 0.0 | 1.00 |"),
                p = t.find("| jam | 0 | ppo | 5 | 810.0 ± 0.0 | 0.81 | 3.0 | 0.0 | 1.5 | 1.0 | 0.2 | 9.2 / 10 | 0.20 |");
   CHECK(h < m);
   CHECK(m < p);
   CHECK(p != std::string::npos);
-  CHECK(ex::congestionTable({}).empty());
+  CHECK(ex::congestionTable(ex::CongestionCells({})).empty());
 }
 
 TEST_CASE("miss reasons table: the fixed-count PPO cells, one column per reason", "[experiment]") {
