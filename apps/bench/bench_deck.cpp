@@ -35,7 +35,8 @@ struct PaperWorld {
   deck::DeckModel model = deck::buildDeckModel(paperDeck(), config::DeckConfig{}, camera.footprint_m);
   deck::GroundTruth truth;
   deck::DeckTexture texture;
-  double texture_ms = 0.0;
+  double begin_ms = 0.0;    // an episode's start: noise lattices and paint lists
+  double texture_ms = 0.0;  // then every tile drawn
 
   PaperWorld() {
     config::CrackConfig cc;
@@ -43,9 +44,13 @@ struct PaperWorld {
     cc.false_count = 5;
     core::Rng rng(1);
     truth = deck::placeFeatures(model, cc, rng);
+    texture = deck::DeckTexture(model, camera.gsd_m);
     const auto t0 = Clock::now();
-    texture = deck::renderDeckTexture(model, truth, camera.gsd_m, 2);
-    texture_ms = msSince(t0);
+    texture.begin(truth, 2);
+    begin_ms = msSince(t0);
+    const auto t1 = Clock::now();
+    texture.grey();
+    texture_ms = msSince(t1);
   }
 };
 
@@ -57,7 +62,8 @@ std::vector<deck::VehicleView> twoCars(double t) {
 static bench::Register texture("deck_texture", [](bench::Report& rep) {
   const PaperWorld w;
   rep.figure("deck_texture_ms", w.texture_ms, "ms",
-             "\"pixels\":" + std::to_string(w.texture.grey.width * w.texture.grey.height));
+             "\"pixels\":" + std::to_string(w.texture.width() * w.texture.height()) + ",\"what\":\"every tile drawn\"");
+  rep.figure("deck_texture_begin_ms", w.begin_ms, "ms", "\"what\":\"an episode's start, before any tile is drawn\"");
 });
 
 static bench::Register frame("deck_frame", [](bench::Report& rep) {

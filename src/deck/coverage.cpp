@@ -43,6 +43,12 @@ Coverage::Coverage(const DeckModel& model)
         [&](int r) { return model.grid.cellOf(seen_.centre(r, 0)).row; });
 }
 
+void Coverage::clear() {
+  std::fill(seen_.data.begin(), seen_.data.end(), 0);
+  std::fill(cell_seen_.begin(), cell_seen_.end(), 0);
+  total_ = 0;
+}
+
 size_t Coverage::observe(const core::OrientedBox& view, const std::vector<core::OrientedBox>& occluders) {
   const int w = seen_.width, h = seen_.height;
   const double res = seen_.resolution;

@@ -18,6 +18,9 @@ public:
   /// Nothing inspected yet. Keeps a reference to `model`, which must outlive the coverage.
   explicit Coverage(const DeckModel& model);
 
+  /// Back to nothing inspected, keeping the rasters: a new episode without a new allocation.
+  void clear();
+
   /// Marks the deck pixels whose centre lies inside `view` (the camera footprint) and inside no
   /// box of `occluders` (vehicle footprints) as inspected; returns how many were new.
   size_t observe(const core::OrientedBox& view, const std::vector<core::OrientedBox>& occluders);

@@ -80,7 +80,7 @@ std::string cropName(size_t i) {
 
 Image crackMapImage(const DeckModel& model, const DeckTexture& texture, const GroundTruth& truth,
                     const std::vector<Detection>& detections, const Polyline& uav_path, int max_px) {
-  const auto& tex = texture.grey;
+  const auto& tex = texture.grey();
   const double res = std::max(tex.resolution, std::max(model.length(), model.breadth()) / std::max(1, max_px));
   const int w = std::max(1, int(std::ceil(model.length() / res))), h = std::max(1, int(std::ceil(model.breadth() / res)));
   Image img(w, h, 3);
@@ -114,12 +114,14 @@ Image crackMapImage(const DeckModel& model, const DeckTexture& texture, const Gr
 }
 
 Image detectionCrop(const DeckTexture& texture, const Detection& d, double margin_m) {
-  const auto& tex = texture.grey;
+  const double res = texture.resolution();
+  const int w = texture.width(), h = texture.height();
   const auto [lo, hi] = boundsOf(d);
-  const int c0 = std::clamp(int(std::floor((lo.x() - margin_m) / tex.resolution)), 0, tex.width - 1);
-  const int r0 = std::clamp(int(std::floor((lo.y() - margin_m) / tex.resolution)), 0, tex.height - 1);
-  const int c1 = std::clamp(int(std::ceil((hi.x() + margin_m) / tex.resolution)), c0 + 1, tex.width);
-  const int r1 = std::clamp(int(std::ceil((hi.y() + margin_m) / tex.resolution)), r0 + 1, tex.height);
+  const int c0 = std::clamp(int(std::floor((lo.x() - margin_m) / res)), 0, w - 1);
+  const int r0 = std::clamp(int(std::floor((lo.y() - margin_m) / res)), 0, h - 1);
+  const int c1 = std::clamp(int(std::ceil((hi.x() + margin_m) / res)), c0 + 1, w);
+  const int r1 = std::clamp(int(std::ceil((hi.y() + margin_m) / res)), r0 + 1, h);
+  const auto& tex = texture.grey(PixelBox{r0, c0, r1, c1});
   Image img(c1 - c0, r1 - r0, 1);
   for (int r = r0; r < r1; ++r) std::copy(&tex.at(r, c0), &tex.at(r, c0) + (c1 - c0), img.row(r - r0));
   return img;

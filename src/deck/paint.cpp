@@ -133,10 +133,20 @@ void forEachCover(const Marking& m, int w, int h, double res, Fn&& fn) {
 
 }  // namespace
 
+std::vector<PaintedPixel> paintedPixels(const Marking& m, int w, int h, double res) {
+  std::vector<PaintedPixel> out;
+  forEachCover(m, w, h, res, [&](const PixelCover& p, double tone) { out.push_back({p.row, p.col, p.alpha, tone}); });
+  return out;
+}
+
+std::uint8_t blend(std::uint8_t v, float alpha, double tone) {
+  return std::uint8_t(std::clamp(std::lround(v + alpha * (tone - v)), 0L, 255L));
+}
+
 void paint(core::Raster<std::uint8_t>& grey, const Marking& m) {
   forEachCover(m, grey.width, grey.height, grey.resolution, [&](const PixelCover& p, double tone) {
     std::uint8_t& v = grey.at(p.row, p.col);
-    v = std::uint8_t(std::clamp(std::lround(v + p.alpha * (tone - v)), 0L, 255L));
+    v = blend(v, p.alpha, tone);
   });
 }
 

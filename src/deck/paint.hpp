@@ -50,7 +50,20 @@ std::vector<PixelCover> strokePixels(const Stroke& s, int w, int h, double resol
 /// Pixels whose centre a fill covers, with the fill's opacity.
 std::vector<PixelCover> fillPixels(const Fill& f, int w, int h, double resolution);
 
-/// Blends every pixel the marking covers towards its tone: v += alpha * (tone - v).
+/// One pixel a marking blends towards its tone.
+struct PaintedPixel {
+  int row, col;
+  float alpha;  ///< opacity, 0-1
+  double tone;  ///< 0-255
+};
+
+/// The pixels `paint` blends, in the order it blends them (fills, then strokes).
+std::vector<PaintedPixel> paintedPixels(const Marking& m, int w, int h, double resolution);
+
+/// One pixel blended towards `tone`: v + alpha * (tone - v), rounded and clamped to 0-255.
+std::uint8_t blend(std::uint8_t v, float alpha, double tone);
+
+/// Blends every pixel the marking covers towards its tone (blend).
 void paint(core::Raster<std::uint8_t>& grey, const Marking& m);
 
 /// Sets every pixel the marking covers to `value`; returns how many were set.

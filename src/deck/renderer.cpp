@@ -17,7 +17,6 @@ void FrameRenderer::render(const core::Vec2& centre, const std::vector<VehicleVi
                            core::Rng& rng, Frame& out) const {
   const int n = camera_.frame_px;
   const double g = camera_.gsd_m;
-  const auto& tex = texture_.grey;
   if (out.image.width != n || out.image.height != n || out.image.channels != 1) out.image = Image(n, n, 1);
   if (out.occlusion.width != n || out.occlusion.height != n) out.occlusion = core::Mask(n, n, g);
   out.occlusion.resolution = g;
@@ -26,17 +25,22 @@ void FrameRenderer::render(const core::Vec2& centre, const std::vector<VehicleVi
   out.origin = centre - core::Vec2(0.5 * camera_.footprint_m, 0.5 * camera_.footprint_m);
 
   // Texture column per frame column, -1 off the texture.
-  const double step = g / tex.resolution;
-  const double x0 = out.origin.x() / tex.resolution, y0 = out.origin.y() / tex.resolution;
+  const double res = texture_.resolution();
+  const double step = g / res;
+  const double x0 = out.origin.x() / res, y0 = out.origin.y() / res;
   thread_local std::vector<int> cols;
   cols.resize(n);
   for (int c = 0; c < n; ++c) {
     const int tc = int(std::floor(x0 + (c + 0.5) * step));
-    cols[c] = tc >= 0 && tc < tex.width ? tc : -1;
+    cols[c] = tc >= 0 && tc < texture_.width() ? tc : -1;
   }
   const int first = int(std::find_if(cols.begin(), cols.end(), [](int v) { return v >= 0; }) - cols.begin());
   int last = n - 1;
   while (last >= first && cols[last] < 0) --last;
+  // Texture columns and rows rise with the frame's, so the frame reads the box of its corners.
+  const PixelBox seen{int(std::floor(y0 + 0.5 * step)), first <= last ? cols[first] : 0,
+                      int(std::floor(y0 + (n - 0.5) * step)) + 1, first <= last ? cols[last] + 1 : 0};
+  const auto& tex = texture_.grey(seen);
   // A run of consecutive texture columns (the texture at the GSD) is copied with memcpy.
   const bool contiguous = first <= last && cols[last] - cols[first] == last - first;
   for (int r = 0; r < n; ++r) {

@@ -21,30 +21,35 @@ constexpr double kPaintTone = 232.0;  // lane paint
 constexpr double kDash = 3.0, kGap = 9.0;           // m, lane dashes (3 m line, 9 m gap)
 constexpr double kDashWidth = 0.15, kEdgeWidth = 0.2;  // m
 
-// A smoothly interpolated lattice of random values `cell` m apart, evaluated row by row.
+// A smoothly interpolated lattice of random values `cell` m apart over a w x h px raster,
+// evaluated a row piece at a time. The lattice is drawn anew for each episode.
 class ValueNoise {
 public:
-  ValueNoise(int w, int h, double res, double cell, double amplitude, core::Rng& rng)
-      : gw_(int(std::ceil(w * res / cell)) + 2), col_(w), wx_(w), cell_(cell), res_(res) {
+  ValueNoise() = default;
+  ValueNoise(int w, int h, double res, double cell, double amplitude)
+      : gw_(int(std::ceil(w * res / cell)) + 2), col_(w), wx_(w), cell_(cell), res_(res), amplitude_(amplitude) {
     const int gh = int(std::ceil(h * res / cell)) + 2;
     lattice_.resize(size_t(gw_) * gh);
-    for (float& v : lattice_) v = float(amplitude * rng.uniform(-1.0, 1.0));
     for (int c = 0; c < w; ++c) split((c + 0.5) * res / cell, col_[c], wx_[c]);
   }
 
-  /// Adds row `r` of the noise to `out` (width values).
-  void addRow(int r, float* out) const {
+  void draw(core::Rng& rng) {
+    for (float& v : lattice_) v = float(amplitude_ * rng.uniform(-1.0, 1.0));
+  }
+
+  /// Adds columns [c0, c1) of row `r` of the noise to out[0 .. c1 - c0).
+  void addRow(int r, int c0, int c1, float* out) const {
     int iy;
     float fy;
     split((r + 0.5) * res_ / cell_, iy, fy);
     const float* a = &lattice_[size_t(iy) * gw_];
     const float* b = a + gw_;
-    for (size_t c = 0; c < col_.size(); ++c) {
-      const int ix = col_[c];
-      const float fx = wx_[c];
+    for (int c = c0; c < c1; ++c) {
+      const int ix = col_[size_t(c)];
+      const float fx = wx_[size_t(c)];
       const float top = a[ix] + fx * (a[ix + 1] - a[ix]);
       const float bot = b[ix] + fx * (b[ix + 1] - b[ix]);
-      out[c] += top + fy * (bot - top);
+      out[c - c0] += top + fy * (bot - top);
     }
   }
 
@@ -55,10 +60,10 @@ private:
     f = float(t * t * (3.0 - 2.0 * t));  // smoothstep: no creases along lattice lines
   }
 
-  int gw_;
+  int gw_ = 0;
   std::vector<int> col_;
   std::vector<float> wx_;
-  double cell_, res_;
+  double cell_ = 1.0, res_ = 1.0, amplitude_ = 0.0;
   std::vector<float> lattice_;
 };
 
@@ -137,50 +142,127 @@ std::vector<Marking> laneMarkings(const core::BridgeGeometry& g) {
   return out;
 }
 
-DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, double res, std::uint64_t seed,
-                              const config::LimitsConfig& limits) {
+constexpr int kTilePx = 128;  // a 512 px frame reads 16-25 tiles
+
+struct DeckTexture::Painter {
+  core::Raster<std::uint8_t> grey;
+  core::Mask on_deck;
+  int tiles_x = 0;  // tiles per raster row
+  // Concrete: blotches of a few metres, trowel marks of ~1 m, grain of ~0.4 m (grey levels).
+  // Illumination: a cloud-and-sun field over ~150 m, as a factor on the finished surface.
+  ValueNoise coarse, mid, fine, light;
+  std::uint64_t grain_seed = 0;
+  bool begun = false;
+  std::vector<std::vector<PaintedPixel>> lanes;     ///< per tile: the deck's lane paint
+  std::vector<std::vector<PaintedPixel>> features;  ///< per tile: the episode's false cracks, then cracks
+  std::vector<char> drawn;                          ///< per tile
+  std::vector<float> row;
+
+  void add(std::vector<std::vector<PaintedPixel>>& tiles, const Marking& m) const {
+    for (const PaintedPixel& p : paintedPixels(m, grey.width, grey.height, grey.resolution))
+      tiles[size_t(p.row / kTilePx) * tiles_x + p.col / kTilePx].push_back(p);
+  }
+
+  // Concrete or ground, then the paint in the order it was laid, then the light: each step is
+  // per pixel, so a tile drawn alone equals the same pixels of the image drawn whole.
+  void drawTile(int tile) {
+    const int r0 = (tile / tiles_x) * kTilePx, c0 = (tile % tiles_x) * kTilePx;
+    const int r1 = std::min(grey.height, r0 + kTilePx), c1 = std::min(grey.width, c0 + kTilePx);
+    const int w = grey.width;
+    for (int r = r0; r < r1; ++r) {
+      std::fill(row.begin(), row.end(), 0.0f);
+      coarse.addRow(r, c0, c1, row.data());
+      mid.addRow(r, c0, c1, row.data());
+      fine.addRow(r, c0, c1, row.data());
+      std::uint8_t* out = &grey.at(r, 0);
+      const std::uint8_t* deck = &on_deck.at(r, 0);
+      for (int c = c0; c < c1; ++c) {
+        const std::uint64_t hsh = core::splitmix64(grain_seed ^ (std::uint64_t(r) * w + c));
+        const double grain = double(hsh & 0xFF) / 255.0 * 8.0 - 4.0;
+        // Aggregate speckle: 3 % of pixels show a stone, light or dark.
+        double stone = 0.0;
+        if (((hsh >> 8) & 0xFFFF) < 0.03 * 65536) stone = ((hsh >> 24) & 1 ? 1.0 : -1.0) * (18.0 + double((hsh >> 32) & 0x1F));
+        const float n = row[size_t(c - c0)];
+        const double v = deck[c] ? kConcreteGrey + n + grain + stone : kGround + 0.5 * n + grain;
+        out[c] = std::uint8_t(std::clamp(v, 0.0, 255.0));
+      }
+    }
+    for (const auto* layer : {&lanes[size_t(tile)], &features[size_t(tile)]})
+      for (const PaintedPixel& p : *layer) grey.at(p.row, p.col) = blend(grey.at(p.row, p.col), p.alpha, p.tone);
+    for (int r = r0; r < r1; ++r) {
+      std::fill(row.begin(), row.end(), 0.0f);
+      light.addRow(r, c0, c1, row.data());
+      std::uint8_t* out = &grey.at(r, 0);
+      for (int c = c0; c < c1; ++c) out[c] = std::uint8_t(std::clamp(out[c] * (1.0f + row[size_t(c - c0)]), 0.0f, 255.0f));
+    }
+    drawn[size_t(tile)] = 1;
+  }
+};
+
+DeckTexture::DeckTexture() : painter_(std::make_unique<Painter>()) {}
+DeckTexture::DeckTexture(DeckTexture&&) noexcept = default;
+DeckTexture& DeckTexture::operator=(DeckTexture&&) noexcept = default;
+DeckTexture::~DeckTexture() = default;
+
+DeckTexture::DeckTexture(const DeckModel& model, double res, const config::LimitsConfig& limits)
+    : painter_(std::make_unique<Painter>()) {
   if (!(res > 0.0)) throw core::Error("deck", "texture resolution must be positive, got " + std::to_string(res));
   core::requireDeckRaster(model.geometry, res, sizeof(std::uint8_t), limits.max_raster_mb, "deck", "deck texture",
                           "the texture pixel (deck.resolution_m, 0 = the camera GSD)");
-  DeckTexture t;
-  t.on_deck = core::deckAreaMask(model.geometry, res);
-  const int w = t.on_deck.width, h = t.on_deck.height;
-  t.grey = core::Raster<std::uint8_t>(w, h, res);
+  Painter& p = *painter_;
+  p.on_deck = core::deckAreaMask(model.geometry, res);
+  const int w = p.on_deck.width, h = p.on_deck.height;
+  p.grey = core::Raster<std::uint8_t>(w, h, res);
+  p.tiles_x = (w + kTilePx - 1) / kTilePx;
+  const size_t tiles = size_t(p.tiles_x) * size_t((h + kTilePx - 1) / kTilePx);
+  p.coarse = ValueNoise(w, h, res, 8.0, 12.0);
+  p.mid = ValueNoise(w, h, res, 2.0, 7.0);
+  p.fine = ValueNoise(w, h, res, 0.4, 5.0);
+  p.light = ValueNoise(w, h, res, 150.0, 0.12);
+  p.lanes.resize(tiles);
+  p.features.resize(tiles);
+  p.drawn.assign(tiles, 0);
+  p.row.resize(kTilePx);
+  for (const Marking& m : laneMarkings(model.geometry)) p.add(p.lanes, m);
+}
 
+void DeckTexture::begin(const GroundTruth& truth, std::uint64_t seed) {
+  Painter& p = *painter_;
   core::Rng rng(seed);
-  // Concrete: blotches of a few metres, trowel marks of ~1 m, grain of ~0.4 m (grey levels).
-  const ValueNoise coarse(w, h, res, 8.0, 12.0, rng), mid(w, h, res, 2.0, 7.0, rng), fine(w, h, res, 0.4, 5.0, rng);
-  // Illumination: a cloud-and-sun field over ~150 m, as a factor on the finished surface.
-  const ValueNoise light(w, h, res, 150.0, 0.12, rng);
-  const std::uint64_t grainSeed = rng.next();
-  std::vector<float> row(w);
-  for (int r = 0; r < h; ++r) {
-    std::fill(row.begin(), row.end(), 0.0f);
-    coarse.addRow(r, row.data());
-    mid.addRow(r, row.data());
-    fine.addRow(r, row.data());
-    std::uint8_t* out = &t.grey.at(r, 0);
-    const std::uint8_t* deck = &t.on_deck.at(r, 0);
-    for (int c = 0; c < w; ++c) {
-      const std::uint64_t hsh = core::splitmix64(grainSeed ^ (std::uint64_t(r) * w + c));
-      const double grain = double(hsh & 0xFF) / 255.0 * 8.0 - 4.0;
-      // Aggregate speckle: 3 % of pixels show a stone, light or dark.
-      double stone = 0.0;
-      if (((hsh >> 8) & 0xFFFF) < 0.03 * 65536) stone = ((hsh >> 24) & 1 ? 1.0 : -1.0) * (18.0 + double((hsh >> 32) & 0x1F));
-      const double v = deck[c] ? kConcreteGrey + row[c] + grain + stone : kGround + 0.5 * row[c] + grain;
-      out[c] = std::uint8_t(std::clamp(v, 0.0, 255.0));
-    }
-  }
-  for (const Marking& m : laneMarkings(model.geometry)) paint(t.grey, m);
-  for (const FalseCrack& f : truth.false_cracks) paint(t.grey, f.marking);
-  for (const Crack& c : truth.cracks) paint(t.grey, c.marking);
+  p.coarse.draw(rng);
+  p.mid.draw(rng);
+  p.fine.draw(rng);
+  p.light.draw(rng);
+  p.grain_seed = rng.next();
+  for (auto& tile : p.features) tile.clear();
+  for (const FalseCrack& f : truth.false_cracks) p.add(p.features, f.marking);
+  for (const Crack& c : truth.cracks) p.add(p.features, c.marking);
+  std::fill(p.drawn.begin(), p.drawn.end(), 0);
+  p.begun = true;
+}
 
-  for (int r = 0; r < h; ++r) {
-    std::fill(row.begin(), row.end(), 0.0f);
-    light.addRow(r, row.data());
-    std::uint8_t* out = &t.grey.at(r, 0);
-    for (int c = 0; c < w; ++c) out[c] = std::uint8_t(std::clamp(out[c] * (1.0f + row[c]), 0.0f, 255.0f));
-  }
+const core::Raster<std::uint8_t>& DeckTexture::grey(const PixelBox& box) const {
+  Painter& p = *painter_;
+  const int r0 = std::max(0, box.row0), c0 = std::max(0, box.col0);
+  const int r1 = std::min(p.grey.height, box.row1), c1 = std::min(p.grey.width, box.col1);
+  if (r0 >= r1 || c0 >= c1) return p.grey;
+  if (!p.begun) throw core::Error("deck", "the deck texture was read before an episode began it");
+  for (int ty = r0 / kTilePx; ty <= (r1 - 1) / kTilePx; ++ty)
+    for (int tx = c0 / kTilePx; tx <= (c1 - 1) / kTilePx; ++tx)
+      if (const int t = ty * p.tiles_x + tx; !p.drawn[size_t(t)]) p.drawTile(t);
+  return p.grey;
+}
+
+const core::Raster<std::uint8_t>& DeckTexture::grey() const { return grey(PixelBox{0, 0, height(), width()}); }
+const core::Mask& DeckTexture::onDeck() const { return painter_->on_deck; }
+int DeckTexture::width() const { return painter_->grey.width; }
+int DeckTexture::height() const { return painter_->grey.height; }
+double DeckTexture::resolution() const { return painter_->grey.resolution; }
+
+DeckTexture renderDeckTexture(const DeckModel& model, const GroundTruth& truth, double res, std::uint64_t seed,
+                              const config::LimitsConfig& limits) {
+  DeckTexture t(model, res, limits);
+  t.begin(truth, seed);
   return t;
 }
 

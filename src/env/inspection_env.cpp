@@ -75,12 +75,13 @@ InspectionEnv::InspectionEnv(const EnvSpec& spec, const core::BridgeGeometry& ge
       deck_(deck::buildDeckModel(geometry, spec.deck, camera_.footprint_m, spec.limits)),
       flyable_(flyableCells(deck_)),
       layout_{spec.env.obs_window, spec.env.obs_coarse},
-      texture_res_(deck::textureResolution(spec.deck, camera_)),
       factory_(std::move(traffic)),
       detector_(std::move(detector)),
       occupancy_(traffic::checkedOccupancy(geometry, spec.occupancy_resolution_m, spec.limits.max_raster_mb, "env")) {
   if (!factory_) throw core::Error("env", "no traffic factory given");
   if (!detector_) throw core::Error("env", "no detector given");
+  model_.texture = deck::DeckTexture(deck_, deck::textureResolution(spec_.deck, camera_), spec_.limits);
+  renderer_ = std::make_unique<deck::FrameRenderer>(model_.texture, camera_, spec_.camera);
 }
 
 rl::Observation InspectionEnv::reset(std::uint64_t seed) {
@@ -88,14 +89,13 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   core::Rng features = rng.split();
   model_.seed = seed;
   model_.truth = deck::placeFeatures(deck_, spec_.cracks, features);
-  renderer_.reset();  // it refers to the old texture
-  model_.texture = deck::renderDeckTexture(deck_, model_.truth, texture_res_, rng.next(), spec_.limits);
-  renderer_ = std::make_unique<deck::FrameRenderer>(model_.texture, camera_, spec_.camera);
+  model_.texture.begin(model_.truth, rng.next());
   traffic_.reset();  // libsumo runs one simulation per process: end the old one first
   traffic_ = factory_(rng.next());
   if (!traffic_) throw core::Error("env", "the traffic factory returned no source");
 
   const size_t n = size_t(deck_.grid.count());
+  std::unique_ptr<deck::Coverage> coverage = std::move(state_.coverage);  // its rasters are reused
   state_ = EpisodeState{};
   state_.noise = rng.split();
   state_.uav = deck_.base;
@@ -108,7 +108,11 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   state_.revisited.assign(n, 0);
   state_.traffic.assign(n, 0);
 
-  state_.coverage = std::make_unique<deck::Coverage>(deck_);
+  if (coverage)
+    coverage->clear();
+  else
+    coverage = std::make_unique<deck::Coverage>(deck_);
+  state_.coverage = std::move(coverage);
   state_.detections = DetectionLog(spec_.env.dedupe_radius_m);
   state_.metrics.begin(int(model_.truth.cracks.size()));
   state_.metrics.trackMisses(model_.truth.cracks, camera_.gsd_m, spec_.camera.noise_sigma, spec_.match_tolerance_m);

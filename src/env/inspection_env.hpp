@@ -72,6 +72,10 @@ public:
   InspectionEnv(const config::Settings& settings, const core::BridgeGeometry& geometry, TrafficFactory traffic,
                 std::shared_ptr<const detect::Detector> detector);
 
+  // The frame renderer refers to this env's texture: the env stays where it was made.
+  InspectionEnv(const InspectionEnv&) = delete;
+  InspectionEnv& operator=(const InspectionEnv&) = delete;
+
   /// New features and texture from `seed`, a new traffic source, the UAV at the base having
   /// taken its first frame there.
   rl::Observation reset(std::uint64_t seed) override;
@@ -125,7 +129,6 @@ private:
   deck::DeckModel deck_;
   std::vector<char> flyable_;
   ObservationLayout layout_;
-  double texture_res_;
   TrafficFactory factory_;
   std::shared_ptr<const detect::Detector> detector_;
   traffic::Occupancy occupancy_;

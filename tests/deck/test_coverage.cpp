@@ -48,6 +48,20 @@ TEST_CASE("coverage grows only by unoccluded deck pixels", "[deck]") {
   CHECK(cov.inspectedPixels() == core::countSet(cov.inspected()));
 }
 
+TEST_CASE("a cleared coverage starts again from nothing inspected", "[deck]") {
+  const DeckModel m = threeByTwo();
+  Coverage cov(m);
+  const core::OrientedBox view{core::Vec2(10, 10), 20, 20, 0};
+  REQUIRE(cov.observe(view, {}) == 1600);
+  cov.clear();
+  CHECK(cov.inspectedPixels() == 0);
+  CHECK(cov.fraction() == 0.0);
+  CHECK(cov.cellFraction({0, 0}) == 0.0);
+  CHECK(core::countSet(cov.inspected()) == 0);
+  CHECK(cov.observe(view, {}) == 1600);
+  CHECK(cov.cellComplete({0, 0}, 1.0, 0.0));
+}
+
 TEST_CASE("off-deck pixels never count, the deck fraction is of deck area", "[deck]") {
   core::BridgeGeometry g = test::rectangleDeck(60, 40);
   g.area = {{core::Vec2(0, 0), core::Vec2(60, 0), core::Vec2(60, 20), core::Vec2(0, 20)}};  // lower half only

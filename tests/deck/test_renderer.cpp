@@ -102,7 +102,7 @@ TEST_CASE("frames are a crop of the deck texture, with noise and blur on top", "
   exact.render(core::Vec2(60, 40), {}, core::Vec2(0, 0), rng, f);
   const int dr = int(std::lround(20 / s.camera.gsd_m)), dc = int(std::lround(40 / s.camera.gsd_m));
   for (int r = 0; r < 256; r += 17)
-    for (int c = 0; c < 256; c += 13) CHECK(f.image.at(r, c) == s.texture.grey.at(r + dr, c + dc));
+    for (int c = 0; c < 256; c += 13) CHECK(f.image.at(r, c) == s.texture.grey().at(r + dr, c + dc));
   // Beyond the deck's extent the frame shows the outside grey.
   exact.render(core::Vec2(5, 5), {}, core::Vec2(0, 0), rng, f);
   CHECK(f.image.at(0, 0) == kOutsideGrey);

@@ -40,30 +40,56 @@ TEST_CASE("the same seed gives the same deck bytes, another seed does not", "[de
   const DeckTexture ta = renderDeckTexture(a.model, a.truth, 0.2, 77);
   const DeckTexture tb = renderDeckTexture(b.model, b.truth, 0.2, 77);
   const DeckTexture tc = renderDeckTexture(c.model, c.truth, 0.2, 78);
-  REQUIRE(ta.grey.width == 600);
-  REQUIRE(ta.grey.height == 300);
-  CHECK(ta.grey.data == tb.grey.data);
-  CHECK(ta.grey.data != tc.grey.data);
+  REQUIRE(ta.grey().width == 600);
+  REQUIRE(ta.grey().height == 300);
+  CHECK(ta.grey().data == tb.grey().data);
+  CHECK(ta.grey().data != tc.grey().data);
+}
+
+TEST_CASE("tiles drawn as frames read them make the image drawn whole, episode after episode", "[deck]") {
+  const World a = world(5), b = world(9);
+  const DeckTexture whole = renderDeckTexture(a.model, a.truth, 0.2, 77);
+  DeckTexture pieces(a.model, 0.2);
+  pieces.begin(b.truth, 12);
+  pieces.grey(PixelBox{0, 0, 300, 600});  // a whole earlier episode, to be drawn over
+  pieces.begin(a.truth, 77);
+  // Boxes across tile borders and past the raster's edge, in no particular order.
+  for (const PixelBox& box : {PixelBox{200, 450, 290, 700}, PixelBox{-40, -40, 10, 10}, PixelBox{120, 100, 140, 400},
+                              PixelBox{0, 0, 300, 600}})
+    pieces.grey(box);
+  CHECK(pieces.grey().data == whole.grey().data);
+}
+
+TEST_CASE("a box reads its tiles only, and only after an episode began", "[deck]") {
+  const World w = world(5);
+  DeckTexture t(w.model, 0.2);
+  CHECK_THROWS_WITH(t.grey(PixelBox{0, 0, 10, 10}), Catch::Contains("before an episode began"));
+  CHECK_NOTHROW(t.grey(PixelBox{50, 50, 50, 80}));  // empty: nothing to draw
+  t.begin(w.truth, 3);
+  const core::Raster<std::uint8_t>& g = t.grey(PixelBox{0, 0, 10, 10});
+  CHECK(mean(g, 0, 10, 0, 10) > 0.0);
+  CHECK(mean(g, 200, 300, 400, 600) == 0.0);  // a tile nothing read is not drawn yet
 }
 
 TEST_CASE("concrete has texture at several scales around a mid grey", "[deck]") {
   const World w = world(1);
   const GroundTruth none;
   const DeckTexture t = renderDeckTexture(w.model, none, 0.2, 3);
-  const double m = mean(t.grey, 0, t.grey.height, 0, t.grey.width);
+  const core::Raster<std::uint8_t>& g = t.grey();
+  const double m = mean(g, 0, g.height, 0, g.width);
   CHECK(m > 110);
   CHECK(m < 190);
   double var = 0;
-  for (auto v : t.grey.data) var += (v - m) * (v - m);
-  CHECK(std::sqrt(var / t.grey.data.size()) > 5.0);
+  for (auto v : g.data) var += (v - m) * (v - m);
+  CHECK(std::sqrt(var / g.data.size()) > 5.0);
   // Neighbouring pixels differ (grain and speckle), but 5 m patches differ too (blotches, light).
   int diff = 0;
-  for (int c = 0; c + 1 < t.grey.width; ++c) diff += t.grey.at(10, c) != t.grey.at(10, c + 1);
-  CHECK(diff > t.grey.width / 2);
+  for (int c = 0; c + 1 < g.width; ++c) diff += g.at(10, c) != g.at(10, c + 1);
+  CHECK(diff > g.width / 2);
   double lo = 255, hi = 0;
   for (int r = 0; r + 25 <= 150; r += 25)
     for (int c = 0; c + 25 <= 250; c += 25) {
-      const double p = mean(t.grey, r, r + 25, c, c + 25);
+      const double p = mean(g, r, r + 25, c, c + 25);
       lo = std::min(lo, p), hi = std::max(hi, p);
     }
   CHECK(hi - lo > 4.0);
@@ -90,7 +116,7 @@ TEST_CASE("lane markings follow the lane geometry", "[deck]") {
   // Painted bright on the texture.
   const World w = world(2);
   const DeckTexture t = renderDeckTexture(w.model, GroundTruth{}, 0.1, 3);
-  CHECK(mean(t.grey, 264, 266, 100, 1100) > 200);  // y = 26.45 m .. 26.55 m, the edge line
+  CHECK(mean(t.grey(), 264, 266, 100, 1100) > 200);  // y = 26.45 m .. 26.55 m, the edge line
 }
 
 TEST_CASE("an over-fine texture is refused naming the setting and the limit", "[deck]") {
