@@ -6,8 +6,9 @@
      interleaved over several repeats, the median ratio reported. The Python loop's own choice of
      actions is outside the binding and outside its clock;
   2. VectorEnv(2) steps/s against one env (recorded traffic steps in threads, live SUMO in worker
-     processes: 2 cores give at most 2x), the median of interleaved repeats, next to what the machine
-     gives C++ alone: two envs replaying their trajectories in two threads against one;
+     processes: 2 cores give at most 2x), lockstep (step) and asynchronous (send/recv, batch_size 1),
+     the median of interleaved repeats, next to what the machine gives C++ alone: two envs replaying
+     their trajectories in two threads against one;
   3. examples/torch_ppo.py against the C++ trainer (shm_traffic.train): steps/s and the mean
      training-episode reward after the same number of steps.
 
@@ -68,6 +69,20 @@ def vector_steps(venv, steps, seed):
     return time.perf_counter() - t0
 
 
+def async_steps(venv, steps, seed):
+    """``steps`` env steps through send/recv: each recv returns the first sub-env done."""
+    rng = np.random.default_rng(seed)
+    venv.async_reset(seed=seed)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        obs, r, term, trunc, info = venv.recv()
+        venv.send(np.array([int(rng.choice(np.flatnonzero(m))) for m in info["action_mask"]]), info["env_id"])
+    elapsed = time.perf_counter() - t0
+    for _ in range(len(venv._pending) // venv.batch_size):
+        venv.recv()  # the calls still in flight, outside the clock
+    return elapsed
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=2000, help="env steps per speed figure")
@@ -90,8 +105,8 @@ def main():
         if env.metrics() != after_python:
             raise SystemExit("measure_python.py: the C++ replay did not fly the Python loop's trajectory")
         ratios.append(t_py / t_cpp), loop_ratios.append(t_loop / t_cpp), t_pys.append(t_py), t_cpps.append(t_cpp)
-    # The machine's own ceiling for two envs: C++ alone, two trajectories in two threads (the C++
-    # step releases the GIL) against one of them alone.
+    # What the machine gives two envs without Python: C++ alone, two trajectories in two threads
+    # (the C++ step releases the GIL) against one of them alone.
     other = shm_traffic.BridgeInspectionEnv(**kw)
     python_steps(other, 200, 0)
     trajectories = [python_steps(e, args.steps, 7 + i)[2:] for i, e in enumerate((env, other))]
@@ -112,19 +127,24 @@ def main():
 
     one = shm_traffic.VectorEnv(1, **kw)
     two = shm_traffic.VectorEnv(2, **kw)
-    vector_steps(one, 100, 0), vector_steps(two, 100, 0)
-    speedups, t1s, t2s = [], [], []
+    pool = shm_traffic.VectorEnv(2, batch_size=1, **kw)
+    vector_steps(one, 100, 0), vector_steps(two, 100, 0), async_steps(pool, 200, 0)
+    speedups, async_speedups, t1s, t2s, tas = [], [], [], [], []
     for rep in range(args.repeats):
         t1 = vector_steps(one, args.steps, 2 + rep)
         t2 = vector_steps(two, args.steps, 2 + rep)
-        speedups.append(2 * t1 / t2), t1s.append(t1), t2s.append(t2)
-    one.close(), two.close()
-    t1, t2 = float(np.median(t1s)), float(np.median(t2s))
+        ta = async_steps(pool, 2 * args.steps, 2 + rep)
+        speedups.append(2 * t1 / t2), async_speedups.append(2 * t1 / ta), t1s.append(t1), t2s.append(t2), tas.append(ta)
+    one.close(), two.close(), pool.close()
+    t1, t2, ta = float(np.median(t1s)), float(np.median(t2s)), float(np.median(tas))
     emit("vector_env_2_speedup", float(np.median(speedups)), "x", one_env_steps_per_s=round(args.steps / t1, 1),
          two_envs_steps_per_s=round(2 * args.steps / t2, 1), repeats=args.repeats, cores=os.cpu_count(),
-         backend=two.backend)
+         backend=two.backend, api="step (lockstep)")
+    emit("vector_env_2_async_speedup", float(np.median(async_speedups)), "x",
+         one_env_steps_per_s=round(args.steps / t1, 1), two_envs_steps_per_s=round(2 * args.steps / ta, 1),
+         repeats=args.repeats, cores=os.cpu_count(), backend=pool.backend, api="send/recv, batch_size=1")
     emit("cpp_2_threads_speedup", float(np.median(ceilings)), "x", repeats=args.repeats,
-         what="two C++ envs in two threads against one: the machine's ceiling for vector_env_2_speedup")
+         what="two C++ envs in two threads against one, no Python: the reference for vector_env_2_speedup")
 
     if args.no_training:
         return

@@ -11,10 +11,16 @@ sub-env's episode ended resets it (its action is ignored) and returns the new ep
 observation with reward 0. ``info`` is Gymnasium's batched dict: per key an array over the envs and
 a boolean "_key" array saying which envs set it. A worker that dies raises one RuntimeError naming
 it and its exit code.
+
+Besides Gymnasium's lockstep ``step``, EnvPool's asynchronous API: ``async_reset()``, then
+``recv()`` returns the first sub-envs to finish (``batch_size`` of them, ``info["env_id"]`` says
+which) and ``send(actions, env_ids)`` steps those again. A slow step or a reset of one sub-env then
+holds up no other, which lockstep stepping cannot avoid.
 """
 import multiprocessing as mp
+import multiprocessing.connection
 import traceback
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from multiprocessing import shared_memory
 
 import numpy as np
@@ -90,14 +96,18 @@ class VectorEnv(_Base):
     "threads"; the choice is ``self.backend``).
 
     ``reset(seed=s)`` seeds sub-env i with s + i (Gymnasium's convention for an int seed).
+    ``batch_size`` (1 to n, default n) is how many sub-envs ``recv()`` returns at a time.
     """
 
     metadata = {"autoreset_mode": "NextStep"}
 
-    def __init__(self, n, backend="auto", **kwargs):
+    def __init__(self, n, backend="auto", batch_size=None, **kwargs):
         self._closed = True
         if int(n) < 1:
             raise ValueError(f"n={n!r}: needs at least one env")
+        self.batch_size = int(n) if batch_size is None else int(batch_size)
+        if not 1 <= self.batch_size <= int(n):
+            raise ValueError(f"batch_size={batch_size!r}: must be between 1 and n={n}")
         if kwargs.get("render_mode") not in (None,):
             raise ValueError("VectorEnv renders nothing: leave render_mode unset")
         if backend not in BACKENDS:
@@ -122,6 +132,7 @@ class VectorEnv(_Base):
         shapes = [((self.num_envs, n_obs), np.float32), ((self.num_envs,), np.float64),
                   ((self.num_envs,), np.bool_), ((self.num_envs,), np.bool_), ((self.num_envs, n_act), np.int8)]
         self._ended = np.zeros(self.num_envs, dtype=bool)
+        self._pending = {}  # sub-env -> its call in flight (a future, or True for a worker)
         if self.backend == "threads":
             self._start_threads(kwargs, shapes)
         else:
@@ -176,55 +187,123 @@ class VectorEnv(_Base):
         except (BrokenPipeError, ConnectionError):
             self._receive(i)  # raises, naming the dead worker
 
+    def _start(self, i, message):
+        """Starts command ``message`` on sub-env i without waiting for it."""
+        if self.backend == "processes":
+            self._send(i, message)
+            self._pending[i] = True
+        else:
+            cmd, arg = message
+            arrays = (self._obs, self._rew, self._term, self._trunc, self._mask)
+            self._pending[i] = self._pool.submit(_run, self._envs[i], i, cmd, arg, arrays)
+
+    def _finish(self, i):
+        """Waits for sub-env i's call in flight: its info."""
+        call = self._pending.pop(i)
+        if self.backend == "processes":
+            return self._receive(i)
+        try:
+            return call.result()
+        except Exception as e:
+            raise RuntimeError(f"shm_traffic.VectorEnv: sub-env {i} failed: {type(e).__name__}: {e}") from e
+
+    def _ready(self, among):
+        """Sub-envs of ``among`` (with calls in flight) whose call has finished, waiting until one has."""
+        if self.backend == "processes":
+            pipes = {self._pipes[i]: i for i in among}
+            return sorted(pipes[p] for p in mp.connection.wait(list(pipes)))
+        done, _ = wait([self._pending[i] for i in among], return_when=FIRST_COMPLETED)
+        return sorted(i for i in among if self._pending[i] in done)
+
     def _dispatch(self, commands):
         """Runs command i on sub-env i, all at once; the infos in env order."""
-        if self.backend == "processes":
-            for i, message in enumerate(commands):
-                self._send(i, message)
-            return [self._receive(i) for i in range(self.num_envs)]
-        arrays = (self._obs, self._rew, self._term, self._trunc, self._mask)
-        futures = [self._pool.submit(_run, env, i, cmd, arg, arrays)
-                   for i, (env, (cmd, arg)) in enumerate(zip(self._envs, commands))]
-        infos = []
-        for i, f in enumerate(futures):
-            try:
-                infos.append(f.result())
-            except Exception as e:
-                raise RuntimeError(f"shm_traffic.VectorEnv: sub-env {i} failed: {type(e).__name__}: {e}") from e
-        return infos
+        if self._pending:
+            raise RuntimeError(f"shm_traffic.VectorEnv: sub-envs {sorted(self._pending)} have calls in flight "
+                               "from send()/async_reset(): recv() them first")
+        for i, message in enumerate(commands):
+            self._start(i, message)
+        return [self._finish(i) for i in range(self.num_envs)]
 
-    def _batched_infos(self, infos):
+    def _batched_infos(self, infos, ids):
+        """Gymnasium's batched info over sub-envs ``ids`` (``infos`` in that order)."""
         out = {}
-        for i, info in enumerate(infos):
+        for j, info in enumerate(infos):
             for k, v in info.items():
                 if k not in out:
                     sample = np.asarray(v)
                     kind = sample.dtype if sample.dtype != object and sample.shape == () else object
-                    out[k] = np.zeros(self.num_envs, dtype=kind)
-                    out["_" + k] = np.zeros(self.num_envs, dtype=bool)
-                out[k][i] = v
-                out["_" + k][i] = True
-        out["action_mask"] = self._mask.copy()
-        out["_action_mask"] = np.ones(self.num_envs, dtype=bool)
+                    out[k] = np.zeros(len(ids), dtype=kind)
+                    out["_" + k] = np.zeros(len(ids), dtype=bool)
+                out[k][j] = v
+                out["_" + k][j] = True
+        out["action_mask"] = self._mask[ids]
+        out["_action_mask"] = np.ones(len(ids), dtype=bool)
         return out
+
+    def _seeds(self, seed):
+        return seed if isinstance(seed, (list, tuple)) else [None if seed is None else seed + i
+                                                            for i in range(self.num_envs)]
 
     def reset(self, seed=None, options=None):
         """Resets every sub-env: (observations (n, obs), batched info)."""
-        seeds = seed if isinstance(seed, (list, tuple)) else [None if seed is None else seed + i
-                                                               for i in range(self.num_envs)]
-        infos = self._dispatch([("reset", s) for s in seeds])
+        infos = self._dispatch([("reset", s) for s in self._seeds(seed)])
         self._ended[:] = False
-        return self._obs.copy(), self._batched_infos(infos)
+        return self._obs.copy(), self._batched_infos(infos, np.arange(self.num_envs))
 
     def step(self, actions):
         """One step of every sub-env: batched (obs, rewards, terminated, truncated, info)."""
         actions = np.asarray(actions)
         if actions.shape != (self.num_envs,):
             raise ValueError(f"actions must have shape ({self.num_envs},), got {actions.shape}")
-        infos = self._dispatch([("reset", None) if self._ended[i] else ("step", int(actions[i]))
-                                for i in range(self.num_envs)])
+        infos = self._dispatch([self._command(i, actions[i]) for i in range(self.num_envs)])
         self._ended = self._term | self._trunc
-        return self._obs.copy(), self._rew.copy(), self._term.copy(), self._trunc.copy(), self._batched_infos(infos)
+        return (self._obs.copy(), self._rew.copy(), self._term.copy(), self._trunc.copy(),
+                self._batched_infos(infos, np.arange(self.num_envs)))
+
+    def _command(self, i, action):
+        """Next-step autoreset: a sub-env whose episode ended resets, its action ignored."""
+        return ("reset", None) if self._ended[i] else ("step", int(action))
+
+    def async_reset(self, seed=None):
+        """Starts a reset of every sub-env (seeds as ``reset``) without waiting: ``recv()`` returns them."""
+        if self._pending:
+            raise RuntimeError(f"shm_traffic.VectorEnv: sub-envs {sorted(self._pending)} have calls in flight: "
+                               "recv() them first")
+        for i, s in enumerate(self._seeds(seed)):
+            self._start(i, ("reset", s))
+        self._ended[:] = False
+
+    def send(self, actions, env_ids):
+        """Starts one step of each sub-env in ``env_ids`` with its action (next-step autoreset as
+        ``step``) without waiting: ``recv()`` returns them."""
+        actions, env_ids = np.atleast_1d(np.asarray(actions)), np.atleast_1d(np.asarray(env_ids))
+        if actions.shape != env_ids.shape:
+            raise ValueError(f"send: {actions.shape[0]} actions for {env_ids.shape[0]} env_ids")
+        for a, i in zip(actions, env_ids):
+            i = int(i)
+            if not 0 <= i < self.num_envs:
+                raise ValueError(f"send: env_id {i} is outside [0, {self.num_envs - 1}]")
+            if i in self._pending:
+                raise RuntimeError(f"send: sub-env {i} has a call in flight: recv() it first")
+            self._start(i, self._command(i, a))
+
+    def recv(self):
+        """The first ``batch_size`` sub-envs to finish their call (lowest id first when several have):
+        (obs, rewards, terminated, truncated, info), each with one row per sub-env and
+        ``info["env_id"]`` naming them."""
+        if len(self._pending) < self.batch_size:
+            raise RuntimeError(f"recv: {len(self._pending)} calls in flight, fewer than batch_size="
+                               f"{self.batch_size}: send() or async_reset() first")
+        ids = []
+        while len(ids) < self.batch_size:
+            ids += self._ready([i for i in sorted(self._pending) if i not in ids])[:self.batch_size - len(ids)]
+        ids.sort()
+        infos = [self._finish(i) for i in ids]
+        ids = np.array(ids)
+        self._ended[ids] = self._term[ids] | self._trunc[ids]
+        info = self._batched_infos(infos, ids)
+        info["env_id"] = ids
+        return self._obs[ids], self._rew[ids], self._term[ids], self._trunc[ids], info
 
     def action_masks(self):
         """The current masks, (n, actions) int8."""

@@ -1,6 +1,6 @@
 """VectorEnv against Gymnasium's vector API: batched arrays, next-step autoreset, batched info with
 "_key" masks; live SUMO in worker processes, recorded traffic in threads; a dead worker is one clear
-error."""
+error. And EnvPool's asynchronous send/recv: each sub-env flies the trajectory it would alone."""
 import os
 import signal
 import unittest
@@ -90,6 +90,64 @@ class Vector(unittest.TestCase):
             venv.close()
             for env in singles:
                 env.close()
+
+    def test_send_and_recv_step_each_sub_env_as_alone(self):
+        kw = dict(SMALL, traffic_mode="continuing", env__max_steps=4)  # no SUMO: threads
+        venv = shm_traffic.VectorEnv(2, batch_size=1, **kw)
+        singles = [shm_traffic.BridgeInspectionEnv(**kw) for _ in range(2)]
+        try:
+            venv.async_reset(seed=5)
+            solo = [env.reset(seed=5 + i) for i, env in enumerate(singles)]
+            ended, steps = [False, False], [0, 0]
+            for _ in range(400):  # which sub-env finishes first is the scheduler's choice
+                if min(steps) >= 5:
+                    break
+                obs, rew, term, trunc, info = venv.recv()
+                self.assertEqual(obs.shape, (1,) + venv.single_observation_space.shape)
+                self.assertEqual(info["env_id"].shape, (1,))
+                i = int(info["env_id"][0])
+                np.testing.assert_array_equal(obs[0], solo[i][0])
+                np.testing.assert_array_equal(info["action_mask"][0], solo[i][1]["action_mask"])
+                self.assertEqual(bool(term[0] or trunc[0]), ended[i])
+                action = first_allowed(info["action_mask"])
+                venv.send(action, info["env_id"])
+                if ended[i]:
+                    solo[i], ended[i] = singles[i].reset(), False
+                else:
+                    o, r, te, tr, inf = singles[i].step(int(action[0]))
+                    solo[i], ended[i] = (o, inf), te or tr
+                    steps[i] += 1
+            self.assertTrue(all(n >= 5 for n in steps), steps)  # both sub-envs went through an episode end
+            with self.assertRaisesRegex(RuntimeError, "in flight"):
+                venv.step(np.zeros(2, dtype=np.int64))
+            pending = sorted(venv._pending)
+            with self.assertRaisesRegex(RuntimeError, "in flight"):
+                venv.send([0], [pending[0]])
+        finally:
+            venv.close()
+            for env in singles:
+                env.close()
+
+    def test_recv_returns_a_whole_batch_from_worker_processes(self):
+        venv = shm_traffic.VectorEnv(2, batch_size=2, backend="processes", **SMALL)
+        try:
+            with self.assertRaisesRegex(RuntimeError, "fewer than batch_size=2"):
+                venv.recv()
+            venv.async_reset(seed=3)
+            obs, rew, term, trunc, info = venv.recv()
+            np.testing.assert_array_equal(info["env_id"], [0, 1])
+            lockstep = shm_traffic.VectorEnv(2, **dict(SMALL, traffic_mode="continuing"))
+            lock, _ = lockstep.reset(seed=3)
+            lockstep.close()
+            np.testing.assert_array_equal(obs, lock)
+            venv.send(first_allowed(info["action_mask"]), info["env_id"])
+            obs, rew, term, trunc, info = venv.recv()
+            self.assertEqual(obs.shape[0], 2)
+            self.assertTrue(info["_action_mask"].all())
+        finally:
+            venv.close()
+        with self.assertRaisesRegex(ValueError, "batch_size=3"):
+            shm_traffic.VectorEnv(2, batch_size=3, **SMALL)
 
     def test_the_backend_follows_the_traffic(self):
         self.assertFalse(shm_traffic.vector.needs_sumo(dict(traffic_mode="recorded", density="high")))
