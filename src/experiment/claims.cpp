@@ -163,11 +163,52 @@ std::vector<Claim> tableClaims(const ReportCells& cells) {
   return out;
 }
 
+namespace {
+
+// Standing traffic: queues at the deck exits (density jam) or vehicles stopped in a lane. The
+// other settings of the congestion sweep are free flow, its control.
+bool standing(const CongestionCells::Setting& s) { return s.first == "jam" || s.second > 0; }
+
+std::string settingName(const CongestionCells::Setting& s) {
+  return s.first + "+" + std::to_string(s.second) + " incidents";
+}
+
+// PPO's completion time over `other`'s per setting that `keep` takes: "name 0.86x, ..." and the
+// range of the ratios.
+struct Ratios {
+  std::string measured;
+  double lo = 1e300, hi = -1e300;
+};
+
+Ratios ppoOver(const CongestionCells& cells, const std::string& other, bool keep_standing) {
+  Ratios r;
+  for (const CongestionCells::Setting& s : cells.settings()) {
+    const json *ppo = cells.find(s, "ppo"), *base = cells.find(s, other);
+    if (!ppo || !base || standing(s) != keep_standing) continue;
+    const double q = time(*ppo) / time(*base);
+    r.lo = std::min(r.lo, q), r.hi = std::max(r.hi, q);
+    r.measured += (r.measured.empty() ? "" : ", ") + settingName(s) + " " + fixed(q, 2) + "x";
+  }
+  return r;
+}
+
+std::string verdict(const Ratios& r, double bound) {
+  return r.hi <= bound ? "holds" : (r.lo <= bound ? "in part" : "does not hold");
+}
+
+}  // namespace
+
 std::vector<Claim> congestionClaims(const CongestionCells& cells) {
   std::vector<Claim> out;
   std::vector<const json*> mower;
+  std::string free_flow_skips;
   for (const CongestionCells::Setting& s : cells.settings())
-    if (const json* m = cells.find(s, "lawnmower")) mower.push_back(m);
+    if (const json* m = cells.find(s, "lawnmower")) {
+      if (standing(s))
+        mower.push_back(m);
+      else
+        free_flow_skips += (free_flow_skips.empty() ? "" : ", ") + settingName(s) + " " + fixed(figure(*m, "skips"), 1);
+    }
   if (!mower.empty()) {
     double pLo = 1e300, pHi = -1e300, sLo = 1e300, sHi = -1e300, back = 0, lost = 0;
     size_t skipped = 0;
@@ -180,34 +221,33 @@ std::vector<Claim> congestionClaims(const CongestionCells& cells) {
     }
     out.push_back({"Alg. 1: the UAV pauses while traffic covers an unfinished cell and skips it after delta pauses",
                    "lawnmower: pauses " + fixed(pLo, 0) + "-" + fixed(pHi, 0) + " and skips " + fixed(sLo, 1) + "-" +
-                       fixed(sHi, 1) + " per episode over " + std::to_string(mower.size()) + " congested settings",
+                       fixed(sHi, 1) + " per episode over " + std::to_string(mower.size()) +
+                       " settings with standing traffic" +
+                       (free_flow_skips.empty() ? "" : "; skips in free flow: " + free_flow_skips),
                    skipped == mower.size() ? "holds" : "in part",
                    "Standing queues (density jam: a signal at every deck exit; incidents: a vehicle stopped in its lane) "
                    "hold a cell for longer than delta pauses, which free-flowing traffic never does."});
     out.push_back({"Alg. 1: a skipped cell is surveyed later",
                    "lawnmower: " + fixed(back, 1) + " cells per episode completed on a revisit, " + fixed(lost, 1) +
-                       " given up (still blocked on the revisit), summed over the settings",
+                       " given up (still blocked on the revisit), summed over the settings with standing traffic",
                    back > 0 ? "holds" : "does not hold",
                    "This tool's rule for a cell still blocked on its revisit: wait delta pauses again, then give it up "
                    "(reported as not inspected because of traffic), so the survey ends."});
   }
-  std::vector<std::string> parts;
-  double lo = 1e300, hi = -1e300;
-  for (const CongestionCells::Setting& s : cells.settings()) {
-    const json *ppo = cells.find(s, "ppo"), *mowed = cells.find(s, "lawnmower");
-    if (!ppo || !mowed) continue;
-    const double q = time(*ppo) / time(*mowed);
-    lo = std::min(lo, q), hi = std::max(hi, q);
-    parts.push_back(s.first + "+" + std::to_string(s.second) + " incidents " + fixed(q, 2) + "x");
-  }
-  if (!parts.empty()) {
-    std::string measured;
-    for (size_t i = 0; i < parts.size(); ++i) measured += (i ? ", " : "") + parts[i];
-    out.push_back({"(this tool's target) under standing traffic PPO takes at most 0.85x the lawnmower's time", measured,
-                   hi <= 0.85 ? "holds" : (lo <= 0.85 ? "in part" : "does not hold"),
+  if (const Ratios r = ppoOver(cells, "lawnmower", true); !r.measured.empty())
+    out.push_back({"(this tool's target) under standing traffic PPO takes at most 0.85x the lawnmower's time", r.measured,
+                   verdict(r, 0.85),
                    "A policy can leave a queued cell for later and come back when the queue has moved on; the lawnmower "
                    "waits wherever its sweep meets a queue."});
-  }
+  if (const Ratios r = ppoOver(cells, "greedy", true); !r.measured.empty())
+    out.push_back({"(this tool's target) under standing traffic PPO is no slower than greedy", r.measured, verdict(r, 1.0),
+                   "Greedy flies to the nearest cell with no traffic now and leaves every occupied one for last; the "
+                   "policy learned from episodes with standing queues which detours pay."});
+  if (const Ratios r = ppoOver(cells, "lawnmower", false); !r.measured.empty())
+    out.push_back({"(this tool's target) in free flow PPO takes at most 1.02x the lawnmower's time", r.measured,
+                   verdict(r, 1.02),
+                   "Free-flowing vehicles leave a cell within seconds: pausing costs little, and a fixed sweep is "
+                   "already close to the shortest survey."});
   return out;
 }
 

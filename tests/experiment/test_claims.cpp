@@ -89,16 +89,24 @@ TEST_CASE("congestion claims: skips and revisits of the lawnmower, PPO's time ag
     return j;
   };
   const std::vector<ex::Claim> claims = ex::congestionClaims(ex::CongestionCells(
-      {run("jam", 0, "lawnmower", 1000, 2.5), run("jam", 0, "ppo", 800, 1), run("high", 2, "lawnmower", 350, 0.5),
-       run("high", 2, "ppo", 310, 0)}));
-  REQUIRE(claims.size() == 3);
-  CHECK(claims[0].measured == "lawnmower: pauses 75-140 and skips 0.5-2.5 per episode over 2 congested settings");
+      {run("jam", 0, "lawnmower", 1000, 2.5), run("jam", 0, "ppo", 800, 1), run("jam", 0, "greedy", 900, 2),
+       run("high", 2, "lawnmower", 350, 0.5), run("high", 2, "ppo", 310, 0), run("high", 2, "greedy", 300, 0.5),
+       run("high", 0, "lawnmower", 200, 0), run("high", 0, "ppo", 202, 0), run("high", 0, "greedy", 200, 0)}));
+  REQUIRE(claims.size() == 5);
+  // Free flow (high+0) is the control: it is kept out of the standing-traffic figures.
+  CHECK(claims[0].measured == "lawnmower: pauses 75-140 and skips 0.5-2.5 per episode over 2 settings with standing "
+                              "traffic; skips in free flow: high+0 incidents 0.0");
   CHECK(claims[0].verdict == "holds");
   CHECK(claims[1].measured == "lawnmower: 3.0 cells per episode completed on a revisit, 1.0 given up (still blocked on the "
-                              "revisit), summed over the settings");
+                              "revisit), summed over the settings with standing traffic");
   CHECK(claims[1].verdict == "holds");
   CHECK(claims[2].measured == "high+2 incidents 0.89x, jam+0 incidents 0.80x");
   CHECK(claims[2].verdict == "in part");
+  CHECK(claims[3].claim == "(this tool's target) under standing traffic PPO is no slower than greedy");
+  CHECK(claims[3].measured == "high+2 incidents 1.03x, jam+0 incidents 0.89x");
+  CHECK(claims[3].verdict == "in part");
+  CHECK(claims[4].measured == "high+0 incidents 1.01x");
+  CHECK(claims[4].verdict == "holds");
   CHECK(ex::congestionClaims(ex::CongestionCells({})).empty());
 }
 
