@@ -5,6 +5,10 @@
 // data-parallel speed-up (2 on two free cores; less when the machine is shared), next to the ratio of
 // steps per CPU second, which the machine's other load does not change, and the summed rate of two
 // unconnected trainings run at once (what a second process gets on this machine at all).
+// train_traffic: the same short shm_train run (high density, Canny, rollouts of 1024) with recorded
+// traffic and with live SUMO (per-episode: a new simulation each episode; continuing: one that runs
+// on), the three interleaved over repeats; a live mode's ratio is the median of its per-repeat ratios
+// to the recorded run's steps/s (target: at least 0.7).
 // peak_memory: the largest resident set (max RSS) of a long shm_cosim run (high density, ten
 // lawnmower surveys on the shipped bridge, one live SUMO) and its ratio to a two-survey run (growth
 // with run length), and of the training runs, from wait4's rusage, which covers the child and every
@@ -16,6 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -162,6 +167,41 @@ static shm::bench::Register trainRanks("train_ranks", [](shm::bench::Report& rep
   rep.figure("train_2ranks_over_2independent", two.steps_per_s / both, "ratio",
              "\"what\":\"2-rank training over the machine's 2-process ceiling, ideal 1\"");
 #endif
+  fs::remove_all(dir);
+});
+
+constexpr int kTrafficRepeats = 3;
+
+std::string figureName(std::string mode) {
+  std::replace(mode.begin(), mode.end(), '-', '_');
+  return mode;
+}
+
+double trainTraffic(const std::string& mode, int repeat, const fs::path& dir) {
+  const std::string out = (dir / (mode + std::to_string(repeat))).string();
+  runChild(tool("shm_train") + " --quiet --seed 1 --density high --detector canny --traffic " + mode +
+           " --traffic-record 300 --eval-episodes 0 --set ppo.buffer=" + std::to_string(kBuffer) +
+           " --set ppo.minibatch=256 --steps " + std::to_string(kBuffer * kUpdates) + " --out " + out + " >/dev/null 2>&1");
+  return meanSps(fs::path(out) / "learning_curve.csv");
+}
+
+static shm::bench::Register trainTrafficModes("train_traffic", [](shm::bench::Report& rep) {
+  setenv("SUMO_HOME", "/usr/share/sumo", 0);
+  const fs::path dir = scratch("train-traffic");
+  const std::vector<std::string> modes{"recorded", "per-episode", "continuing"};
+  std::vector<std::vector<double>> sps(modes.size()), ratio(modes.size());
+  for (int r = 0; r < kTrafficRepeats; ++r)
+    for (size_t m = 0; m < modes.size(); ++m) {
+      sps[m].push_back(trainTraffic(modes[m], r, dir));
+      ratio[m].push_back(sps[m].back() / sps[0].back());
+    }
+  const std::string what = "\"traffic\":\"high\",\"detector\":\"canny\",\"buffer\":1024,\"updates\":3,\"repeats\":" +
+                           std::to_string(kTrafficRepeats);
+  for (size_t m = 0; m < modes.size(); ++m)
+    rep.figure("train_steps_per_s_" + figureName(modes[m]), shm::bench::median(sps[m]), "steps/s", what);
+  for (size_t m = 1; m < modes.size(); ++m)
+    rep.figure("train_" + figureName(modes[m]) + "_over_recorded", shm::bench::median(ratio[m]), "ratio",
+               "\"target_min\":0.7,\"what_ratio\":\"median over the repeats of the ratio within each repeat\"");
   fs::remove_all(dir);
 });
 
