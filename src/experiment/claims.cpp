@@ -234,20 +234,26 @@ std::vector<Claim> congestionClaims(const CongestionCells& cells) {
                    "This tool's rule for a cell still blocked on its revisit: wait delta pauses again, then give it up "
                    "(reported as not inspected because of traffic), so the survey ends."});
   }
-  if (const Ratios r = ppoOver(cells, "lawnmower", true); !r.measured.empty())
-    out.push_back({"(this tool's target) under standing traffic PPO takes at most 0.85x the lawnmower's time", r.measured,
-                   verdict(r, 0.85),
-                   "A policy can leave a queued cell for later and come back when the queue has moved on; the lawnmower "
-                   "waits wherever its sweep meets a queue."});
-  if (const Ratios r = ppoOver(cells, "greedy", true); !r.measured.empty())
-    out.push_back({"(this tool's target) under standing traffic PPO is no slower than greedy", r.measured, verdict(r, 1.0),
-                   "Greedy flies to the nearest cell with no traffic now and leaves every occupied one for last; the "
-                   "policy learned from episodes with standing queues which detours pay."});
-  if (const Ratios r = ppoOver(cells, "lawnmower", false); !r.measured.empty())
-    out.push_back({"(this tool's target) in free flow PPO takes at most 1.02x the lawnmower's time", r.measured,
-                   verdict(r, 1.02),
-                   "Free-flowing vehicles leave a cell within seconds: pausing costs little, and a fixed sweep is "
-                   "already close to the shortest survey."});
+  struct RatioClaim {
+    const char* other;  // the policy PPO is timed against
+    bool standing;      // standing traffic, or free flow
+    double bound;       // PPO's time over the other's, at most
+    const char* claim;
+    const char* why;
+  };
+  static const RatioClaim kRatioClaims[] = {
+      {"lawnmower", true, 0.85, "(this tool's target) under standing traffic PPO takes at most 0.85x the lawnmower's time",
+       "A policy can leave a queued cell for later and come back when the queue has moved on; the lawnmower waits "
+       "wherever its sweep meets a queue."},
+      {"greedy", true, 1.0, "(this tool's target) under standing traffic PPO is no slower than greedy",
+       "Greedy flies to the nearest cell with no traffic now and leaves every occupied one for last; the policy learned "
+       "from episodes with standing queues which detours pay."},
+      {"lawnmower", false, 1.02, "(this tool's target) in free flow PPO takes at most 1.02x the lawnmower's time",
+       "Free-flowing vehicles leave a cell within seconds: pausing costs little, and a fixed sweep is already close to "
+       "the shortest survey."}};
+  for (const RatioClaim& c : kRatioClaims)
+    if (const Ratios r = ppoOver(cells, c.other, c.standing); !r.measured.empty())
+      out.push_back({c.claim, r.measured, verdict(r, c.bound), c.why});
   return out;
 }
 
