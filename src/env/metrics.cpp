@@ -114,6 +114,9 @@ void MetricsTracker::detection(const detect::Match& match) {
     found_[size_t(match.index)] = 1;
   } else {
     ++m_.false_detections;
+    ++(match.kind == detect::MatchKind::FalseCrack ? m_.false_on_false_cracks
+       : match.kind == detect::MatchKind::Vehicle  ? m_.false_on_vehicles
+                                                   : m_.false_other);
   }
 }
 

@@ -29,6 +29,9 @@ struct EpisodeMetrics {
   int cracks_detected = 0;         ///< real cracks some logged detection matched
   int detections = 0;              ///< logged (deduplicated) detections
   int false_detections = 0;        ///< logged detections matching no real crack
+  int false_on_false_cracks = 0;   ///< of false_detections: on a false-crack feature (detect::MatchKind)
+  int false_on_vehicles = 0;       ///< of false_detections: on a vehicle
+  int false_other = 0;             ///< of false_detections: on neither (texture, markings)
   double coverage = 0.0;           ///< inspected share of the deck area
   double mean_vehicles_on_deck = 0.0;
   double mean_occupancy = 0.0;     ///< mean share of the deck area under vehicles

@@ -45,6 +45,9 @@ TEST_CASE("cracks detected counts distinct real cracks - false detections the re
   CHECK(m.detections == 6);
   CHECK(m.cracks_detected == 2);
   CHECK(m.false_detections == 3);
+  CHECK(m.false_on_false_cracks == 1);
+  CHECK(m.false_on_vehicles == 1);
+  CHECK(m.false_other == 1);
 }
 
 TEST_CASE("mean vehicles and occupancy are averaged over the sampled frames", "[env]") {

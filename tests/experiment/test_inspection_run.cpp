@@ -85,6 +85,11 @@ TEST_CASE("a cell's summary holds the contract's fields and the episodes' figure
   for (const auto& [reason, n] : j["miss_reasons"].items()) missed += n.get<double>();
   CHECK(j["miss_reasons"].size() == size_t(deck::kMissReasonCount));
   CHECK(j["detection_recall"].get<double>() * 3.0 + missed == Approx(3.0));
+  // The kinds of false report add up to the false reports.
+  double falseReports = 0;
+  for (const auto& [kind, n] : j["false_detection_kinds"].items()) falseReports += n.get<double>();
+  CHECK(j["false_detection_kinds"].size() == 3);
+  CHECK(falseReports == Approx(j["false_detections"].get<double>()));
   const double meanReward = (r.episodes[0].metrics.total_reward + r.episodes[1].metrics.total_reward) / 2;
   CHECK(j["mean_reward"].get<double>() == Approx(meanReward));
   // One CSV row per episode, as many columns as the header.
