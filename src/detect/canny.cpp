@@ -48,7 +48,7 @@ std::vector<Candidate> cannyCandidates(const deck::Image& image, const core::Mas
   // Per-thread scratch images, reused between calls: freshly allocated ones are fresh pages from
   // the kernel, and faulting them in cost several times the image work itself on a 512 x 512 frame.
   thread_local struct {
-    cv::Mat smooth, dx, dy, edges, wide, blackhat, rawBlackhat, labels;
+    cv::Mat smooth, dx, dy, edges, wide, blackhat, rawBlackhat, padded, paddedBlackhat, labels;
   } scratch;
   cv::Mat& smooth = scratch.smooth;
   cv::Mat& dx = scratch.dx;
@@ -78,7 +78,13 @@ std::vector<Candidate> cannyCandidates(const deck::Image& image, const core::Mas
     }
   }
   const int bh = std::max(3, cfg.blackhat_px | 1);
-  cv::morphologyEx(smooth, scratch.rawBlackhat, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(bh, bh)));
+  // The surface goes on past the frame's border: padded with its border pixels, a strip of concrete
+  // between a paint line and the border stays concrete. Unpadded, morphology ignores what lies
+  // outside, and the closing fills such a strip as if it were a dark crack between two bright sides.
+  cv::copyMakeBorder(smooth, scratch.padded, bh, bh, bh, bh, cv::BORDER_REPLICATE);
+  cv::morphologyEx(scratch.padded, scratch.paddedBlackhat, cv::MORPH_BLACKHAT,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(bh, bh)));
+  scratch.rawBlackhat = scratch.paddedBlackhat(cv::Rect(bh, bh, smooth.cols, smooth.rows));
   // Canny's edges lie on a crack's rim, where a crack wider than a few pixels is only half dark: an
   // edge pixel's darkness is the darkest black-hat value within one pixel of it, the crack's own.
   cv::dilate(scratch.rawBlackhat, blackhat, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));

@@ -89,3 +89,20 @@ TEST_CASE("Canny reports a dark line as a crack", "[detect]") {
   CHECK(v.crack);
   CHECK(v.confidence > 0.8);
 }
+
+TEST_CASE("Canny sees no crack in the concrete between a paint line and the frame's border", "[detect]") {
+  deck::Image img(200, 200, 1, 150);
+  for (int r = 4; r < 6; ++r)
+    for (int c = 0; c < 200; ++c) img.at(r, c) = 230;  // an edge line 4 px inside the top border
+  for (int r = 0; r < 200; ++r)
+    for (int c = 193; c < 195; ++c) img.at(r, c) = 230;  // and one 5 px inside the right border
+  for (const auto& c : detect::cannyCandidates(img, nullptr, config::CannyConfig{})) CHECK(c.score < 0.6);
+  // A dark crack as close to the border is still one.
+  for (int r = 100; r < 103; ++r)
+    for (int c = 20; c < 180; ++c) img.at(r, c) = 40;
+  for (int r = 30; r < 170; ++r)
+    for (int c = 3; c < 6; ++c) img.at(r, c) = 40;
+  const auto cands = detect::cannyCandidates(img, nullptr, config::CannyConfig{});
+  const auto kept = std::count_if(cands.begin(), cands.end(), [](const auto& c) { return c.score >= 0.6; });
+  CHECK(kept == 2);
+}
