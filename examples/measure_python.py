@@ -78,8 +78,8 @@ def async_steps(venv, steps, seed):
         obs, r, term, trunc, info = venv.recv()
         venv.send(np.array([int(rng.choice(np.flatnonzero(m))) for m in info["action_mask"]]), info["env_id"])
     elapsed = time.perf_counter() - t0
-    for _ in range(len(venv._pending) // venv.batch_size):
-        venv.recv()  # the calls still in flight, outside the clock
+    for _ in range(venv.num_envs // venv.batch_size):
+        venv.recv()  # after a send every sub-env has a call in flight: collected outside the clock
     return elapsed
 
 

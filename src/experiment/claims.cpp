@@ -173,8 +173,8 @@ std::string settingName(const CongestionCells::Setting& s) {
   return s.first + "+" + std::to_string(s.second) + " incidents";
 }
 
-// PPO's completion time over `other`'s per setting that `keep` takes: "name 0.86x, ..." and the
-// range of the ratios.
+// PPO's completion time over `other`'s in each setting with standing traffic (or each in free
+// flow): "name 0.86x, ..." and the range of the ratios.
 struct Ratios {
   std::string measured;
   double lo = 1e300, hi = -1e300;
@@ -235,11 +235,11 @@ std::vector<Claim> congestionClaims(const CongestionCells& cells) {
                    "(reported as not inspected because of traffic), so the survey ends."});
   }
   struct RatioClaim {
-    const char* other;  // the policy PPO is timed against
-    bool standing;      // standing traffic, or free flow
-    double bound;       // PPO's time over the other's, at most
-    const char* claim;
-    const char* why;
+    const char* other;  ///< the policy PPO is timed against
+    bool standing;      ///< standing traffic, or free flow
+    double bound;       ///< PPO's time over the other's, at most
+    const char* claim;  ///< as results/README.md states it
+    const char* why;    ///< the reason beside the verdict
   };
   static const RatioClaim kRatioClaims[] = {
       {"lawnmower", true, 0.85, "(this tool's target) under standing traffic PPO takes at most 0.85x the lawnmower's time",

@@ -155,13 +155,12 @@ nlohmann::json summaryJson(const CellResult& r) {
         meanCi(collect(r, [k](const env::EpisodeMetrics& m) { return double(m.miss_reasons[size_t(k)]); })).mean;
   j["miss_reasons"] = missReasons;
   // What each false report lay on, per-episode means; they add up to false_detections.
-  nlohmann::json falseKinds = nlohmann::json::object();
-  for (const auto& [kind, count] : std::initializer_list<std::pair<const char*, int env::EpisodeMetrics::*>>{
-           {"false_crack", &env::EpisodeMetrics::false_on_false_cracks},
-           {"vehicle", &env::EpisodeMetrics::false_on_vehicles},
-           {"other", &env::EpisodeMetrics::false_other}})
-    falseKinds[kind] = meanCi(collect(r, [count = count](const env::EpisodeMetrics& m) { return double(m.*count); })).mean;
-  j["false_detection_kinds"] = falseKinds;
+  const auto mean = [&r](int env::EpisodeMetrics::*count) {
+    return meanCi(collect(r, [count](const env::EpisodeMetrics& m) { return double(m.*count); })).mean;
+  };
+  j["false_detection_kinds"] = {{"false_crack", mean(&env::EpisodeMetrics::false_on_false_cracks)},
+                                {"vehicle", mean(&env::EpisodeMetrics::false_on_vehicles)},
+                                {"other", mean(&env::EpisodeMetrics::false_other)}};
   return j;
 }
 
