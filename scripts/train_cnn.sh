@@ -13,8 +13,11 @@
 #   the checkout; skipped when absent) are cut into 128 px patches split by photo: the training
 #   photos' patches join steps 2 and 4, the held-out photos' patches are only measured (last line
 #   of the log), so the shipped net has seen real texture and is scored on photos it never saw;
-#   3. 64 px tiles cut from 600 simulator frames with traffic, false cracks, lane markings and
-#      carriageway edges (seed 2);
+#   3. 64 px tiles cut from 1,200 simulator frames with traffic, false cracks, lane markings and
+#      carriageway edges, half of the carriageways two-way with a double centre line (seed 2). Until
+#      the frames had two-way roads the net had never seen that line, and reported the tiles along
+#      it on the shipped bridge's roads (4.6-5.6 false reports per survey with no traffic); with 600
+#      frames it found 9.4-9.6 of 10 cracks, with 1,200 9.8-10;
 #   4. fine-tuning the whole net on a mix of the simulator tiles, the close-ups and the photo patches
 #      (the same 20 % of each held out, so the close-ups held out in step 2 are never trained on),
 #      10 epochs. With the convolutions frozen (only the last block and a new head trained) the net
@@ -24,11 +27,12 @@
 #      loses;
 #   5. the threshold: detect.cnn.threshold in configs/default.yaml is calibrated on lawnmower surveys
 #      with seeds the evaluation never uses (scripts/calibrate_cnn.sh), not here.
-# The whole run from scratch has not been timed since the fine-tune stage trains every layer (it took
-# 15-25 minutes under load before); models/crack_cnn.log ends with the wall time. Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
+# The whole run from scratch took 937 s with the photos and 872 s without (600 tile frames; the
+# fine-tune on 1,200 takes about 100 s more); models/crack_cnn.log ends with the wall time.
+# Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
 # SHM_CNN_PRETRAINED=FILE skips step 2 (and the seed-3 close-ups) and fine-tunes FILE, e.g. the
-# shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model in minutes (344 s for
-# the shipped one, beside another job).
+# shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model in minutes (the
+# shipped one is such a refresh: 413 s).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"
@@ -72,7 +76,7 @@ else
 fi
 [[ -n "${SHM_CNN_PRETRAINED:-}" ]] ||
   run --dataset "$WORK/closeups" --dataset "$WORK/closeups_b" "${REAL4[@]}" --epochs 25 --seed 1 --out "$WORK/pretrained.shmnn"
-run --make-tiles "$WORK/tiles" --frames 600 --seed 2
+run --make-tiles "$WORK/tiles" --frames 1200 --seed 2
 run --dataset "$WORK/tiles" "${CLOSEUPS[@]}" "${REAL4[@]}" --init "$WORK/pretrained.shmnn" \
     --epochs 10 --lr 1e-3 --seed 2 --out "$WORK/crack_cnn.shmnn"
 if [[ ${#REAL[@]} -gt 0 ]]; then

@@ -20,45 +20,50 @@ constexpr double kSide = 100.0;  // m: the deck is one camera footprint
 
 constexpr double kLane = 3.5;  // m, lane width
 
-// The deck in view. Half the frames show a deck filling the footprint with four lanes about the
-// middle; the other half show one or two two-lane carriageways across it (each with its own edge
-// lines and dashed centre line, a 1 m shoulder either side) with bare ground beside them, as the
-// shipped bridge looks from 50 m: there the carriageway and ground edges, edge lines and dashes
-// fill whole rows of tiles, and a net that never saw them calls them cracks.
-core::BridgeGeometry deckLayout(core::Rng& rng) {
+// A carriageway of `lanes` lanes whose lowest lane's centre lies at y0. Opposing: the upper half
+// runs the other way on its own edge (SUMO's "-edge"), so the middle gets both edges' edge lines
+// side by side, the solid double line of a two-way road; otherwise one edge with dashed lines.
+void addCarriageway(core::BridgeGeometry& g, const std::string& edge, double y0, int lanes, bool opposing) {
+  const int forward = opposing ? lanes / 2 : lanes;
+  for (int i = 0; i < lanes; ++i) {
+    const double y = y0 + kLane * i;
+    if (i < forward)  // lane 0 is the rightmost in the direction of travel (+x): the lowest
+      g.lanes.push_back({edge + "_" + std::to_string(i), edge, {core::Vec2(0, y), core::Vec2(kSide, y)}, kLane});
+    else  // travelling -x, lane 0 is the highest
+      g.lanes.push_back({"-" + edge + "_" + std::to_string(lanes - 1 - i), "-" + edge,
+                         {core::Vec2(kSide, y), core::Vec2(0, y)}, kLane});
+  }
+}
+
+}  // namespace
+
+core::BridgeGeometry simDeckLayout(core::Rng& rng) {
   core::BridgeGeometry g;
   g.length = kSide;
   g.breadth = kSide;
-  auto addLanes = [&](const std::string& edge, double y0, int lanes) {
-    for (int i = 0; i < lanes; ++i) {
-      const double y = y0 + kLane * (i + 0.5);
-      g.lanes.push_back({edge + "_" + std::to_string(i), edge, {core::Vec2(0, y), core::Vec2(kSide, y)}, kLane});
-    }
-  };
   if (rng.bernoulli(0.5)) {
     g.area = {{core::Vec2(0, 0), core::Vec2(kSide, 0), core::Vec2(kSide, kSide), core::Vec2(0, kSide)}};
-    addLanes("bridge", 0.5 * kSide - 2 * kLane, 4);
+    addCarriageway(g, "bridge", 0.5 * kSide - 1.5 * kLane, 4, rng.bernoulli(0.5));
     return g;
   }
   const int ways = 1 + int(rng.index(2));
-  const double width = 2 * kLane + 2.0;  // two lanes and their shoulders
-  double y = rng.uniform(5.0, 0.5 * kSide - width);
+  double y = rng.uniform(5.0, 0.5 * kSide - (4 * kLane + 2.0));
   for (int w = 0; w < ways; ++w) {
+    const int lanes = rng.bernoulli(0.5) ? 2 : 4;
+    const double width = lanes * kLane + 2.0;  // the lanes and their shoulders
     g.area.push_back({core::Vec2(0, y), core::Vec2(kSide, y), core::Vec2(kSide, y + width), core::Vec2(0, y + width)});
-    addLanes("way" + std::to_string(w), y + 1.0, 2);
+    addCarriageway(g, "way" + std::to_string(w), y + 1.0 + 0.5 * kLane, lanes, rng.bernoulli(0.5));
     y += width + rng.uniform(2.0, 0.5 * kSide - width - 5.0);
   }
   return g;
 }
-
-}  // namespace
 
 SimFrame renderSimFrame(std::uint64_t seed, int cracks, int falses, int vehicles) {
   SimFrame s;
   const config::CameraConfig camCfg;
   const deck::Camera cam = deck::makeCamera(config::UavConfig{}, camCfg);
   core::Rng rng(core::splitmix64(seed));
-  const core::BridgeGeometry layout = deckLayout(rng);
+  const core::BridgeGeometry layout = simDeckLayout(rng);
   const deck::DeckModel model = deck::buildDeckModel(layout, config::DeckConfig{}, cam.footprint_m);
   config::CrackConfig cc;
   cc.count = cracks;
@@ -69,7 +74,8 @@ SimFrame renderSimFrame(std::uint64_t seed, int cracks, int falses, int vehicles
     const deck::VehicleKind kind = rng.bernoulli(0.7) ? deck::VehicleKind::Car : deck::VehicleKind(1 + rng.index(3));
     const double len = kind == deck::VehicleKind::Car ? 4.6 : kind == deck::VehicleKind::Van ? 5.5 : 12.0;
     const double wid = kind == deck::VehicleKind::Car ? 1.9 : 2.5;
-    const double heading = lane.id.back() == '0' ? 0.0 : M_PI;
+    const core::Vec2 along = lane.shape[1] - lane.shape[0];
+    const double heading = std::atan2(along.y(), along.x());
     s.vehicles.push_back({core::OrientedBox{core::Vec2(rng.uniform(5.0, 95.0), lane.shape[0].y()), len, wid, heading}, kind,
                           deck::bodyGreyFor(std::to_string(rng.next() % 1000))});
   }
