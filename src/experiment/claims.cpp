@@ -133,8 +133,8 @@ void policyClaims(const ReportCells& cells, std::vector<Claim>& out) {
                        fixed(episodes, 0) + " PPO episodes ran into env.max_steps",
                    beat == total ? "holds" : (higher >= 0.75 * total ? "mostly, in the means" : "does not hold"),
                    "Random flight revisits cells many times (r_v = -1 and r_m = -1 per step) before the deck is complete. "
-                   "The greedy policy can circle where its observation repeats, which costs a whole episode of moves; "
-                   "it was trained at high density only."});
+                   "A policy flown by its most likely action can circle where its observation repeats, which costs a "
+                   "whole episode of moves; the count of episodes that ran into env.max_steps says whether it did."});
 
   double worst = 0;
   int n = 0;
