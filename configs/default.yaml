@@ -116,7 +116,7 @@ detect:
     threshold: 0.5             # crack probability to call a whole image (a close-up, a photo) a crack
     frame_threshold: 0.8       # crack probability to report a tile of a flight frame: calibrated on
                                # surveys (scripts/calibrate_cnn.sh, models/crack_cnn_threshold.md);
-                               # at 0.7 tiles on lane paint at high density gave 3-4 false
+                               # at 0.7 tiles on lane paint at high density gave 2-3 false
                                # reports per survey
     backend: opencv_dnn        # opencv_dnn (measured 1.5x faster) | eigen: same probabilities
 

@@ -16,8 +16,8 @@
 #   3. 64 px tiles cut from 1,200 simulator frames with traffic, false cracks, lane markings and
 #      carriageway edges, half of the carriageways two-way with a double centre line (seed 2). Until
 #      the frames had two-way roads the net had never seen that line, and reported the tiles along
-#      it on the shipped bridge's roads (4.6-5.6 false reports per survey with no traffic); with 600
-#      frames it found 9.4-9.6 of 10 cracks, with 1,200 9.8-10;
+#      it on the shipped bridge's roads (4.6-5.6 false reports per survey with no traffic); in lawnmower
+#      surveys (seed 1001) the net fine-tuned on 600 frames found 9.4-9.6 of 10 cracks, on 1,200 9.8-10;
 #   4. fine-tuning the whole net on a mix of the simulator tiles, the close-ups and the photo patches
 #      (the same 20 % of each held out, so the close-ups held out in step 2 are never trained on),
 #      10 epochs. With the convolutions frozen (only the last block and a new head trained) the net
@@ -25,10 +25,10 @@
 #      34-44 false reports per survey; training every layer reaches 0.90-0.91 on tiles and halves
 #      them. Keeping the close-ups in the mix keeps the close-up accuracy fine-tuning on tiles alone
 #      loses;
-#   5. the threshold: detect.cnn.threshold in configs/default.yaml is calibrated on lawnmower surveys
+#   5. the threshold: detect.cnn.frame_threshold in configs/default.yaml is calibrated on lawnmower surveys
 #      with seeds the evaluation never uses (scripts/calibrate_cnn.sh), not here.
 # The whole run from scratch took 937 s with the photos and 872 s without (600 tile frames; the
-# fine-tune on 1,200 takes about 100 s more); models/crack_cnn.log ends with the wall time.
+# fine-tune on 1,200 takes about 115 s more); models/crack_cnn.log ends with the wall time.
 # Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
 # SHM_CNN_PRETRAINED=FILE skips step 2 (and the seed-3 close-ups) and fine-tunes FILE, e.g. the
 # shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model in minutes (the
