@@ -15,6 +15,11 @@
 // (exact but pays the warm-up every time); "continuing" shares one live simulation between episodes
 // (live, but no longer deterministic, so resume and evaluation replay are not exact).
 //
+// One policy for several settings that cannot share an env: --detector canny,cnn builds an env per
+// detector and --bridge CONFIG (repeatable) one per further bridge, its file's keys (net, camera,
+// cracks) laid over --config; each episode's seed picks one env (rl/env_mix.hpp), so every episode
+// is still one seed's.
+//
 // `mpirun -np N shm_train ...` trains data-parallel (rl/trainer.hpp): each rank its own env and SUMO
 // and seed; --steps counts all ranks' steps; only rank 0 prints and writes files.
 
@@ -63,10 +68,15 @@ void addRunFlags(CLI::App& app, experiment::TrainingArgs& a) {
   app.add_option("--cars", a.cars, "keep exactly N vehicles on the deck (paper: 2)");
   app.add_option("--cracks", a.cracks, "real cracks per episode");
   app.add_option("--false-cracks", a.false_cracks, "false cracks per episode");
-  app.add_option("--detector", a.detector, "canny|cnn (canny is the fast one for training)");
+  app.add_option("--detector", a.detector,
+                 "canny|cnn (canny is the fast one for training), or a list, e.g. canny,canny,cnn: an env per entry, "
+                 "each episode in one");
   app.add_option("--traffic", a.traffic, "recorded (default) | per-episode | continuing, see --help text above");
   app.add_option("--traffic-record", a.record, "simulated seconds of traffic recorded for --traffic recorded (default 3600)");
   app.add_option("--mix", a.mix, "train on a traffic mix, one recording each, e.g. none,low,high,jam,high+i4,c2 (cN: N cars, +iN: N incidents)");
+  app.add_option("--bridge", a.bridges,
+                 "train on another bridge too: a YAML config (e.g. configs/highway_bridge.yaml) laid over --config, "
+                 "naming its net (repeatable; each episode's seed picks a bridge)");
   app.add_option("--set", a.set, "config override KEY=VALUE, e.g. --set ppo.epochs=10 (repeatable)");
   app.add_option("--checkpoint-every", a.checkpoint_every, "steps between checkpoints (default: none by steps)");
   app.add_option("--eval-every", a.eval_every, "steps between greedy evaluations (default: a tenth of --steps)");
@@ -114,8 +124,9 @@ int main(int argc, char** argv) {
     detect::setImageThreads(1);  // one core: the machine is shared, and the speed figures assume it
     running = true;
     const auto t0 = std::chrono::steady_clock::now();
-    experiment::EnvBundle bundle = experiment::makeEnv(settings, run.net(), run.envOptions());
-    env::InspectionEnv& env = *bundle.env;
+    experiment::MixBundle mix = experiment::makeEnvMix(run.bridges(), run.envOptions());
+    const experiment::EnvBundle& bundle = mix.members.front();
+    const env::InspectionEnv& env = *bundle.env;
     if (root) run.store();
     const std::string dir = run.dir().string();
     const long long rounded = run.roundedSteps(), buffer = run.updateSteps();
@@ -134,7 +145,16 @@ int main(int argc, char** argv) {
                      double(bundle.recording->frames()) * bundle.recording->stepLength(),
                      bundle.recording->meanVehicles(),
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      std::fprintf(stderr, "\nshm_train: %lld steps in rollouts of %lld -> %s%s\n", rounded, buffer, dir.c_str(),
+      std::fprintf(stderr, "\n");
+      for (std::size_t b = 1; b < run.bridges().size(); ++b) {
+        const deck::Grid& bg = mix.members[b * run.bridges()[b].by_detector.size()].env->deck().grid;
+        std::fprintf(stderr, "shm_train: and %s, grid %dx%d of %.0f m\n", run.bridges()[b].net.c_str(), bg.cols,
+                     bg.rows, bg.cell_m);
+      }
+      if (mix.members.size() > 1)
+        std::fprintf(stderr, "shm_train: %zu envs (bridges x detectors), each episode's seed picks one\n",
+                     mix.members.size());
+      std::fprintf(stderr, "shm_train: %lld steps in rollouts of %lld -> %s%s\n", rounded, buffer, dir.c_str(),
                    topts.resume ? " (resuming)" : "");
       if (comm.size() > 1) std::fprintf(stderr, "shm_train: data-parallel over %d ranks\n", comm.size());
     }
@@ -166,7 +186,7 @@ int main(int argc, char** argv) {
       if (stopAfterSteps > 0 && log.steps - firstSteps >= stopAfterSteps) planned = true;
       return !planned;
     };
-    const rl::TrainResult res = rl::train(env, settings.ppo, topts, callback);
+    const rl::TrainResult res = rl::train(*mix.env, settings.ppo, topts, callback);
     if (progress) progress->finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (res.stopped) {

@@ -261,10 +261,32 @@ void applyOverrides(YAML::Node& root, const std::vector<Override>& overrides, Ov
   }
 }
 
-}  // namespace
+/// Appends one override per leaf of `node` (a scalar or a sequence), keys prefixed by `path`.
+void collectLeaves(const YAML::Node& node, const std::string& path, const std::string& file,
+                   std::vector<Override>& out) {
+  for (const auto& kv : node) {
+    const std::string key = path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar();
+    if (kv.second.IsMap()) {
+      collectLeaves(kv.second, key, file, out);
+      continue;
+    }
+    YAML::Emitter text;
+    text << YAML::Flow << kv.second;
+    out.push_back({key, text.c_str(), file + ":" + std::to_string(kv.first.Mark().line + 1)});
+  }
+}
 
-Settings parseSettings(const std::string& yaml, const std::string& origin, const std::vector<Override>& overrides,
-                       const std::vector<Section>& sections) {
+/// The text of `path`; core::Error("config") when it cannot be read.
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw core::Error("config", "cannot read '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// `yaml` parsed as a top-level mapping (null as an empty one), duplicates rejected.
+YAML::Node parseRoot(const std::string& yaml, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
@@ -274,6 +296,20 @@ Settings parseSettings(const std::string& yaml, const std::string& origin, const
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw core::Error("config", origin + ": must be a YAML mapping at the top level");
   rejectDuplicateKeys(root, origin, "");
+  return root;
+}
+
+}  // namespace
+
+std::vector<Override> fileOverrides(const std::string& path) {
+  std::vector<Override> out;
+  collectLeaves(parseRoot(readText(path), path), "", path, out);
+  return out;
+}
+
+Settings parseSettings(const std::string& yaml, const std::string& origin, const std::vector<Override>& overrides,
+                       const std::vector<Section>& sections) {
+  YAML::Node root = parseRoot(yaml, origin);
   OverrideOrigins flags;
   applyOverrides(root, overrides, flags);
   return parseNode(root, origin, flags, sections);
@@ -282,11 +318,7 @@ Settings parseSettings(const std::string& yaml, const std::string& origin, const
 Settings loadSettings(const std::string& path, const std::vector<Override>& overrides,
                       const std::vector<Section>& sections) {
   if (path.empty()) return parseSettings("", "<defaults>", overrides, sections);
-  std::ifstream in(path);
-  if (!in) throw core::Error("config", "cannot read '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseSettings(text.str(), path, overrides, sections);
+  return parseSettings(readText(path), path, overrides, sections);
 }
 
 namespace {

@@ -44,6 +44,13 @@ struct Override {
 Settings loadSettings(const std::string& path, const std::vector<Override>& overrides = {},
                       const std::vector<Section>& sections = {});
 
+/// The keys of the YAML file `path` as overrides, in file order: the dotted key, its value as YAML
+/// text and, as the flag, "path:line", so a value out of range is reported where the file gives it.
+/// loadSettings(base, fileOverrides(top)) reads `base` with `top`'s keys laid over it (a bridge's
+/// config over a training config). Throws core::Error("config", ...) naming the file on a read or
+/// syntax error, a key given twice, or a top level that is not a mapping.
+std::vector<Override> fileOverrides(const std::string& path);
+
 /// The rules loading applies to one section, for settings built or changed in code: throws
 /// core::Error("config", "<origin>: <full key> = <value> ...") for the first value out of its
 /// range or against a rule with another key of the section, worded as at load. (PPO settings are

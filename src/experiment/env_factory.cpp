@@ -12,6 +12,65 @@ namespace {
 
 const char* kModes[] = {"per-episode", "recorded", "continuing"};
 
+/// What an env's episodes take their traffic from, and what keeps it alive.
+struct Feed {
+  core::BridgeGeometry geometry;
+  env::TrafficFactory factory;
+  std::shared_ptr<const void> owner;
+  std::shared_ptr<const traffic::TrafficRecording> recording;
+};
+
+Feed feed(const config::TrafficConfig& t, const std::string& net, const EnvOptions& opts) {
+  Feed f;
+  switch (opts.traffic) {
+    case TrafficMode::PerEpisode:
+      f.geometry = traffic::readDeck(t, net);
+      f.factory = [t, net](std::uint64_t seed) { return traffic::makeTraffic(t, {net, seed, {}}).source; };
+      break;
+    case TrafficMode::Recorded: {
+      if (!opts.mix.empty()) {
+        // One SUMO run per variant, one after the other (libsumo runs one simulation per process).
+        std::vector<std::shared_ptr<const traffic::TrafficRecording>> recs;
+        for (size_t i = 0; i < opts.mix.size(); ++i) {
+          const config::TrafficConfig cfg = applyVariant(t, opts.mix[i], opts.record_s);
+          traffic::Traffic live = traffic::makeTraffic(cfg, {net, core::mixSeed(opts.traffic_seed, 0x313C, i + 1), {}});
+          recs.push_back(std::make_shared<const traffic::TrafficRecording>(*live.source, opts.record_s));
+          f.geometry = live.geometry;
+        }
+        f.recording = recs.front();
+        f.owner = std::make_shared<std::vector<std::shared_ptr<const traffic::TrafficRecording>>>(recs);
+        f.factory = mixedFactory(std::move(recs));
+        break;
+      }
+      traffic::Traffic live = traffic::makeTraffic(t, {net, opts.traffic_seed, {}});
+      auto rec = std::make_shared<const traffic::TrafficRecording>(*live.source, opts.record_s);
+      live.source.reset();  // the simulation ends here; episodes replay the recording
+      f.geometry = live.geometry;
+      f.recording = rec;
+      f.owner = rec;
+      f.factory = traffic::recordedFactory(rec);
+      break;
+    }
+    case TrafficMode::Continuing: {
+      traffic::Traffic live = traffic::makeTraffic(t, {net, opts.traffic_seed, {}});
+      std::shared_ptr<traffic::TrafficSource> shared = std::move(live.source);
+      f.geometry = live.geometry;
+      f.owner = shared;
+      f.factory = traffic::continuingFactory(*shared);
+      break;
+    }
+  }
+  return f;
+}
+
+EnvBundle bundle(const config::Settings& s, const Feed& f) {
+  EnvBundle b;
+  b.traffic_owner = f.owner;
+  b.recording = f.recording;
+  b.env = std::make_unique<env::InspectionEnv>(s, f.geometry, f.factory, detect::makeDetector(s.detect));
+  return b;
+}
+
 }  // namespace
 
 TrafficMode parseTrafficMode(const std::string& name) {
@@ -23,51 +82,30 @@ TrafficMode parseTrafficMode(const std::string& name) {
 const char* toString(TrafficMode m) { return kModes[int(m)]; }
 
 EnvBundle makeEnv(const config::Settings& s, const std::string& net, const EnvOptions& opts) {
-  EnvBundle b;
-  std::shared_ptr<const detect::Detector> detector = detect::makeDetector(s.detect);
-  switch (opts.traffic) {
-    case TrafficMode::PerEpisode: {
-      const core::BridgeGeometry geometry = traffic::readDeck(s.traffic, net);
-      const config::TrafficConfig cfg = s.traffic;
-      env::TrafficFactory factory = [cfg, net](std::uint64_t seed) {
-        return traffic::makeTraffic(cfg, {net, seed, {}}).source;
-      };
-      b.env = std::make_unique<env::InspectionEnv>(s, geometry, std::move(factory), detector);
-      break;
-    }
-    case TrafficMode::Recorded: {
-      if (!opts.mix.empty()) {
-        // One SUMO run per variant, one after the other (libsumo runs one simulation per process).
-        std::vector<std::shared_ptr<const traffic::TrafficRecording>> recs;
-        core::BridgeGeometry geometry;
-        for (size_t i = 0; i < opts.mix.size(); ++i) {
-          const config::TrafficConfig cfg = applyVariant(s.traffic, opts.mix[i], opts.record_s);
-          traffic::Traffic live = traffic::makeTraffic(cfg, {net, core::mixSeed(opts.traffic_seed, 0x313C, i + 1), {}});
-          recs.push_back(std::make_shared<const traffic::TrafficRecording>(*live.source, opts.record_s));
-          geometry = live.geometry;
-        }
-        b.recording = recs.front();
-        b.traffic_owner = std::make_shared<std::vector<std::shared_ptr<const traffic::TrafficRecording>>>(recs);
-        b.env = std::make_unique<env::InspectionEnv>(s, geometry, mixedFactory(std::move(recs)), detector);
-        break;
-      }
-      traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, opts.traffic_seed, {}});
-      auto rec = std::make_shared<const traffic::TrafficRecording>(*live.source, opts.record_s);
-      live.source.reset();  // the simulation ends here; episodes replay the recording
-      b.recording = rec;
-      b.traffic_owner = rec;
-      b.env = std::make_unique<env::InspectionEnv>(s, live.geometry, traffic::recordedFactory(rec), detector);
-      break;
-    }
-    case TrafficMode::Continuing: {
-      traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, opts.traffic_seed, {}});
-      std::shared_ptr<traffic::TrafficSource> shared = std::move(live.source);
-      b.traffic_owner = shared;
-      b.env = std::make_unique<env::InspectionEnv>(s, live.geometry, traffic::continuingFactory(*shared), detector);
-      break;
+  return bundle(s, feed(s.traffic, net, opts));
+}
+
+MixBundle makeEnvMix(const std::vector<MixBridge>& bridges, const EnvOptions& opts) {
+  if (bridges.size() > 1 && opts.traffic == TrafficMode::Continuing)
+    throw core::Error("--bridge", "'continuing' traffic shares one live simulation, and libsumo runs one per process: "
+                                  "train several bridges with --traffic recorded or per-episode");
+  MixBundle m;
+  std::vector<rl::Env*> envs;
+  for (const MixBridge& b : bridges) {
+    if (b.by_detector.empty()) throw core::Error("--bridge", "'" + b.net + "' has no detector to train with");
+    const Feed f = feed(b.by_detector.front().traffic, b.net, opts);
+    for (const config::Settings& s : b.by_detector) {
+      m.members.push_back(bundle(s, f));
+      envs.push_back(m.members.back().env.get());
+      const int size = envs.back()->observationSize(), first = envs.front()->observationSize();
+      if (size != first)
+        throw core::Error("--bridge", "'" + b.net + "' has observations of " + std::to_string(size) + " values, '" +
+                                          bridges.front().net + "' of " + std::to_string(first) +
+                                          ": env.obs_window and env.obs_coarse must agree across bridges");
     }
   }
-  return b;
+  m.env = std::make_unique<rl::EnvMix>(std::move(envs));
+  return m;
 }
 
 }  // namespace shm::experiment

@@ -13,6 +13,7 @@
 #include "config/settings.hpp"
 #include "env/inspection_env.hpp"
 #include "experiment/traffic_mix.hpp"
+#include "rl/env_mix.hpp"
 #include "traffic/recorded.hpp"
 
 #include <cstdint>
@@ -46,5 +47,25 @@ struct EnvBundle {
 /// run's geometry, detector from detect::makeDetector(settings.detect). Throws core::Error naming the
 /// net, file or value at fault.
 EnvBundle makeEnv(const config::Settings& settings, const std::string& net, const EnvOptions& opts = {});
+
+/// One bridge of a training mix: its net and its settings once per detector, which differ in
+/// `detect` alone (the traffic is the first one's).
+struct MixBridge {
+  std::string net;
+  std::vector<config::Settings> by_detector;  ///< at least one
+};
+
+/// The envs of a mix, one per bridge and detector, and the rl::EnvMix that plays them (each
+/// episode seed picks one, rl/env_mix.hpp). Destroy the mix first (declaration order does).
+struct MixBundle {
+  std::vector<EnvBundle> members;  ///< bridge-major: bridges[0]'s detectors first
+  std::unique_ptr<rl::EnvMix> env;
+};
+
+/// makeEnv for every bridge and detector, each bridge's traffic fed once (one SUMO run per bridge
+/// and variant, one after the other) and shared by its detectors' envs. "continuing" traffic takes
+/// one bridge only: libsumo runs one simulation per process. Throws core::Error as makeEnv does,
+/// and core::Error("--bridge", ...) when the members' observations differ.
+MixBundle makeEnvMix(const std::vector<MixBridge>& bridges, const EnvOptions& opts);
 
 }  // namespace shm::experiment

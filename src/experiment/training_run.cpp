@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 namespace shm::experiment {
 namespace {
@@ -17,11 +18,12 @@ namespace fs = std::filesystem;
 
 const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
 
-// The stored flags in train_args.txt order; --set (repeatable) sits where its null member is.
+// The stored flags in train_args.txt order; a repeatable flag (--bridge, --set) has a list instead.
 struct Field {
   const char* flag;
   std::string TrainingArgs::*member;
   bool path;
+  std::vector<std::string> TrainingArgs::*list = nullptr;
 };
 const Field kFields[] = {
     {"--config", &TrainingArgs::config, true},
@@ -36,7 +38,8 @@ const Field kFields[] = {
     {"--traffic", &TrainingArgs::traffic, false},
     {"--traffic-record", &TrainingArgs::record, false},
     {"--mix", &TrainingArgs::mix, false},
-    {"--set", nullptr, false},
+    {"--bridge", nullptr, true, &TrainingArgs::bridges},
+    {"--set", nullptr, false, &TrainingArgs::set},
     {"--checkpoint-every", &TrainingArgs::checkpoint_every, false},
     {"--eval-every", &TrainingArgs::eval_every, false},
     {"--eval-episodes", &TrainingArgs::eval_episodes, false},
@@ -70,12 +73,28 @@ std::vector<config::Override> overrides(const TrainingArgs& a) {
   if (!a.cars.empty()) o.push_back({"traffic.fixed_count", a.cars, "--cars"});
   if (!a.cracks.empty()) o.push_back({"cracks.count", a.cracks, "--cracks"});
   if (!a.false_cracks.empty()) o.push_back({"cracks.false_count", a.false_cracks, "--false-cracks"});
-  if (!a.detector.empty()) o.push_back({"detect.detector", a.detector, "--detector"});
   for (const std::string& kv : a.set) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) throw core::Error("--set", "'" + kv + "' must be KEY=VALUE");
     o.push_back({kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq)});
   }
+  return o;
+}
+
+/// The detectors of --detector: one name, or a comma list (empty: the config's alone).
+std::vector<std::string> detectors(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string d; std::getline(in, d, ',');) out.push_back(d);
+  if (!list.empty() && (out.empty() || list.back() == ','))
+    throw core::Error("--detector", "'" + list + "' must be a detector name or a comma list of them, e.g. canny,cnn");
+  if (out.empty()) out.push_back("");
+  return out;
+}
+
+/// `o` with detect.detector set to `detector` (unless empty), where --detector would set it.
+std::vector<config::Override> withDetector(std::vector<config::Override> o, const std::string& detector) {
+  if (!detector.empty()) o.insert(o.begin(), {"detect.detector", detector, "--detector"});
   return o;
 }
 
@@ -86,13 +105,14 @@ std::vector<std::string> TrainingArgs::tokens() const {
   auto put = [&](const char* flag, const std::string& v) {
     if (!v.empty()) t.insert(t.end(), {flag, v});
   };
+  auto value = [](const Field& f, const std::string& v) {
+    return f.path && !v.empty() ? fs::absolute(v).lexically_normal().string() : v;
+  };
   for (const Field& f : kFields) {
-    if (!f.member) {
-      for (const std::string& s : set) put(f.flag, s);
-      continue;
-    }
-    const std::string& v = this->*f.member;
-    put(f.flag, f.path && !v.empty() ? fs::absolute(v).lexically_normal().string() : v);
+    if (f.list)
+      for (const std::string& v : this->*f.list) put(f.flag, value(f, v));
+    else
+      put(f.flag, value(f, this->*f.member));
   }
   return t;
 }
@@ -104,10 +124,10 @@ TrainingArgs TrainingArgs::fromTokens(const std::vector<std::string>& tokens, co
                                 [&](const Field& x) { return tokens[i] == x.flag; });
     if (f == std::end(kFields) || i + 1 == tokens.size())
       throw core::Error("--resume", "bad '" + file + "': '" + tokens[i] + "' is not a stored flag with a value");
-    if (f->member)
-      a.*(f->member) = tokens[i + 1];
+    if (f->list)
+      (a.*(f->list)).push_back(tokens[i + 1]);
     else
-      a.set.push_back(tokens[i + 1]);
+      a.*(f->member) = tokens[i + 1];
   }
   return a;
 }
@@ -162,9 +182,25 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   const std::vector<config::Override> o = overrides(args_);
   if (!args_.config.empty() && !fs::is_regular_file(args_.config))
     throw core::Error("--config", "cannot read '" + args_.config + "'");
-  settings_ = experiment::loadSettings(args_.config, o);
+  const std::vector<std::string> kinds = detectors(args_.detector);
+  MixBridge main;
+  for (const std::string& d : kinds) main.by_detector.push_back(experiment::loadSettings(args_.config, withDetector(o, d)));
+  settings_ = experiment::loadSettings(args_.config, withDetector(o, kinds.front()));
   net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
   if (!fs::is_regular_file(net_)) throw core::Error("--net", "cannot read '" + net_ + "'");
+  main.net = net_;
+  bridges_.push_back(std::move(main));
+  for (const std::string& file : args_.bridges) {
+    if (!fs::is_regular_file(file)) throw core::Error("--bridge", "cannot read '" + file + "'");
+    std::vector<config::Override> layered = config::fileOverrides(file);
+    layered.insert(layered.end(), o.begin(), o.end());
+    MixBridge b;
+    for (const std::string& d : kinds) b.by_detector.push_back(experiment::loadSettings(args_.config, withDetector(layered, d)));
+    b.net = b.by_detector.front().net;
+    if (b.net.empty()) throw core::Error("--bridge", "'" + file + "' names no net: add its key 'net'");
+    if (!fs::is_regular_file(b.net)) throw core::Error("--bridge", "'" + file + "': cannot read net '" + b.net + "'");
+    bridges_.push_back(std::move(b));
+  }
   try {
     env_.traffic = parseTrafficMode(args_.traffic);
   } catch (const core::Error&) {

@@ -21,10 +21,12 @@ struct TrainingArgs {
   std::string steps;             ///< environment steps to train, all ranks together
   std::string seed;              ///< master seed (empty: the config's)
   std::string net;               ///< SUMO net (empty: config, else the shipped bridge)
-  std::string density, cars, cracks, false_cracks, detector;  ///< config overrides of the flags alike
+  std::string density, cars, cracks, false_cracks;  ///< config overrides of the flags alike
+  std::string detector;          ///< detect.detector, or a comma list: one env per detector, episodes mixed
   std::string traffic = "recorded";  ///< recorded | per-episode | continuing
   std::string record = "3600";       ///< simulated seconds recorded for traffic "recorded"
   std::string mix;                   ///< traffic mix (traffic_mix.hpp), with traffic "recorded"; empty: none
+  std::vector<std::string> bridges;  ///< more bridges: each a YAML file laid over the run's config (its net, camera, ...)
   std::vector<std::string> set;      ///< KEY=VALUE config overrides
   std::string checkpoint_every;      ///< steps between checkpoints (empty: none by steps)
   std::string eval_every;            ///< steps between evaluations (empty: a tenth of the run)
@@ -52,8 +54,12 @@ public:
   /// Creates the folder and stores the arguments (atomically) unless the run is a resume.
   void store() const;
 
+  /// The settings of the first bridge with the first detector (the PPO settings of the run).
   const Settings& settings() const { return settings_; }
   const std::string& net() const { return net_; }
+  /// Every bridge of the run with its settings per detector: --net with --config first, then each
+  /// --bridge (its file's keys over --config, the flags over both), all trained as one mix.
+  const std::vector<MixBridge>& bridges() const { return bridges_; }
   const EnvOptions& envOptions() const { return env_; }
   /// The trainer's options (group and interrupt left for the caller to set).
   rl::TrainOptions& trainOptions() { return train_; }
@@ -71,6 +77,7 @@ private:
   std::filesystem::path dir_;
   Settings settings_;
   std::string net_;
+  std::vector<MixBridge> bridges_;
   EnvOptions env_;
   rl::TrainOptions train_;
   long long rounded_ = 0, batch_ = 0;

@@ -3,8 +3,13 @@
 #include "config/settings.hpp"
 #include "core/error.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <string>
+
+#include <unistd.h>
 
 using namespace shm::config;
 using Catch::Matchers::Contains;
@@ -151,4 +156,31 @@ TEST_CASE("a section another module owns is read by its rules, its errors named 
 TEST_CASE("rules across keys of a section name both keys", "[config]") {
   CHECK_THAT(errorOf("env:\n  obs_window: 4\n"), Contains("env.obs_window = 4 must be odd"));
   CHECK_THAT(errorOf("detect:\n  canny:\n    blackhat_px: 1\n"), Contains("detect.canny.blackhat_px = 1 is out of range [3, 101]"));
+}
+
+TEST_CASE("a file's keys become overrides laid over another file, each named by its line", "[config]") {
+  const std::string top = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/shm_top_" +
+                          std::to_string(::getpid()) + ".yaml";
+  std::ofstream(top) << "net: x.net.xml\ntraffic:\n  bridge_edges: [a, b]\n  density: low\nuav:\n  altitude_m: 5.5\n";
+  const std::vector<Override> o = fileOverrides(top);
+  REQUIRE(o.size() == 4);
+  CHECK(o[0].key == "net");
+  CHECK(o[1].key == "traffic.bridge_edges");
+  CHECK(o[1].flag == top + ":3");
+  CHECK(o[3].key == "uav.altitude_m");
+  CHECK(o[3].value == "5.5");
+  const Settings s = parseSettings("seed: 4\ntraffic:\n  density: high\n  fixed_count: 2\n", "base.yaml", o);
+  CHECK(s.net == "x.net.xml");
+  CHECK(s.seed == 4);                                  // the base's own keys stay
+  CHECK(s.traffic.fixed_count == 2);
+  CHECK(s.traffic.density == Density::Low);           // the top file's win
+  CHECK(s.traffic.bridge_edges == std::vector<std::string>{"a", "b"});
+  CHECK(s.uav.altitude_m == 5.5);
+
+  std::ofstream(top) << "uav:\n  altitude_m: -1\n";
+  CHECK_THROWS_WITH(parseSettings("", "base.yaml", fileOverrides(top)), Contains(top + ":2: uav.altitude_m"));
+  std::ofstream(top) << "uav:\n  altitude_m: 1\n  altitude_m: 2\n";
+  CHECK_THROWS_WITH(fileOverrides(top), Contains("duplicate key 'uav.altitude_m'"));
+  std::remove(top.c_str());
+  CHECK_THROWS_WITH(fileOverrides(top), Contains("cannot read"));
 }

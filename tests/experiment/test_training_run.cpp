@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "experiment/training_run.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -105,5 +106,65 @@ TEST_CASE("bad training arguments name their flag", "[experiment]") {
   CHECK_THROWS_WITH(parseSeconds("inf", "--checkpoint-every-s", true), Catch::Contains(">= 0"));
   CHECK(parseSeconds("0", "--checkpoint-every-s", true) == 0);
   CHECK_THROWS_AS(parseSeconds("0", "--traffic-record", false), core::Error);
+  fs::remove_all(d);
+}
+
+TEST_CASE("a training run lays each --bridge file over its config, once per detector", "[experiment]") {
+  const fs::path d = scratch("bridges");
+  TrainingArgs a = tiny(d);
+  const std::string highway = SHM_SOURCE_DIR "/sumo_scenarios/highway_bridge/highway_bridge.net.xml";
+  std::ofstream(d / "highway.yaml") << "net: " << highway << "\ncracks:\n  max_length_m: 6\nppo:\n  epochs: 5\n";
+  a.bridges = {(d / "highway.yaml").string()};
+  a.detector = "canny,cnn";
+  TrainingRun run(a, {(d / "out").string(), ""}, 300, 1, 0);
+  REQUIRE(run.bridges().size() == 2);
+  const MixBridge& main = run.bridges()[0];
+  const MixBridge& more = run.bridges()[1];
+  CHECK(main.net == run.net());
+  CHECK(more.net == highway);
+  REQUIRE(main.by_detector.size() == 2);
+  REQUIRE(more.by_detector.size() == 2);
+  CHECK(main.by_detector[1].detect.kind == config::DetectorKind::Cnn);
+  CHECK(more.by_detector[0].detect.kind == config::DetectorKind::Canny);
+  CHECK(more.by_detector[1].detect.kind == config::DetectorKind::Cnn);
+  CHECK(more.by_detector[0].cracks.max_length_m == 6);
+  CHECK(main.by_detector[0].cracks.max_length_m != 6);
+  CHECK(more.by_detector[0].traffic.backend == config::TrafficBackend::None);  // --config underneath
+  CHECK(run.settings().detect.kind == config::DetectorKind::Canny);
+  CHECK(run.settings().ppo.epochs == 3);  // the run's learner is the first bridge's; --set wins everywhere
+
+  const std::vector<std::string> t = a.tokens();
+  const auto at = std::find(t.begin(), t.end(), "--bridge");
+  REQUIRE(at != t.end());
+  CHECK(*(at + 1) == fs::absolute(d / "highway.yaml").lexically_normal().string());
+  CHECK(TrainingArgs::fromTokens(t, "f").tokens() == t);
+  fs::remove_all(d);
+}
+
+TEST_CASE("a bad --bridge file or detector list is named where it is wrong", "[experiment]") {
+  const fs::path d = scratch("bad_bridges");
+  const auto message = [&](const TrainingArgs& a) {
+    try {
+      TrainingRun(a, {(d / "out").string(), ""}, 300, 1, 0);
+    } catch (const core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("none");
+  };
+  TrainingArgs a = tiny(d);
+  a.bridges = {(d / "missing.yaml").string()};
+  CHECK_THAT(message(a), Catch::StartsWith("--bridge: cannot read"));
+  std::ofstream(d / "nonet.yaml") << "cracks:\n  max_length_m: 6\n";
+  a.bridges = {(d / "nonet.yaml").string()};
+  CHECK_THAT(message(a), Catch::Contains("names no net"));
+  std::ofstream(d / "bad.yaml") << "net: " << SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml"
+                                << "\ncracks:\n  max_length_m: -6\n";
+  a.bridges = {(d / "bad.yaml").string()};
+  CHECK_THAT(message(a), Catch::Contains((d / "bad.yaml").string() + ":3: cracks.max_length_m"));
+  a.bridges = {};
+  a.detector = "canny,";
+  CHECK_THAT(message(a), Catch::StartsWith("--detector:"));
+  a.detector = "canny,sobel";
+  CHECK_THAT(message(a), Catch::Contains("sobel"));
   fs::remove_all(d);
 }
