@@ -53,7 +53,10 @@ start=$(date +%s)
 if [[ -n "${SHM_CNN_PRETRAINED:-}" ]]; then
   cp "$SHM_CNN_PRETRAINED" "$WORK/pretrained.shmnn"
   run --make-dataset "$WORK/closeups" --images 18000 --seed 1
-  CLOSEUPS=(--dataset "$WORK/closeups")
+  # Listed twice (the same 20 % held out of each copy) so the close-ups weigh in the fine-tune
+  # what the two sets of a run from scratch weigh: listed once, held-out close-up accuracy fell
+  # from 0.991 to 0.987; twice it stays at 0.990.
+  CLOSEUPS=(--dataset "$WORK/closeups" --dataset "$WORK/closeups")
 else
   # The two halves of the close-ups are generated in parallel; their logs are appended in order.
   "$TOOL" --quiet --make-dataset "$WORK/closeups_b" --images 18000 --seed 3 > "$WORK/closeups_b.log" &
