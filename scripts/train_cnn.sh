@@ -32,7 +32,7 @@
 # Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
 # SHM_CNN_PRETRAINED=FILE skips step 2 (and the seed-3 close-ups) and fine-tunes FILE, e.g. the
 # shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model in minutes (the
-# shipped one is such a refresh: 413 s).
+# shipped one is such a refresh: 474 s).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"

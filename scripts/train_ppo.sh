@@ -29,6 +29,13 @@
 #   cracks (cracks.count_max, false_count_max) were tried: that policy no longer circled on the deck
 #   of make_results.sh that this one circles on (10 real cracks and a false one, seed 1001, episode 7),
 #   but flew 1.13-1.15x the lawnmower's time in free flow (low..high, eval_ppo.sh) against 1.02-1.03x.
+# - One bridge, Canny alone. BRIDGES (config files for --bridge) and DETECTORS (a --detector list) train
+#   over more: a run on both shipped bridges with the CNN in a quarter of the envs
+#   (BRIDGES=configs/highway_bridge.yaml DETECTORS=canny,canny,canny,cnn, 2767 s) flew jam in 1.16x the
+#   lawnmower's time (this policy 0.81x), high density with 2 incidents in 0.87x (0.86x), free flow in
+#   1.00-1.02x, and with the CNN in the loop circled to env.max_steps in 1 of 5 surveys at high density
+#   with 2 incidents. The highway bridge has 219 cells to this one's 48, so with half the episodes
+#   it had about 4 in 5 of the training steps. Adding high+i12 and jam+i6 to the mix was worse too (jam 1.07x).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -39,6 +46,11 @@ BIN="$BUILD/apps/shm_train"
 OUT="$ROOT/models/ppo_bridge"
 RANKS="${RANKS:-2}"
 MIX="${MIX:-none,low,medium,high,jam,low+i6,high+i6,c2,c6}"
+DETECTORS="${DETECTORS:-canny}"
+BRIDGES="${BRIDGES:-}"
+STEPS="${STEPS:-800000}"
+BRIDGE_FLAGS=()
+for b in $BRIDGES; do BRIDGE_FLAGS+=(--bridge "$b"); done
 LAUNCH=()
 [[ "$RANKS" = 1 ]] || LAUNCH=(mpirun -np "$RANKS" --allow-run-as-root --oversubscribe)
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
@@ -48,6 +60,7 @@ if [[ ! -x "$BIN" ]]; then
   exit 2
 fi
 mkdir -p "$OUT"
+cd "$ROOT"  # a bridge config names its net relative to the checkout
 
 start=$(date +%s)
 if [[ "${RESUME:-0}" = 1 ]]; then
@@ -56,11 +69,11 @@ else
   rm -rf "$RUN"
   {
     echo "# scripts/train_ppo.sh on $(hostname) at $(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')"
-    echo "# $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg), $RANKS rank(s), mix $MIX"
+    echo "# $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg), $RANKS rank(s), mix $MIX, detectors $DETECTORS, more bridges: ${BRIDGES:-none}"
   } > "$OUT/train.log"
   "${LAUNCH[@]}" "$BIN" --config "$ROOT/configs/ppo_train.yaml" --net "$ROOT/sumo_scenarios/bridge/bridge.net.xml" \
-    --mix "$MIX" --detector canny \
-    --steps 800000 --seed 1 --traffic recorded --traffic-record 1800 \
+    --mix "$MIX" --detector "$DETECTORS" "${BRIDGE_FLAGS[@]}" \
+    --steps "$STEPS" --seed 1 --traffic recorded --traffic-record 1800 \
     --checkpoint-every 61440 --eval-every 100000 --eval-episodes 4 \
     --out "$RUN" 2>&1 | tee -a "$OUT/train.log"
 fi
