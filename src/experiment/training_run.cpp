@@ -86,7 +86,8 @@ std::vector<std::string> detectors(const std::string& list) {
   std::vector<std::string> out;
   std::stringstream in(list);
   for (std::string d; std::getline(in, d, ',');) out.push_back(d);
-  if (!list.empty() && (out.empty() || list.back() == ','))
+  const bool gap = std::find(out.begin(), out.end(), "") != out.end();
+  if (!list.empty() && (gap || list.back() == ','))
     throw core::Error("--detector", "'" + list + "' must be a detector name or a comma list of them, e.g. canny,cnn");
   if (out.empty()) out.push_back("");
   return out;
@@ -192,10 +193,14 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   bridges_.push_back(std::move(main));
   for (const std::string& file : args_.bridges) {
     if (!fs::is_regular_file(file)) throw core::Error("--bridge", "cannot read '" + file + "'");
-    std::vector<config::Override> layered = config::fileOverrides(file);
-    layered.insert(layered.end(), o.begin(), o.end());
+    const std::vector<config::Override> layers = config::fileOverrides(file);
     MixBridge b;
-    for (const std::string& d : kinds) b.by_detector.push_back(experiment::loadSettings(args_.config, withDetector(layered, d)));
+    for (const std::string& d : kinds) {
+      std::vector<config::Override> layered = layers;  // the file over --config, the flags over both
+      const std::vector<config::Override> flags = withDetector(o, d);
+      layered.insert(layered.end(), flags.begin(), flags.end());
+      b.by_detector.push_back(experiment::loadSettings(args_.config, layered));
+    }
     b.net = b.by_detector.front().net;
     if (b.net.empty()) throw core::Error("--bridge", "'" + file + "' names no net: add its key 'net'");
     if (!fs::is_regular_file(b.net)) throw core::Error("--bridge", "'" + file + "': cannot read net '" + b.net + "'");

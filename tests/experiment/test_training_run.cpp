@@ -113,7 +113,8 @@ TEST_CASE("a training run lays each --bridge file over its config, once per dete
   const fs::path d = scratch("bridges");
   TrainingArgs a = tiny(d);
   const std::string highway = SHM_SOURCE_DIR "/sumo_scenarios/highway_bridge/highway_bridge.net.xml";
-  std::ofstream(d / "highway.yaml") << "net: " << highway << "\ncracks:\n  max_length_m: 6\nppo:\n  epochs: 5\n";
+  std::ofstream(d / "highway.yaml") << "net: " << highway
+                                    << "\ncracks:\n  max_length_m: 6\ndetect:\n  detector: cnn\nppo:\n  epochs: 5\n";
   a.bridges = {(d / "highway.yaml").string()};
   a.detector = "canny,cnn";
   TrainingRun run(a, {(d / "out").string(), ""}, 300, 1, 0);
@@ -125,7 +126,7 @@ TEST_CASE("a training run lays each --bridge file over its config, once per dete
   REQUIRE(main.by_detector.size() == 2);
   REQUIRE(more.by_detector.size() == 2);
   CHECK(main.by_detector[1].detect.kind == config::DetectorKind::Cnn);
-  CHECK(more.by_detector[0].detect.kind == config::DetectorKind::Canny);
+  CHECK(more.by_detector[0].detect.kind == config::DetectorKind::Canny);  // --detector over the file's
   CHECK(more.by_detector[1].detect.kind == config::DetectorKind::Cnn);
   CHECK(more.by_detector[0].cracks.max_length_m == 6);
   CHECK(main.by_detector[0].cracks.max_length_m != 6);
@@ -163,6 +164,8 @@ TEST_CASE("a bad --bridge file or detector list is named where it is wrong", "[e
   CHECK_THAT(message(a), Catch::Contains((d / "bad.yaml").string() + ":3: cracks.max_length_m"));
   a.bridges = {};
   a.detector = "canny,";
+  CHECK_THAT(message(a), Catch::StartsWith("--detector:"));
+  a.detector = "canny,,cnn";
   CHECK_THAT(message(a), Catch::StartsWith("--detector:"));
   a.detector = "canny,sobel";
   CHECK_THAT(message(a), Catch::Contains("sobel"));
