@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "experiment/sweep.hpp"
 #include "rl/seeds.hpp"
 
 #include <algorithm>
@@ -9,7 +10,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 
 namespace shm::experiment {
 namespace {
@@ -81,15 +81,12 @@ std::vector<config::Override> overrides(const TrainingArgs& a) {
   return o;
 }
 
-/// The detectors of --detector: one name, or a comma list (empty: the config's alone).
+/// The detectors of --detector: one name, or a comma list as shm_cosim's (empty: the config's alone).
 std::vector<std::string> detectors(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  for (std::string d; std::getline(in, d, ',');) out.push_back(d);
-  const bool gap = std::find(out.begin(), out.end(), "") != out.end();
-  if (!list.empty() && (gap || list.back() == ','))
+  if (list.empty()) return {""};
+  const std::vector<std::string> out = splitList(list);
+  if (out.size() != size_t(std::count(list.begin(), list.end(), ',')) + 1)
     throw core::Error("--detector", "'" + list + "' must be a detector name or a comma list of them, e.g. canny,cnn");
-  if (out.empty()) out.push_back("");
   return out;
 }
 
@@ -97,6 +94,20 @@ std::vector<std::string> detectors(const std::string& list) {
 std::vector<config::Override> withDetector(std::vector<config::Override> o, const std::string& detector) {
   if (!detector.empty()) o.insert(o.begin(), {"detect.detector", detector, "--detector"});
   return o;
+}
+
+/// One bridge's settings per detector: --config, then `layers` (a --bridge file's keys), then the flags.
+std::vector<config::Settings> perDetector(const std::string& config, const std::vector<config::Override>& layers,
+                                          const std::vector<config::Override>& flags,
+                                          const std::vector<std::string>& kinds) {
+  std::vector<config::Settings> out;
+  for (const std::string& d : kinds) {
+    std::vector<config::Override> layered = layers;
+    const std::vector<config::Override> last = withDetector(flags, d);
+    layered.insert(layered.end(), last.begin(), last.end());
+    out.push_back(experiment::loadSettings(config, layered));
+  }
+  return out;
 }
 
 }  // namespace
@@ -184,23 +195,13 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   if (!args_.config.empty() && !fs::is_regular_file(args_.config))
     throw core::Error("--config", "cannot read '" + args_.config + "'");
   const std::vector<std::string> kinds = detectors(args_.detector);
-  MixBridge main;
-  for (const std::string& d : kinds) main.by_detector.push_back(experiment::loadSettings(args_.config, withDetector(o, d)));
   settings_ = experiment::loadSettings(args_.config, withDetector(o, kinds.front()));
   net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
   if (!fs::is_regular_file(net_)) throw core::Error("--net", "cannot read '" + net_ + "'");
-  main.net = net_;
-  bridges_.push_back(std::move(main));
+  bridges_.push_back({net_, perDetector(args_.config, {}, o, kinds)});
   for (const std::string& file : args_.bridges) {
     if (!fs::is_regular_file(file)) throw core::Error("--bridge", "cannot read '" + file + "'");
-    const std::vector<config::Override> layers = config::fileOverrides(file);
-    MixBridge b;
-    for (const std::string& d : kinds) {
-      std::vector<config::Override> layered = layers;  // the file over --config, the flags over both
-      const std::vector<config::Override> flags = withDetector(o, d);
-      layered.insert(layered.end(), flags.begin(), flags.end());
-      b.by_detector.push_back(experiment::loadSettings(args_.config, layered));
-    }
+    MixBridge b{"", perDetector(args_.config, config::fileOverrides(file), o, kinds)};
     b.net = b.by_detector.front().net;
     if (b.net.empty()) throw core::Error("--bridge", "'" + file + "' names no net: add its key 'net'");
     if (!fs::is_regular_file(b.net)) throw core::Error("--bridge", "'" + file + "': cannot read net '" + b.net + "'");
