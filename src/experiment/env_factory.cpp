@@ -6,6 +6,8 @@
 #include "traffic/continuing.hpp"
 #include "traffic/traffic.hpp"
 
+#include <numeric>
+
 
 namespace shm::experiment {
 namespace {
@@ -91,12 +93,14 @@ MixBundle makeEnvMix(const std::vector<MixBridge>& bridges, const EnvOptions& op
                                   "train several bridges with --traffic recorded or per-episode");
   MixBundle m;
   std::vector<rl::Env*> envs;
+  std::vector<std::uint64_t> cells;  // per member: its deck's surveyable cells
   for (const MixBridge& b : bridges) {
     if (b.by_detector.empty()) throw core::Error("--bridge", "'" + b.net + "' has no detector to train with");
     const Feed f = feed(b.by_detector.front().traffic, b.net, opts);
     for (const config::Settings& s : b.by_detector) {
       m.members.push_back(bundle(s, f));
       envs.push_back(m.members.back().env.get());
+      cells.push_back(std::uint64_t(std::max(1, m.members.back().env->deck().surveyableCount())));
       const int size = envs.back()->observationSize(), first = envs.front()->observationSize();
       if (size != first)
         throw core::Error("--bridge", "'" + b.net + "' has observations of " + std::to_string(size) + " values, '" +
@@ -104,7 +108,13 @@ MixBundle makeEnvMix(const std::vector<MixBridge>& bridges, const EnvOptions& op
                                           ": env.obs_window and env.obs_coarse must agree across bridges");
     }
   }
-  m.env = std::make_unique<rl::EnvMix>(std::move(envs));
+  // An episode's steps grow with the deck's cells, so a member plays episodes in inverse proportion
+  // to its cells: each bridge gets about the same share of the training steps, not of the episodes.
+  std::uint64_t common = 1;
+  for (std::uint64_t c : cells) common = std::lcm(common, c);
+  std::vector<std::uint64_t> weights;
+  for (std::uint64_t c : cells) weights.push_back(common / c);
+  m.env = std::make_unique<rl::EnvMix>(std::move(envs), std::move(weights));
   return m;
 }
 

@@ -12,8 +12,13 @@ constexpr std::uint64_t kMemberStream = 0xE1A1;  // the member pick's own stream
 
 }  // namespace
 
-EnvMix::EnvMix(std::vector<Env*> members) : members_(std::move(members)) {
+EnvMix::EnvMix(std::vector<Env*> members, std::vector<std::uint64_t> weights)
+    : members_(std::move(members)), weights_(std::move(weights)) {
   if (members_.empty()) throw core::Error("env mix", "needs at least one member env");
+  if (weights_.empty()) weights_.assign(members_.size(), 1);
+  if (weights_.size() != members_.size())
+    throw core::Error("env mix", std::to_string(weights_.size()) + " weights for " + std::to_string(members_.size()) +
+                                     " members: give one per member");
   for (std::size_t i = 0; i < members_.size(); ++i) {
     if (!members_[i]) throw core::Error("env mix", "member " + std::to_string(i) + " is null");
     const Env& m = *members_[i];
@@ -25,11 +30,16 @@ EnvMix::EnvMix(std::vector<Env*> members) : members_(std::move(members)) {
     if (m.numActions() != members_[0]->numActions())
       throw core::Error("env mix", "member " + std::to_string(i) + " has " + std::to_string(m.numActions()) +
                                        " actions, member 0 " + std::to_string(members_[0]->numActions()));
+    if (weights_[i] == 0) throw core::Error("env mix", "member " + std::to_string(i) + " has weight 0: weights are >= 1");
+    total_weight_ += weights_[i];
   }
 }
 
 std::size_t EnvMix::memberOf(std::uint64_t seed) const {
-  return std::size_t(core::mixSeed(seed, kMemberStream, 0) % members_.size());
+  std::uint64_t r = core::mixSeed(seed, kMemberStream, 0) % total_weight_;
+  std::size_t m = 0;
+  while (r >= weights_[m]) r -= weights_[m++];
+  return m;
 }
 
 Observation EnvMix::reset(std::uint64_t seed) {

@@ -2,7 +2,8 @@
 // Several environments behind one rl::Env, for training one policy over settings that cannot share
 // an env (another bridge, another detector): each reset(seed) picks one member from the seed alone,
 // so an episode seed still names one episode and the trainer's replay and evaluation stay exact.
-// The members must agree on observationSize() and numActions(); the constructor checks it once.
+// A member's weight is its share of the episodes (all 1: each member equally often). The members
+// must agree on observationSize() and numActions(); the constructor checks it once.
 
 #include "rl/env.hpp"
 
@@ -14,9 +15,10 @@ namespace shm::rl {
 
 class EnvMix final : public Env {
 public:
-  /// Throws core::Error("env mix", ...) for no member, a null one, or one whose observation or
-  /// action set differs from member 0's, naming the member and both sizes.
-  explicit EnvMix(std::vector<Env*> members);
+  /// Throws core::Error("env mix", ...) for no member, a null one, one whose observation or
+  /// action set differs from member 0's (naming the member and both sizes), or weights that are
+  /// not one positive integer per member. No weights: every member weighs 1.
+  explicit EnvMix(std::vector<Env*> members, std::vector<std::uint64_t> weights = {});
 
   /// The member reset(seed) plays: a pure function of the seed.
   std::size_t memberOf(std::uint64_t seed) const;
@@ -31,6 +33,8 @@ public:
 
 private:
   std::vector<Env*> members_;
+  std::vector<std::uint64_t> weights_;  ///< episodes of each member per sum of weights
+  std::uint64_t total_weight_ = 0;
   std::size_t current_ = 0;
 };
 

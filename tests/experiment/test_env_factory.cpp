@@ -41,13 +41,22 @@ TEST_CASE("an env mix has an env per bridge and detector, and each seed plays on
   CHECK(mix.members[0].recording != mix.members[2].recording);
 
   std::set<std::size_t> played;
-  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+  for (std::uint64_t seed = 1; played.size() < 3 && seed <= 200; ++seed) {
     const rl::Observation o = mix.env->reset(seed);
     const std::size_t m = mix.env->current();
     played.insert(m);
     CHECK(o == mix.members[m].env->reset(seed));  // the member's own episode, untouched by the mix
   }
   CHECK(played.size() == 3);
+
+  // Episodes inverse to the cells: every member gets about the same share of the cells flown.
+  double cellsFlown[3] = {0, 0, 0};
+  for (std::uint64_t seed = 1; seed <= 4000; ++seed) {
+    const std::size_t m = mix.env->memberOf(seed);
+    cellsFlown[m] += mix.members[m].env->deck().surveyableCount();
+  }
+  CHECK(cellsFlown[1] / cellsFlown[0] == Approx(1.0).margin(0.15));
+  CHECK(cellsFlown[2] / cellsFlown[0] == Approx(1.0).margin(0.15));
 }
 
 TEST_CASE("an env mix refuses what its bridges cannot share", "[experiment]") {

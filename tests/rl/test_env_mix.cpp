@@ -59,6 +59,20 @@ TEST_CASE("an env mix plays the member its seed picks, whole episodes at a time"
   CHECK(b.resets == played[1]);
 }
 
+TEST_CASE("an env mix plays each member in proportion to its weight", "[rl]") {
+  Tagged a, b, c;
+  EnvMix mix({&a, &b, &c}, {1, 3, 6});
+  int played[3] = {0, 0, 0};
+  for (std::uint64_t seed = 0; seed < 5000; ++seed) ++played[mix.memberOf(seed)];
+  CHECK(played[0] == Approx(500).margin(100));
+  CHECK(played[1] == Approx(1500).margin(150));
+  CHECK(played[2] == Approx(3000).margin(200));
+  EnvMix even({&a, &b, &c}, {1, 1, 1}), plain({&a, &b, &c});
+  for (std::uint64_t seed = 0; seed < 100; ++seed) CHECK(even.memberOf(seed) == plain.memberOf(seed));
+  CHECK_THROWS_WITH(EnvMix({&a, &b}, {1}), Catch::Contains("1 weights for 2 members"));
+  CHECK_THROWS_WITH(EnvMix({&a, &b}, {1, 0}), Catch::Contains("member 1 has weight 0"));
+}
+
 TEST_CASE("an env mix of gridworlds conforms to the Env interface", "[rl]") {
   test::Gridworld g1, g2;
   EnvMix mix({&g1, &g2});
