@@ -18,7 +18,7 @@
 // One policy for several settings that cannot share an env: --detector canny,cnn builds an env per
 // detector and --bridge CONFIG (repeatable) one per further bridge, its file's keys (net, camera,
 // cracks) laid over --config; each episode's seed picks one env (rl/env_mix.hpp), so every episode
-// is still one seed's.
+// is still one seed's, in inverse proportion to the env's cells (about equal training steps each).
 //
 // `mpirun -np N shm_train ...` trains data-parallel (rl/trainer.hpp): each rank its own env and SUMO
 // and seed; --steps counts all ranks' steps; only rank 0 prints and writes files.
@@ -151,9 +151,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "shm_train: and %s, grid %dx%d of %.0f m\n", run.bridges()[b].net.c_str(), bg.cols,
                      bg.rows, bg.cell_m);
       }
-      if (mix.members.size() > 1)
-        std::fprintf(stderr, "shm_train: %zu envs (bridges x detectors), each episode's seed picks one\n",
-                     mix.members.size());
+      if (mix.members.size() > 1) {
+        std::string shares;
+        for (std::size_t m = 0; m < mix.members.size(); ++m)
+          shares += (m ? ", " : "") + core::significant(100.0 * mix.env->share(m), 3) + " %";
+        std::fprintf(stderr, "shm_train: %zu envs (bridges x detectors), each episode's seed picks one: %s of the episodes\n",
+                     mix.members.size(), shares.c_str());
+      }
       std::fprintf(stderr, "shm_train: %lld steps in rollouts of %lld -> %s%s\n", rounded, buffer, dir.c_str(),
                    topts.resume ? " (resuming)" : "");
       if (comm.size() > 1) std::fprintf(stderr, "shm_train: data-parallel over %d ranks\n", comm.size());

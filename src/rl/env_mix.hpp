@@ -22,6 +22,8 @@ public:
 
   /// The member reset(seed) plays: a pure function of the seed.
   std::size_t memberOf(std::uint64_t seed) const;
+  /// Member m's share of the episodes, 0-1.
+  double share(std::size_t m) const { return double(weights_.at(m)) / double(total_weight_); }
   /// The member of the current episode (0 before the first reset).
   std::size_t current() const { return current_; }
 

@@ -69,6 +69,7 @@ TEST_CASE("an env mix plays each member in proportion to its weight", "[rl]") {
   CHECK(played[2] == Approx(3000).margin(200));
   EnvMix even({&a, &b, &c}, {1, 1, 1}), plain({&a, &b, &c});
   for (std::uint64_t seed = 0; seed < 100; ++seed) CHECK(even.memberOf(seed) == plain.memberOf(seed));
+  CHECK(mix.share(2) == Approx(0.6));
   CHECK_THROWS_WITH(EnvMix({&a, &b}, {1}), Catch::Contains("1 weights for 2 members"));
   CHECK_THROWS_WITH(EnvMix({&a, &b}, {1, 0}), Catch::Contains("member 1 has weight 0"));
 }
