@@ -114,10 +114,10 @@ detect:
     model: ""                  # weights file; empty = the shipped model
     tile_px: 64                # input tile side, pixels
     threshold: 0.5             # crack probability to call a whole image (a close-up, a photo) a crack
-    frame_threshold: 0.7       # crack probability to report a tile of a flight frame: calibrated on
+    frame_threshold: 0.8       # crack probability to report a tile of a flight frame: calibrated on
                                # surveys (scripts/calibrate_cnn.sh, models/crack_cnn_threshold.md):
-                               # 0.7 and 0.8 tie on F2 (0.990), the lower chosen; at 0.5 tiles on lane
-                               # paint at high density gave 2.3-3.7 false reports per survey
+                               # 0.8 and 0.85 tie on F2 (0.980), the lower chosen; at 0.5 tiles on lane
+                               # paint at high density gave 3.7-4.0 false reports per survey
     backend: opencv_dnn        # opencv_dnn (measured 1.5x faster) | eigen: same probabilities
 
 ppo:                           # Table II; unnamed pieces follow Stable-Baselines3 / CleanRL

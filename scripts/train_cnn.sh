@@ -20,19 +20,21 @@
 #      surveys (seed 1001) the net fine-tuned on 600 frames found 9.4-9.6 of 10 cracks, on 1,200 9.8-10;
 #   4. fine-tuning the whole net on a mix of the simulator tiles, the close-ups and the photo patches
 #      (the same 20 % of each held out, so the close-ups held out in step 2 are never trained on),
-#      10 epochs. With the convolutions frozen (only the last block and a new head trained) the net
+#      16 epochs. With the convolutions frozen (only the last block and a new head trained) the net
 #      kept calling lane lines and carriageway edges cracks: 0.81 held-out accuracy on the tiles,
 #      34-44 false reports per survey; training every layer reaches 0.90-0.91 on tiles and halves
 #      them. Keeping the close-ups in the mix keeps the close-up accuracy fine-tuning on tiles alone
 #      loses;
 #   5. the threshold: detect.cnn.frame_threshold in configs/default.yaml is calibrated on lawnmower surveys
 #      with seeds the evaluation never uses (scripts/calibrate_cnn.sh), not here.
-# The whole run from scratch took 937 s with the photos and 872 s without (600 tile frames; the
-# fine-tune on 1,200 takes about 115 s more); models/crack_cnn.log ends with the wall time.
+# The whole run from scratch took 937 s with the photos and 872 s without, with a fine-tune of 10
+# epochs on 600 frames' tiles and one close-up weight; the fine-tune as it is now trains on about
+# 79,000 images for 16 epochs (about 600 s alone on this machine's core, against 250 s then);
+# models/crack_cnn.log ends with the wall time.
 # Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
 # SHM_CNN_PRETRAINED=FILE skips step 2 (and the seed-3 close-ups) and fine-tunes FILE, e.g. the
-# shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model in minutes (the
-# shipped one is such a refresh: 474 s).
+# shipped models/crack_cnn_pretrained.shmnn: a refresh of the fine-tuned model (the shipped one is
+# such a refresh: 1236 s beside two other jobs on the 2 cores; the fine-tune alone is single-threaded).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"
@@ -53,10 +55,12 @@ start=$(date +%s)
 if [[ -n "${SHM_CNN_PRETRAINED:-}" ]]; then
   cp "$SHM_CNN_PRETRAINED" "$WORK/pretrained.shmnn"
   run --make-dataset "$WORK/closeups" --images 18000 --seed 1
-  # Listed twice (the same 20 % held out of each copy) so the close-ups weigh in the fine-tune
-  # what the two sets of a run from scratch weigh: listed once, held-out close-up accuracy fell
-  # from 0.991 to 0.987; twice it stays at 0.990.
-  CLOSEUPS=(--dataset "$WORK/closeups" --dataset "$WORK/closeups")
+  # Listed three times (the same 20 % held out of each copy) so the close-ups keep what pre-training
+  # reached (0.994 on 4,000 close-ups of seed 4242). Held-out close-ups (seed 4242) / frame tiles after
+  # the fine-tune: listed once, 10 epochs, 0.987 on the held-out close-ups alone; twice, 10 epochs,
+  # 0.989 / 0.927; three times, 10 epochs, 0.9915 / 0.926, with 3.4 false reports per survey at high
+  # density; twice, 16 epochs, 0.988 / 0.934; three times, 16 epochs (this), 0.992 / 0.934.
+  CLOSEUPS=(--dataset "$WORK/closeups" --dataset "$WORK/closeups" --dataset "$WORK/closeups")
 else
   # The two halves of the close-ups are generated in parallel; their logs are appended in order.
   "$TOOL" --quiet --make-dataset "$WORK/closeups_b" --images 18000 --seed 3 > "$WORK/closeups_b.log" &
@@ -65,7 +69,8 @@ else
   wait "$gen_b"
   echo "+ shm_train_cnn --make-dataset $WORK/closeups_b --images 18000 --seed 3" | tee -a "$LOG"
   tee -a "$LOG" < "$WORK/closeups_b.log"
-  CLOSEUPS=(--dataset "$WORK/closeups" --dataset "$WORK/closeups_b")
+  # Three sets' weight, as in a refresh (above).
+  CLOSEUPS=(--dataset "$WORK/closeups" --dataset "$WORK/closeups_b" --dataset "$WORK/closeups")
 fi
 REAL=() REAL4=()
 if [[ -d "$PHOTOS/images" && -d "$PHOTOS/masks" ]]; then
@@ -81,7 +86,7 @@ fi
   run --dataset "$WORK/closeups" --dataset "$WORK/closeups_b" "${REAL4[@]}" --epochs 25 --seed 1 --out "$WORK/pretrained.shmnn"
 run --make-tiles "$WORK/tiles" --frames 1200 --seed 2
 run --dataset "$WORK/tiles" "${CLOSEUPS[@]}" "${REAL4[@]}" --init "$WORK/pretrained.shmnn" \
-    --epochs 10 --lr 1e-3 --seed 2 --out "$WORK/crack_cnn.shmnn"
+    --epochs 16 --lr 1e-3 --seed 2 --out "$WORK/crack_cnn.shmnn"
 if [[ ${#REAL[@]} -gt 0 ]]; then
   echo "+ shm_detect --detector cnn --dataset $WORK/photos/heldout" | tee -a "$LOG"
   "$BUILD/apps/shm_detect" --quiet --detector cnn --model "$WORK/crack_cnn.shmnn" --dataset "$WORK/photos/heldout" | tee -a "$LOG"
