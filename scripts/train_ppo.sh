@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Trains the shipped PPO policy (models/ppo_bridge.shmnn, the default of `shm_cosim --policy ppo`) on
-# the shipped 800 m x 600 m bridge (8 x 6 cells of 100 m) over a mix of traffic settings with Canny in
-# the loop, data-parallel on two MPI ranks, and copies its learning curve, evaluations and log into
+# both shipped bridges (the 800 m x 600 m bridge's 8 x 6 cells of 100 m and the highway bridge's 73 x 3
+# of 11 m) over a mix of traffic settings, with Canny in three envs of four and the CNN in the fourth,
+# data-parallel on two MPI ranks, and copies its learning curve, evaluations and log into
 # models/ppo_bridge/.
 #
 #   scripts/train_ppo.sh                 # build dir "build", run dir build/ppo_bridge_run
@@ -12,30 +13,34 @@
 # Budget: at most 60 minutes on a 2-core machine (the wall time of the shipped run ends train.log).
 #
 # Settings, and why they differ from configs/default.yaml (the paper's Table II) where they do:
-# - Environment, reward, camera, detector: the defaults (Table I, Sec. IV-C, Canny). Hidden layers stay
-#   2 x 256: shm_cosim loads the policy with the config's architecture. Canny only: the CNN costs
-#   about 5x more per frame, and the policy sees detections only through the crack channel.
+# - Environment, reward, camera: the defaults (Table I, Sec. IV-C). Hidden layers stay 2 x 256:
+#   shm_cosim loads the policy with the config's architecture. The CNN in a quarter of the envs only:
+#   it costs about 6x Canny's time per frame, and the policy sees detections only through the crack
+#   channel.
 # - Traffic "recorded" over the mix MIX: every density from none to jam, incidents at low and high
 #   density, and 2 or 6 vehicles kept on the deck. SUMO runs once per variant (a 300 s warm-up,
 #   then 1800 s recorded) and every episode replays one variant from an offset its seed fixes, so
 #   SUMO leaves the training loop and the env stays deterministic per seed, which resume and the
 #   evaluation interleaving rely on. "+i6" spreads 6 incidents over the 1800 s loop: about one
 #   in a survey's time.
-# - steps 800,000 (two ranks of 3072 per update): the shipped run took 29 min (415-900 env steps/s
-#   with other work on the machine); its evaluations plateau from about 400,000 steps (eval.csv).
+# - steps 800,000 (two ranks of 3072 per update): the shipped run took 40 min (218-473 env steps/s);
+#   the one-bridge runs' evaluations plateaued from about 400,000 steps, half of which each bridge gets.
 # - configs/ppo_train.yaml: the reward scale, epochs, learning rate, entropy and episode limit, each
 #   with its reason.
 # - Decks of 5 real cracks and no false ones (configs/default.yaml). Decks of 5-10 real and 0-5 false
-#   cracks (cracks.count_max, false_count_max) were tried: that policy no longer circled on the deck
-#   of make_results.sh that this one circles on (10 real cracks and a false one, seed 1001, episode 7),
+#   cracks (cracks.count_max, false_count_max) were tried on one bridge: that policy no longer circled on
+#   a deck of make_results.sh its 5-crack twin circled on (10 real cracks and a false one, seed 1001),
 #   but flew 1.13-1.15x the lawnmower's time in free flow (low..high, eval_ppo.sh) against 1.02-1.03x.
-# - One bridge, Canny alone. BRIDGES (config files for --bridge) and DETECTORS (a --detector list) train
-#   over more: a run on both shipped bridges with the CNN in a quarter of the envs
-#   (BRIDGES=configs/highway_bridge.yaml DETECTORS=canny,canny,canny,cnn, 2767 s) flew jam in 1.16x the
-#   lawnmower's time (this policy 0.81x), high density with 2 incidents in 0.87x (0.86x), free flow in
-#   1.00-1.02x, and with the CNN in the loop circled to env.max_steps in 1 of 5 surveys at high density
-#   with 2 incidents. The highway bridge has 219 cells to this one's 48, so with half the episodes
-#   it had about 4 in 5 of the training steps. Adding high+i12 and jam+i6 to the mix was worse too (jam 1.07x).
+# - Both bridges: BRIDGES (config files for --bridge) and DETECTORS (a --detector list). Each env
+#   plays episodes in inverse proportion to its deck's cells (rl/env_mix.hpp), so each bridge gets
+#   about half of the steps. With equal episode shares instead, the highway bridge (219 cells to 48)
+#   took about 4 in 5 of the steps, and that policy flew jam in 1.16x the lawnmower's time and circled
+#   to env.max_steps in 1 of 5 CNN surveys. This one (2403 s): jam 0.96x (the one-bridge, Canny-only
+#   policy before it 0.81x), high density with 2 incidents 0.80x with Canny and with the CNN (0.86x),
+#   free flow 1.00-1.01x, the highway bridge 1.00x, no survey truncated. Over 15 episodes (seed 1001)
+#   the two policies differ by less than their intervals (this one first): jam 1065 +- 121 s against
+#   1035 +- 152 s, high density with 2 incidents 291 +- 56 s against 272 +- 48 s. Adding high+i12 and
+#   jam+i6 to the mix was worse (jam 1.07x, one bridge). BRIDGES= (empty) trains the shipped bridge alone.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -46,8 +51,8 @@ BIN="$BUILD/apps/shm_train"
 OUT="$ROOT/models/ppo_bridge"
 RANKS="${RANKS:-2}"
 MIX="${MIX:-none,low,medium,high,jam,low+i6,high+i6,c2,c6}"
-DETECTORS="${DETECTORS:-canny}"
-BRIDGES="${BRIDGES:-}"
+DETECTORS="${DETECTORS:-canny,canny,canny,cnn}"
+BRIDGES="${BRIDGES-configs/highway_bridge.yaml}"
 STEPS="${STEPS:-800000}"
 BRIDGE_FLAGS=()
 for b in $BRIDGES; do BRIDGE_FLAGS+=(--bridge "$b"); done
