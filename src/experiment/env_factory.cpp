@@ -6,8 +6,8 @@
 #include "traffic/continuing.hpp"
 #include "traffic/traffic.hpp"
 
+#include <algorithm>
 #include <numeric>
-
 
 namespace shm::experiment {
 namespace {

@@ -65,9 +65,9 @@ struct MixBundle {
 /// makeEnv for every bridge and detector, each bridge's traffic fed once (one SUMO run per bridge
 /// and variant, one after the other) and shared by its detectors' envs. A member's share of the
 /// episodes is inverse to its deck's surveyable cells, so bridges of equal detector lists get
-/// about equal shares of the training steps (an episode's steps grow with the cells). "continuing" traffic takes
-/// one bridge only: libsumo runs one simulation per process. Throws core::Error as makeEnv does,
-/// and core::Error("--bridge", ...) when the members' observations differ.
+/// about equal shares of the training steps (an episode's steps grow with the cells).
+/// "continuing" traffic takes one bridge only: libsumo runs one simulation per process. Throws
+/// core::Error as makeEnv does, and core::Error("--bridge", ...) when the members' observations differ.
 MixBundle makeEnvMix(const std::vector<MixBridge>& bridges, const EnvOptions& opts);
 
 }  // namespace shm::experiment
