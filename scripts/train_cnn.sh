@@ -27,9 +27,9 @@
 #      loses;
 #   5. the threshold: detect.cnn.frame_threshold in configs/default.yaml is calibrated on lawnmower surveys
 #      with seeds the evaluation never uses (scripts/calibrate_cnn.sh), not here.
-# The whole run from scratch took 937 s with the photos and 872 s without, with a fine-tune of 10
-# epochs on 600 frames' tiles and one close-up weight; the fine-tune as it is now trains on about
-# 79,000 images for 16 epochs (about 600 s alone on this machine's core, against 250 s then);
+# The whole run from scratch took 1787 s with the photos, with another 2-core job on the machine for
+# its first 19 minutes (937 s alone when the fine-tune was 10 epochs on 600 frames' tiles and the
+# close-ups weighed twice; it now trains on about 79,000 images for 16 epochs, about 600 s alone);
 # models/crack_cnn.log ends with the wall time.
 # Usage: scripts/train_cnn.sh [BUILD_DIR]; set SHM_CNN_WORK=DIR to keep the data sets.
 # SHM_CNN_PRETRAINED=FILE skips step 2 (and the seed-3 close-ups) and fine-tunes FILE, e.g. the
