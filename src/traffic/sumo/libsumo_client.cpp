@@ -54,14 +54,39 @@ public:
     laneData_ = area.lane_data;
   }
 
+  // The ids first, sorted, then one read per vehicle into the slots of the last read (their strings
+  // keep their buffers); a vehicle's type never changes, so it is carried over from the last read by
+  // a merge of the two sorted id lists instead of asked again.
   void vehicles(std::vector<VehicleState>& out) override {
-    out.clear();
-    const auto read = [&](const std::string& id) {
-      VehicleState v;
+    ids_.clear();
+    for (const Candidate& c : candidates_) {
+      for (std::string& id : Lane::getLastStepVehicleIDs(c.lane)) {
+        if (!c.whole) {
+          const double p = Vehicle::getLanePosition(id);
+          if (p < c.from_m || p > c.to_m) continue;
+        }
+        ids_.push_back(std::move(id));
+      }
+    }
+    ids_.insert(ids_.end(), parked_.begin(), parked_.end());
+    std::sort(ids_.begin(), ids_.end());
+    ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
+
+    types_.resize(ids_.size());
+    size_t last = 0;
+    for (size_t i = 0; i < ids_.size(); ++i) {
+      while (last < out.size() && out[last].id < ids_[i]) ++last;
+      if (last < out.size() && out[last].id == ids_[i]) types_[i].swap(out[last].type);
+      else types_[i] = Vehicle::getTypeID(ids_[i]);
+    }
+    out.resize(ids_.size());
+    for (size_t i = 0; i < ids_.size(); ++i) {
+      VehicleState& v = out[i];
+      const std::string& id = ids_[i];
       v.id = id;
+      v.type.swap(types_[i]);
       const TraCIPosition pos = Vehicle::getPosition(id);
       v.front = {pos.x, pos.y};
-      v.type = Vehicle::getTypeID(id);
       v.speed_mps = Vehicle::getSpeed(id);
       v.angle_deg = Vehicle::getAngle(id);
       if (laneData_) {
@@ -69,22 +94,7 @@ public:
         v.lane_pos_m = Vehicle::getLanePosition(id);
         v.lane = Vehicle::getLaneIndex(id);
       }
-      out.push_back(std::move(v));
-    };
-    for (const Candidate& c : candidates_) {
-      for (const std::string& id : Lane::getLastStepVehicleIDs(c.lane)) {
-        if (!c.whole) {
-          const double p = Vehicle::getLanePosition(id);
-          if (p < c.from_m || p > c.to_m) continue;
-        }
-        read(id);
-      }
     }
-    for (const std::string& id : parked_) read(id);
-    const auto byId = [](const VehicleState& a, const VehicleState& b) { return a.id < b.id; };
-    std::stable_sort(out.begin(), out.end(), byId);
-    out.erase(std::unique(out.begin(), out.end(), [](const VehicleState& a, const VehicleState& b) { return a.id == b.id; }),
-              out.end());
   }
 
 private:
@@ -92,6 +102,8 @@ private:
   std::vector<Candidate> candidates_;
   std::set<std::string> parked_;
   bool laneData_ = false;
+  std::vector<std::string> ids_;    ///< this read's vehicle ids, sorted
+  std::vector<std::string> types_;  ///< their types, by the index of ids_
 };
 
 }  // namespace

@@ -94,7 +94,9 @@ public:
 
   /// Sets (or widens) the area vehicles() reads.
   virtual void watch(const DeckWatch& area) = 0;
-  /// The vehicles in the watched area after the last step, ordered by id, into `out`.
+  /// The vehicles in the watched area after the last step, ordered by id, into `out`. Pass the
+  /// vector of the last call, or an empty one: a client may reuse what it holds (libsumo keeps each
+  /// vehicle's type, which SUMO never changes, instead of asking again).
   virtual void vehicles(std::vector<VehicleState>& out) = 0;
 
   /// Inserts a vehicle standing on `route` (whose first edge is `edge`), lane index `lane`, front
