@@ -3,7 +3,6 @@
 #include "env/lawnmower.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace shm::env {
 
@@ -16,23 +15,23 @@ std::vector<deck::Cell> greedyPath(const deck::Grid& g, const std::vector<char>&
     const size_t k = size_t(i);
     if (surveyable[k] && s.traffic[k] && !s.complete[k] && !s.given_up[k]) clear[k] = 0;
   }
+  // Two searches from the UAV give every cell's way, round traffic and straight over it.
+  const FlyableWays round = searchFlyable(g, clear, s.uav), over = searchFlyable(g, flyable, s.uav);
   // Class 0: free now; 1: traffic now; 2: queued for a revisit (skipped before).
-  std::vector<deck::Cell> best;
-  int best_class = 3;
+  int best = -1, best_class = 3, best_hops = 0;
+  bool best_round = false;
   for (int i = 0; i < g.count(); ++i) {
     const size_t k = size_t(i);
     if (!surveyable[k] || s.complete[k] || s.given_up[k]) continue;
-    const deck::Cell c = g.cell(i);
-    if (c == s.uav) continue;
+    if (g.cell(i) == s.uav) continue;
     const int cls = s.queued[k] ? 2 : s.traffic[k] ? 1 : 0;
     if (cls > best_class) continue;
-    std::vector<deck::Cell> path;
-    if (cls == 0) path = shortestPath(g, clear, s.uav, c);
-    if (path.empty()) path = shortestPath(g, flyable, s.uav, c);
-    if (path.empty()) continue;
-    if (cls < best_class || path.size() < best.size()) best = std::move(path), best_class = cls;
+    const bool via_round = cls == 0 && round.hops[k] >= 0;
+    const int hops = via_round ? round.hops[k] : over.hops[k];
+    if (hops < 0) continue;
+    if (cls < best_class || hops < best_hops) best = i, best_class = cls, best_hops = hops, best_round = via_round;
   }
-  return best;
+  return best < 0 ? std::vector<deck::Cell>{} : wayTo(g, best_round ? round : over, g.cell(best));
 }
 
 std::vector<deck::Cell> wayToWork(const deck::Grid& g, const std::vector<char>& flyable, const std::vector<char>& surveyable,

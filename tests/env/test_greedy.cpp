@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace shm;
 using namespace shm::env;
 
@@ -93,4 +95,35 @@ TEST_CASE("the way to work leads to the nearest unfinished cell whatever its tra
   CHECK(wayToWork(g, flyable, all, s).size() == 5);
   flyable[at({3, 0})] = flyable[at({3, 2})] = 0;
   CHECK(wayToWork(g, flyable, all, s).empty());
+}
+
+TEST_CASE("greedy's way: the nearest free cell round traffic, then occupied ones straight, queued ones last", "[env]") {
+  const deck::Grid g{10.0, 4, 3};
+  const std::vector<char> all(size_t(g.count()), 1);
+  EpisodeState s;
+  s.complete.assign(size_t(g.count()), 1);
+  s.queued = s.given_up = std::vector<char>(size_t(g.count()), 0);
+  s.traffic.assign(size_t(g.count()), 0);
+  s.uav = {0, 1};
+  const auto at = [&](deck::Cell c) { return size_t(g.index(c)); };
+  // Left to do: (1, 1) with traffic and (2, 1) free. Greedy goes for the free one, round the other.
+  s.complete[at({1, 1})] = s.complete[at({2, 1})] = 0;
+  s.traffic[at({1, 1})] = 1;
+  const std::vector<deck::Cell> round = greedyPath(g, all, all, s);
+  CHECK(round.size() == 5);
+  CHECK(round.back() == deck::Cell{2, 1});
+  CHECK(std::find(round.begin(), round.end(), deck::Cell{1, 1}) == round.end());
+  // With no way round, it flies over the occupied cell.
+  std::vector<char> flyable = all;
+  flyable[at({1, 0})] = flyable[at({1, 2})] = 0;
+  CHECK(greedyPath(g, flyable, all, s) == std::vector<deck::Cell>{{0, 1}, {1, 1}, {2, 1}});
+  // Only occupied work left: the nearest; a queued free cell comes after it.
+  s.complete[at({2, 1})] = 1;
+  s.complete[at({3, 2})] = 0;
+  s.queued[at({3, 2})] = 1;
+  CHECK(greedyPath(g, all, all, s) == std::vector<deck::Cell>{{0, 1}, {1, 1}});
+  s.complete[at({1, 1})] = 1;
+  CHECK(greedyPath(g, all, all, s).back() == deck::Cell{3, 2});
+  s.complete[at({3, 2})] = 1;
+  CHECK(greedyPath(g, all, all, s).empty());
 }
