@@ -40,7 +40,11 @@
 #   free flow 1.00-1.01x, the highway bridge 1.00x, no survey truncated. Over 15 episodes (seed 1001)
 #   the two policies differ by less than their intervals (this one first): jam 1065 +- 121 s against
 #   1035 +- 152 s, high density with 2 incidents 291 +- 56 s against 272 +- 48 s. Adding high+i12 and
-#   jam+i6 to the mix was worse (jam 1.07x, one bridge). BRIDGES= (empty) trains the shipped bridge alone.
+#   jam+i6 to the mix was worse (jam 1.07x, one bridge). So was an observation that also held greedy's
+#   first move (four more flags), trained on this mix with jam listed twice (2163 s): jam 1.06x over 5
+#   episodes and 1.19x over 15 (1211 +- 148 s; the lawnmower 1017 +- 113 s, greedy 923 +- 131 s, this
+#   policy 1065 +- 121 s), high density with 2 incidents 0.86x. BRIDGES= (empty) trains the shipped
+#   bridge alone.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
