@@ -43,8 +43,13 @@
 #   jam+i6 to the mix was worse (jam 1.07x, one bridge). So was an observation that also held greedy's
 #   first move (four more flags), trained on this mix with jam listed twice (2163 s): jam 1.06x over 5
 #   episodes and 1.19x over 15 (1211 +- 148 s; the lawnmower 1017 +- 113 s, greedy 923 +- 131 s, this
-#   policy 1065 +- 121 s), high density with 2 incidents 0.86x. BRIDGES= (empty) trains the shipped
-#   bridge alone.
+#   policy 1065 +- 121 s), high density with 2 incidents 0.86x. So were, each alone on this mix: a
+#   pause cost at a move's rate per second (env.reward.pause -0.125 in configs/ppo_train.yaml: a
+#   0.5 s pause against a 4 s move at r_m -1; 2362 s): jam 1.21x over 15 episodes (1231 +- 170 s,
+#   1947 pauses against the lawnmower's 1577), high density with 2 incidents 0.89x, low and high
+#   density 1.02x and 1.04x; and a sixth window channel, a vehicle slower than 1 m/s in the cell
+#   (175 values; 2094 s): jam 1.03x over 15 episodes (1044 +- 124 s) and 1.09x over 5, high density
+#   with 2 incidents 1.00x, low density 1.06x. BRIDGES= (empty) trains the shipped bridge alone.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
