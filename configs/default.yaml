@@ -83,6 +83,7 @@ env:
   pause_limit: 200             # Alg. 1 delta: pauses before a cell is skipped and queued for a revisit
   cell_complete_fraction: 0.98 # share of a cell's deck pixels seen unoccluded to complete it
   max_unseen_patch_m2: 4       # and no connected unseen patch of it larger than this, m^2: a standing car (9 m^2) holds the cell
+  standing_speed_mps: 1.0      # a vehicle slower than this stands (a queue or a stop), m/s: the way to work goes round it
   max_steps: 5000              # episode truncation, steps
   mask_vehicles: true          # drop detections on vehicles (body and shadow)
   vehicle_mask_margin_m: 0.5   # margin around a vehicle's drawn body and shadow when masking, m

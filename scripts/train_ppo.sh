@@ -35,15 +35,21 @@
 #   plays episodes in inverse proportion to its deck's cells (rl/env_mix.hpp), so each bridge gets
 #   about half of the steps. With equal episode shares instead, the highway bridge (219 cells to 48)
 #   took about 4 in 5 of the steps, and that policy flew jam in 1.16x the lawnmower's time and circled
-#   to env.max_steps in 1 of 5 CNN surveys. This one (2403 s): jam 0.96x (the one-bridge, Canny-only
-#   policy before it 0.81x), high density with 2 incidents 0.80x with Canny and with the CNN (0.86x),
-#   free flow 1.00-1.01x, the highway bridge 1.00x, no survey truncated. Over 15 episodes (seed 1001)
-#   the two policies differ by less than their intervals (this one first): jam 1065 +- 121 s against
-#   1035 +- 152 s, high density with 2 incidents 291 +- 56 s against 272 +- 48 s. Adding high+i12 and
+#   to env.max_steps in 1 of 5 CNN surveys.
+# - The observation's way to work goes round cells where a vehicle stands (env.standing_speed_mps):
+#   in jam the signal-bound queues, not passing traffic, hold cells for Alg. 1's delta pauses. The
+#   shipped run (2110 s): jam 0.76x the lawnmower over eval_ppo.sh's 5 episodes (761.8 s; greedy
+#   0.91x) and 0.89x over 15 (906 +- 123 s; the lawnmower 1017 +- 113 s, greedy 923 +- 131 s), high
+#   density with 2 incidents 0.73x with Canny and with the CNN (greedy 1.00x), free flow 1.00x, the
+#   highway bridge 1.00x, no survey truncated. The run before it, whose way led to the nearest
+#   unfinished cell whatever its traffic (2403 s): jam 0.96x over 5 episodes and 1.05x over 15
+#   (1065 +- 121 s), high density with 2 incidents 0.80x. Each change tried next was made to that
+#   run (the one-bridge, Canny-only policy before it: jam 0.81x; over 15 episodes 1035 +- 152 s,
+#   high density with 2 incidents 272 +- 48 s against that run's 291 +- 56 s). Adding high+i12 and
 #   jam+i6 to the mix was worse (jam 1.07x, one bridge). So was an observation that also held greedy's
 #   first move (four more flags), trained on this mix with jam listed twice (2163 s): jam 1.06x over 5
-#   episodes and 1.19x over 15 (1211 +- 148 s; the lawnmower 1017 +- 113 s, greedy 923 +- 131 s, this
-#   policy 1065 +- 121 s), high density with 2 incidents 0.86x. So were, each alone on this mix: a
+#   episodes and 1.19x over 15 (1211 +- 148 s; the lawnmower 1017 +- 113 s, greedy 923 +- 131 s, that
+#   run 1065 +- 121 s), high density with 2 incidents 0.86x. So were, each alone on this mix: a
 #   pause cost at a move's rate per second (env.reward.pause -0.125 in configs/ppo_train.yaml: a
 #   0.5 s pause against a 4 s move at r_m -1; 2362 s): jam 1.21x over 15 episodes (1231 +- 170 s,
 #   1947 pauses against the lawnmower's 1577), high density with 2 incidents 0.89x, low and high
@@ -82,7 +88,7 @@ if [[ "${RESUME:-0}" = 1 ]]; then
 else
   rm -rf "$RUN"
   {
-    echo "# scripts/train_ppo.sh on $(hostname) at $(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')"
+    echo "# scripts/train_ppo.sh on $(hostname) at $(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git -C "$ROOT" describe --always --dirty 2>/dev/null || echo '?')"
     echo "# $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg), $RANKS rank(s), mix $MIX, detectors $DETECTORS, more bridges: ${BRIDGES:-none}"
   } > "$OUT/train.log"
   "${LAUNCH[@]}" "$BIN" --config "$ROOT/configs/ppo_train.yaml" --net "$ROOT/sumo_scenarios/bridge/bridge.net.xml" \

@@ -22,6 +22,9 @@ struct EnvConfig {
   double max_unseen_patch_m2 = 4.0;  ///< and no connected unseen patch of it larger than this, m^2 (project
                                      ///< choice: under a standing passenger car's 9 m^2, above what passing
                                      ///< traffic leaves after a pause or two)
+  double standing_speed_mps = 1.0;   ///< a vehicle slower than this stands (a queue or a stop), m/s: the
+                                     ///< observation's way to work goes round cells where one does (project
+                                     ///< choice: a queue creeping forward stays under it)
   int max_steps = 5000;              ///< truncation limit per episode, steps
   bool mask_vehicles = true;         ///< vehicles are not cracks: the detector is blind over each vehicle's
                                      ///< drawn extent (body, windows, shadow) grown by vehicle_mask_margin_m, and

@@ -125,6 +125,7 @@ void read(R r, EnvConfig& e) {
   r.integer("pause_limit", e.pause_limit, 0, kMaxInt);
   r.number("cell_complete_fraction", e.cell_complete_fraction, 0.0, 1.0, true);
   r.number("max_unseen_patch_m2", e.max_unseen_patch_m2, 0.0, kInf);
+  r.number("standing_speed_mps", e.standing_speed_mps, 0.0, 1000.0);
   r.integer("max_steps", e.max_steps, 1, kMaxInt);
   r.boolean("mask_vehicles", e.mask_vehicles);
   r.number("vehicle_mask_margin_m", e.vehicle_mask_margin_m, 0.0, 10.0);

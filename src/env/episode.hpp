@@ -37,6 +37,7 @@ struct EpisodeState {
   std::vector<char> given_up;          ///< skipped again on its revisit: not inspected because of traffic (rules.hpp)
   std::vector<char> revisited;         ///< skipped once, then completed on a revisit (the crack map marks these)
   std::vector<std::uint8_t> traffic;   ///< s_t per cell, now
+  std::vector<std::uint8_t> standing;  ///< per cell, now: a vehicle stands there (env/vehicles.hpp's standingCells)
   std::vector<int> revisit_queue;      ///< skipped cells in the order they were left; complete ones drop out
   std::unique_ptr<deck::Coverage> coverage;  ///< pixels seen unoccluded
   DetectionLog detections{0.0};

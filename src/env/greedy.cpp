@@ -6,25 +6,28 @@
 
 namespace shm::env {
 
-std::vector<deck::Cell> greedyPath(const deck::Grid& g, const std::vector<char>& flyable, const std::vector<char>& surveyable,
-                                   const EpisodeState& s) {
-  // Entering an unfinished cell with traffic costs Alg. 1's pauses, so the way to a free cell
-  // goes round such cells (the goal aside); the way to an occupied or queued one need not.
+namespace {
+
+// The nearest work in the first non-empty class of (not blocked, not queued), (blocked, not queued),
+// (queued), where `blocked` marks cells by grid index. Entering an unfinished cell with traffic
+// costs Alg. 1's pauses, so the way to a cell of the first class goes round unfinished blocked
+// cells where it can; the way to the others need not.
+std::vector<deck::Cell> nearestWork(const deck::Grid& g, const std::vector<char>& flyable, const std::vector<char>& surveyable,
+                                    const EpisodeState& s, const std::vector<std::uint8_t>& blocked) {
   std::vector<char> clear = flyable;
   for (int i = 0; i < g.count(); ++i) {
     const size_t k = size_t(i);
-    if (surveyable[k] && s.traffic[k] && !s.complete[k] && !s.given_up[k]) clear[k] = 0;
+    if (surveyable[k] && blocked[k] && !s.complete[k] && !s.given_up[k]) clear[k] = 0;
   }
-  // Two searches from the UAV give every cell's way, round traffic and straight over it.
+  // Two searches from the UAV give every cell's way, round blocked cells and straight over them.
   const FlyableWays round = searchFlyable(g, clear, s.uav), over = searchFlyable(g, flyable, s.uav);
-  // Class 0: free now; 1: traffic now; 2: queued for a revisit (skipped before).
   int best = -1, best_class = 3, best_hops = 0;
   bool best_round = false;
   for (int i = 0; i < g.count(); ++i) {
     const size_t k = size_t(i);
     if (!surveyable[k] || s.complete[k] || s.given_up[k]) continue;
     if (g.cell(i) == s.uav) continue;
-    const int cls = s.queued[k] ? 2 : s.traffic[k] ? 1 : 0;
+    const int cls = s.queued[k] ? 2 : blocked[k] ? 1 : 0;
     if (cls > best_class) continue;
     const bool via_round = cls == 0 && round.hops[k] >= 0;
     const int hops = via_round ? round.hops[k] : over.hops[k];
@@ -34,23 +37,16 @@ std::vector<deck::Cell> greedyPath(const deck::Grid& g, const std::vector<char>&
   return best < 0 ? std::vector<deck::Cell>{} : wayTo(g, best_round ? round : over, g.cell(best));
 }
 
+}  // namespace
+
+std::vector<deck::Cell> greedyPath(const deck::Grid& g, const std::vector<char>& flyable, const std::vector<char>& surveyable,
+                                   const EpisodeState& s) {
+  return nearestWork(g, flyable, surveyable, s, s.traffic);
+}
+
 std::vector<deck::Cell> wayToWork(const deck::Grid& g, const std::vector<char>& flyable, const std::vector<char>& surveyable,
                                   const EpisodeState& s) {
-  // One search from the UAV gives every cell's distance and way.
-  const FlyableWays ways = searchFlyable(g, flyable, s.uav);
-  const int start = g.index(s.uav);
-  int best = -1;
-  for (int i = 0; i < g.count(); ++i) {
-    const size_t k = size_t(i);
-    if (i == start || ways.hops[k] < 0 || !surveyable[k] || s.complete[k] || s.given_up[k]) continue;
-    if (best < 0) {
-      best = i;
-      continue;
-    }
-    const size_t b = size_t(best);
-    if (s.queued[k] != s.queued[b] ? !s.queued[k] : ways.hops[k] < ways.hops[b]) best = i;
-  }
-  return best < 0 ? std::vector<deck::Cell>{} : wayTo(g, ways, g.cell(best));
+  return nearestWork(g, flyable, surveyable, s, s.standing);
 }
 
 int GreedyPolicy::act(const rl::Observation&, const rl::ActionMask& mask, core::Rng&) {

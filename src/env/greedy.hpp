@@ -18,10 +18,12 @@ namespace shm::env {
 std::vector<deck::Cell> greedyPath(const deck::Grid& grid, const std::vector<char>& flyable,
                                    const std::vector<char>& surveyable, const EpisodeState& state);
 
-/// The observation's way to work (observation.hpp): the shortest flyable way from the UAV's cell to
-/// the nearest surveyable cell neither complete nor given up (the current one aside), whatever its
-/// traffic, cells queued for a revisit only when no other is left; ties broken by grid index. Both
-/// ends included; empty when no such cell is reachable. Traffic is left to the policy, which sees it.
+/// The observation's way to work (observation.hpp): greedyPath's way with standing traffic in place
+/// of traffic. To the nearest of those cells in the first non-empty class of (no vehicle standing,
+/// not queued), (a vehicle standing, not queued), (queued), round unfinished cells where a vehicle
+/// stands when it can. Moving traffic leaves a cell within a pause or two; a queue holds it for
+/// minutes, so a UAV that sees which vehicles stand goes where they do not. Both ends included;
+/// empty when no such cell is reachable. The traffic itself is left to the policy, which sees it.
 std::vector<deck::Cell> wayToWork(const deck::Grid& grid, const std::vector<char>& flyable,
                                   const std::vector<char>& surveyable, const EpisodeState& state);
 

@@ -107,6 +107,7 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   state_.given_up.assign(n, 0);
   state_.revisited.assign(n, 0);
   state_.traffic.assign(n, 0);
+  state_.standing.assign(n, 0);
 
   if (coverage)
     coverage->clear();
@@ -133,6 +134,7 @@ int InspectionEnv::observe(const core::Vec2& motion) {
   const std::vector<traffic::Footprint>& fp = traffic_->footprints();
   occupancy_.update(fp);
   state_.traffic = occupancy_.cells(g.cell_m, g.cols, g.rows);
+  state_.standing = standingCells(fp, g, spec_.env.standing_speed_mps);
   state_.metrics.traffic(occupancy_);
   const core::Vec2 centre = g.centre(state_.uav);
   const core::OrientedBox view = deck::footprintAt(camera_, centre);

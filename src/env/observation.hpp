@@ -8,10 +8,12 @@
 // - s_u: the UAV column and row, each normalised to [0, 1] over the grid;
 // - s_t of the UAV's cell, the pause counter over delta (capped at 1), the deck share inspected;
 // - the way to work: one flag per move (up, down, left, right), set for the first move of the
-//   shortest way to the nearest unfinished cell, whatever its traffic, queued ones last
-//   (greedy.hpp's wayToWork), all zero when no other is left. The survey map a UAV keeps tells it this; without it a policy that sees no
-//   unfinished cell in its window must infer the way from the pooled map, and one trained for an hour
-//   does not always do so (it oscillated beside the last cell of some traffic-free surveys);
+//   shortest way to the nearest unfinished cell where no vehicle stands, round standing queues,
+//   then to cells where one does, queued ones last (greedy.hpp's wayToWork); all zero when no
+//   other is left. The survey map a UAV keeps, and the queues its camera sees, tell it this.
+//   Without it a policy that sees no unfinished cell in its window must infer the way from the
+//   pooled map, and one trained for an hour does not always do so (it oscillated beside the last
+//   cell of some traffic-free surveys);
 // - a k x k pooled map of unfinished work: per block, the share of its surveyable cells not yet
 //   complete (0 for a block without any), so a policy can find far-away cells the window misses.
 

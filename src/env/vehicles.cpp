@@ -43,4 +43,15 @@ bool onVehicle(const detect::Detection& d, const core::Mask& hidden, const core:
   return 2 * on >= kSamples;
 }
 
+std::vector<std::uint8_t> standingCells(const std::vector<traffic::Footprint>& footprints, const deck::Grid& grid,
+                                        double below_mps) {
+  std::vector<std::uint8_t> out(size_t(grid.count()), 0);
+  for (const traffic::Footprint& f : footprints) {
+    if (f.speed_mps >= below_mps) continue;
+    const deck::Cell c = grid.cellOf(f.box.center);
+    if (grid.inside(c)) out[size_t(grid.index(c))] = 1;
+  }
+  return out;
+}
+
 }  // namespace shm::env

@@ -5,10 +5,12 @@
 
 #include "core/geometry.hpp"
 #include "core/raster.hpp"
+#include "deck/deck_model.hpp"
 #include "detect/detection.hpp"
 #include "deck/vehicle.hpp"
 #include "traffic/traffic_source.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace shm::env {
@@ -26,5 +28,10 @@ void vehiclesInView(const std::vector<traffic::Footprint>& footprints, const cor
 /// centre, or at least half of the points along its axis, fall on marked pixels. A crack running
 /// under a vehicle keeps its visible pieces, whose axes lie off the vehicle.
 bool onVehicle(const detect::Detection& d, const core::Mask& hidden, const core::Vec2& origin, double gsd);
+
+/// Per cell of `grid`, by grid index: 1 where a vehicle stands, i.e. the centre of a footprint
+/// slower than `below_mps` (env.standing_speed_mps) lies in the cell: a queue or a stop.
+std::vector<std::uint8_t> standingCells(const std::vector<traffic::Footprint>& footprints, const deck::Grid& grid,
+                                        double below_mps);
 
 }  // namespace shm::env

@@ -68,18 +68,22 @@ TEST_CASE("greedy waits less than the lawnmower behind a standing vehicle", "[en
   CHECK(gr.metrics.completion_time_s < m.metrics.completion_time_s);
 }
 
-TEST_CASE("the way to work leads to the nearest unfinished cell whatever its traffic, queued ones last", "[env]") {
+TEST_CASE("the way to work leads to the nearest unfinished cell where no vehicle stands, queued ones last", "[env]") {
   const deck::Grid g{10.0, 4, 3};
   const std::vector<char> all(size_t(g.count()), 1);
   EpisodeState s;
   s.complete.assign(size_t(g.count()), 0);
   s.queued = s.given_up = s.complete;
   s.traffic.assign(size_t(g.count()), 0);
+  s.standing = s.traffic;
   s.uav = {1, 1};
   const auto at = [&](deck::Cell c) { return size_t(g.index(c)); };
-  // Four neighbours at distance 1: the lowest grid index, (1, 0), wins, traffic or not.
+  // Four neighbours at distance 1: the lowest grid index, (1, 0), wins, moving traffic or not.
   s.traffic[at({1, 0})] = 1;
   CHECK(wayToWork(g, all, all, s) == std::vector<deck::Cell>{{1, 1}, {1, 0}});
+  // A vehicle standing there sends the way to the next neighbour.
+  s.standing[at({1, 0})] = 1;
+  CHECK(wayToWork(g, all, all, s) == std::vector<deck::Cell>{{1, 1}, {0, 1}});
   // Done and given-up cells are no work; a queued one waits while any other is left.
   s.complete[at({1, 0})] = s.given_up[at({0, 1})] = 1;
   s.queued[at({2, 1})] = 1;
@@ -95,6 +99,32 @@ TEST_CASE("the way to work leads to the nearest unfinished cell whatever its tra
   CHECK(wayToWork(g, flyable, all, s).size() == 5);
   flyable[at({3, 0})] = flyable[at({3, 2})] = 0;
   CHECK(wayToWork(g, flyable, all, s).empty());
+}
+
+TEST_CASE("the way to work goes round a standing queue to free work and over it to the queue's cells", "[env]") {
+  const deck::Grid g{10.0, 4, 3};
+  const std::vector<char> all(size_t(g.count()), 1);
+  EpisodeState s;
+  s.complete.assign(size_t(g.count()), 1);
+  s.queued = s.given_up = std::vector<char>(size_t(g.count()), 0);
+  s.traffic.assign(size_t(g.count()), 0);
+  s.uav = {0, 1};
+  const auto at = [&](deck::Cell c) { return size_t(g.index(c)); };
+  // Left to do: (1, 1) under a standing queue, (2, 1) with traffic passing and (3, 1) free.
+  for (const deck::Cell c : {deck::Cell{1, 1}, {2, 1}, {3, 1}}) s.complete[at(c)] = 0;
+  s.traffic[at({1, 1})] = s.traffic[at({2, 1})] = 1;
+  s.standing = s.traffic;
+  s.standing[at({2, 1})] = 0;
+  // The passing traffic does not hold the way; the queue is flown round.
+  const std::vector<deck::Cell> round = wayToWork(g, all, all, s);
+  CHECK(round.size() == 5);
+  CHECK(round.back() == deck::Cell{2, 1});
+  CHECK(std::find(round.begin(), round.end(), deck::Cell{1, 1}) == round.end());
+  // Greedy, which tells traffic only, goes for the free cell instead.
+  CHECK(greedyPath(g, all, all, s).back() == deck::Cell{3, 1});
+  // Only the queue's cell left: the way leads straight to it.
+  s.complete[at({2, 1})] = s.complete[at({3, 1})] = 1;
+  CHECK(wayToWork(g, all, all, s) == std::vector<deck::Cell>{{0, 1}, {1, 1}});
 }
 
 TEST_CASE("greedy's way: the nearest free cell round traffic, then occupied ones straight, queued ones last", "[env]") {

@@ -71,6 +71,29 @@ TEST_CASE("the observation's way to work is wayToWork's first move", "[env]") {
   CHECK(wayOf(env.observation()) == Action::Down);                  // (3, 0) has the lowest index
 }
 
+TEST_CASE("a vehicle standing in a cell turns the way to work aside until it leaves", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  // A truck stopped in (1, 0), the cell the way would take from the base, for 3 s.
+  auto parked = [](std::uint64_t) { return std::make_unique<test::ParkedTraffic>(core::Vec2(30, 10), 3.0); };
+  InspectionEnv env(test::smallSettings(), deck, parked, test::canny());
+  const int way = kWindowChannels * 25 + kScalarFeatures;
+  const auto wayOf = [&](const rl::Observation& o) {
+    const Eigen::VectorXf flags = o.segment(way, kWayFeatures);
+    REQUIRE(flags.sum() == 1.f);
+    return Action(std::max_element(flags.data(), flags.data() + kWayFeatures) - flags.data());
+  };
+  const rl::Observation first = env.reset(3);
+  const deck::Grid& g = env.deck().grid;
+  CHECK(env.state().standing[size_t(g.index({1, 0}))]);
+  CHECK(std::count(env.state().standing.begin(), env.state().standing.end(), 1) == 1);
+  CHECK(wayOf(first) == Action::Up);  // (0, 1), not the stopped truck's (1, 0)
+  const rl::Observation later = act(env, Action::Up).observation;
+  CHECK(wayOf(later) == Action::Right);  // (1, 1) beside (0, 1): the truck stands one cell below
+  act(env, Action::Right);
+  act(env, Action::Down);  // in (1, 0) at 3 s: gone
+  CHECK(std::count(env.state().standing.begin(), env.state().standing.end(), 1) == 0);
+}
+
 TEST_CASE("a move takes cell / speed and advances traffic by it", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());

@@ -45,3 +45,16 @@ TEST_CASE("a detection on a marked vehicle is one; a crack's piece beside it is 
   blob.region = {core::Vec2(107, 206), 1.0, 1.0, 0.0};
   CHECK(onVehicle(blob, hidden, origin, 0.1));
 }
+
+TEST_CASE("a cell stands when the centre of a vehicle slower than the limit lies in it", "[env]") {
+  const deck::Grid g{10.0, 3, 2};
+  const std::vector<traffic::Footprint> fp = {
+      {"queued", "passenger", {core::Vec2(5, 5), 4.6, 1.9, 0.0}, 0.0},
+      {"creeping", "passenger", {core::Vec2(11, 5), 4.6, 1.9, 0.0}, 0.9},   // its tail reaches cell (0, 0)
+      {"passing", "truck", {core::Vec2(25, 15), 7.1, 2.4, 0.0}, 13.9},
+      {"off the grid", "passenger", {core::Vec2(35, 5), 4.6, 1.9, 0.0}, 0.0},
+  };
+  CHECK(standingCells(fp, g, 1.0) == std::vector<std::uint8_t>{1, 1, 0, 0, 0, 0});
+  CHECK(standingCells(fp, g, 0.5) == std::vector<std::uint8_t>{1, 0, 0, 0, 0, 0});
+  CHECK(standingCells(fp, g, 20.0) == std::vector<std::uint8_t>{1, 1, 0, 0, 0, 1});
+}
