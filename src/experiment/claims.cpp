@@ -246,8 +246,9 @@ std::vector<Claim> congestionClaims(const CongestionCells& cells) {
        "A policy can leave a queued cell for later and come back when the queue has moved on; the lawnmower waits "
        "wherever its sweep meets a queue."},
       {"greedy", true, 1.0, "(this tool's target) under standing traffic PPO is no slower than greedy",
-       "Greedy flies to the nearest cell with no traffic now and leaves every occupied one for last; the policy learned "
-       "from episodes with standing queues which detours pay."},
+       "Greedy flies to the nearest cell with no traffic now and leaves every occupied one for last, queues and "
+       "passing traffic alike; the policy's way to work goes round cells where a vehicle stands, and it learned from "
+       "episodes with standing queues when to take it."},
       {"lawnmower", false, 1.02, "(this tool's target) in free flow PPO takes at most 1.02x the lawnmower's time",
        "Free-flowing vehicles leave a cell within seconds: pausing costs little, and a fixed sweep is already close to "
        "the shortest survey."}};
