@@ -6,9 +6,27 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 
 using namespace shm;
 using namespace shm::env;
+
+namespace {
+
+// The state of a survey on `g` with the UAV at `uav` and every cell complete or none, no cell
+// queued, given up, occupied or with a vehicle standing.
+EpisodeState surveyState(const deck::Grid& g, deck::Cell uav, bool complete) {
+  EpisodeState s;
+  const size_t n = size_t(g.count());
+  s.complete.assign(n, complete ? 1 : 0);
+  s.queued = s.given_up = std::vector<char>(n, 0);
+  s.traffic = s.standing = std::vector<std::uint8_t>(n, 0);
+  s.uav = uav;
+  return s;
+}
+
+}  // namespace
 
 TEST_CASE("without traffic greedy completes a rectangle in n - 1 moves", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
@@ -71,12 +89,7 @@ TEST_CASE("greedy waits less than the lawnmower behind a standing vehicle", "[en
 TEST_CASE("the way to work leads to the nearest unfinished cell where no vehicle stands, queued ones last", "[env]") {
   const deck::Grid g{10.0, 4, 3};
   const std::vector<char> all(size_t(g.count()), 1);
-  EpisodeState s;
-  s.complete.assign(size_t(g.count()), 0);
-  s.queued = s.given_up = s.complete;
-  s.traffic.assign(size_t(g.count()), 0);
-  s.standing = s.traffic;
-  s.uav = {1, 1};
+  EpisodeState s = surveyState(g, {1, 1}, false);
   const auto at = [&](deck::Cell c) { return size_t(g.index(c)); };
   // Four neighbours at distance 1: the lowest grid index, (1, 0), wins, moving traffic or not.
   s.traffic[at({1, 0})] = 1;
@@ -104,17 +117,11 @@ TEST_CASE("the way to work leads to the nearest unfinished cell where no vehicle
 TEST_CASE("the way to work goes round a standing queue to free work and over it to the queue's cells", "[env]") {
   const deck::Grid g{10.0, 4, 3};
   const std::vector<char> all(size_t(g.count()), 1);
-  EpisodeState s;
-  s.complete.assign(size_t(g.count()), 1);
-  s.queued = s.given_up = std::vector<char>(size_t(g.count()), 0);
-  s.traffic.assign(size_t(g.count()), 0);
-  s.uav = {0, 1};
+  EpisodeState s = surveyState(g, {0, 1}, true);
   const auto at = [&](deck::Cell c) { return size_t(g.index(c)); };
   // Left to do: (1, 1) under a standing queue, (2, 1) with traffic passing and (3, 1) free.
   for (const deck::Cell c : {deck::Cell{1, 1}, {2, 1}, {3, 1}}) s.complete[at(c)] = 0;
-  s.traffic[at({1, 1})] = s.traffic[at({2, 1})] = 1;
-  s.standing = s.traffic;
-  s.standing[at({2, 1})] = 0;
+  s.traffic[at({1, 1})] = s.traffic[at({2, 1})] = s.standing[at({1, 1})] = 1;
   // The passing traffic does not hold the way; the queue is flown round.
   const std::vector<deck::Cell> round = wayToWork(g, all, all, s);
   CHECK(round.size() == 5);
@@ -130,11 +137,7 @@ TEST_CASE("the way to work goes round a standing queue to free work and over it 
 TEST_CASE("greedy's way: the nearest free cell round traffic, then occupied ones straight, queued ones last", "[env]") {
   const deck::Grid g{10.0, 4, 3};
   const std::vector<char> all(size_t(g.count()), 1);
-  EpisodeState s;
-  s.complete.assign(size_t(g.count()), 1);
-  s.queued = s.given_up = std::vector<char>(size_t(g.count()), 0);
-  s.traffic.assign(size_t(g.count()), 0);
-  s.uav = {0, 1};
+  EpisodeState s = surveyState(g, {0, 1}, true);
   const auto at = [&](deck::Cell c) { return size_t(g.index(c)); };
   // Left to do: (1, 1) with traffic and (2, 1) free. Greedy goes for the free one, round the other.
   s.complete[at({1, 1})] = s.complete[at({2, 1})] = 0;
