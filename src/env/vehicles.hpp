@@ -1,7 +1,8 @@
 #pragma once
 // Traffic footprints as the camera and the coverage see them. Only vehicles that can touch the
 // camera footprint are kept: at high density hundreds of vehicles are on the deck, a frame shows
-// a handful, and every kept one costs rasterisation.
+// a handful, and every kept one costs rasterisation. The cells where a vehicle stands are read off
+// the same footprints, for the observation's way to work.
 
 #include "core/geometry.hpp"
 #include "core/raster.hpp"
