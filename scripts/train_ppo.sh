@@ -40,8 +40,9 @@
 #   in jam the signal-bound queues, not passing traffic, hold cells for Alg. 1's delta pauses. The
 #   shipped run (2110 s): jam 0.76x the lawnmower over eval_ppo.sh's 5 episodes (761.8 s; greedy
 #   0.91x) and 0.89x over 15 (906 +- 123 s; the lawnmower 1017 +- 113 s, greedy 923 +- 131 s), high
-#   density with 2 incidents 0.73x with Canny and with the CNN (greedy 1.00x), free flow 1.00x, the
-#   highway bridge 1.00x, no survey truncated. The run before it, whose way led to the nearest
+#   density with 2 incidents 0.73x with Canny and with the CNN (greedy 1.00x) and 0.98x over 15
+#   (266 +- 47 s; the lawnmower 272 +- 44 s: in 9 of them no incident meets its sweep), free flow
+#   1.00x, the highway bridge 1.00x, no survey truncated. The run before it, whose way led to the nearest
 #   unfinished cell whatever its traffic (2403 s): jam 0.96x over 5 episodes and 1.05x over 15
 #   (1065 +- 121 s), high density with 2 incidents 0.80x. Each change tried next was made to that
 #   run (the one-bridge, Canny-only policy before it: jam 0.81x; over 15 episodes 1035 +- 152 s,
