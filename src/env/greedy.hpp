@@ -19,7 +19,7 @@ std::vector<deck::Cell> greedyPath(const deck::Grid& grid, const std::vector<cha
                                    const std::vector<char>& surveyable, const EpisodeState& state);
 
 /// The observation's way to work (observation.hpp): greedyPath's way with standing traffic in place
-/// of traffic. To the nearest of those cells in the first non-empty class of (no vehicle standing,
+/// of traffic: to the nearest unfinished cell in the first non-empty class of (no vehicle standing,
 /// not queued), (a vehicle standing, not queued), (queued), round unfinished cells where a vehicle
 /// stands when it can. Moving traffic leaves a cell within a pause or two; a queue holds it for
 /// minutes, so a UAV that sees which vehicles stand goes where they do not. Both ends included;

@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace shm;
 using namespace shm::env;
 
@@ -14,6 +16,13 @@ namespace {
 
 // Steps `env` with a requested action that must be valid; returns the result.
 rl::StepResult act(InspectionEnv& env, Action a) { return env.step(int(a)); }
+
+// The move the way-to-work flags of `o` set (exactly one), with the default 5 x 5 window.
+Action wayOf(const rl::Observation& o) {
+  const Eigen::VectorXf flags = o.segment(kWindowChannels * 25 + kScalarFeatures, kWayFeatures);
+  REQUIRE(flags.sum() == 1.f);
+  return Action(std::max_element(flags.data(), flags.data() + kWayFeatures) - flags.data());
+}
 
 }  // namespace
 
@@ -58,12 +67,6 @@ TEST_CASE("grid and observation size and mask on a 5 x 3 deck", "[env]") {
 TEST_CASE("the observation's way to work is wayToWork's first move", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
-  const int way = kWindowChannels * 25 + kScalarFeatures;
-  const auto wayOf = [&](const rl::Observation& o) {
-    const Eigen::VectorXf flags = o.segment(way, kWayFeatures);
-    REQUIRE(flags.sum() == 1.f);
-    return Action(std::max_element(flags.data(), flags.data() + kWayFeatures) - flags.data());
-  };
   // From the base corner the nearest unfinished cells are (1, 0) and (0, 1); ties go by grid index.
   CHECK(wayOf(env.reset(3)) == Action::Right);
   CHECK(wayOf(act(env, Action::Up).observation) == Action::Right);  // (1, 1) beside (0, 1), index first
@@ -76,12 +79,6 @@ TEST_CASE("a vehicle standing in a cell turns the way to work aside until it lea
   // A truck stopped in (1, 0), the cell the way would take from the base, for 3 s.
   auto parked = [](std::uint64_t) { return std::make_unique<test::ParkedTraffic>(core::Vec2(30, 10), 3.0); };
   InspectionEnv env(test::smallSettings(), deck, parked, test::canny());
-  const int way = kWindowChannels * 25 + kScalarFeatures;
-  const auto wayOf = [&](const rl::Observation& o) {
-    const Eigen::VectorXf flags = o.segment(way, kWayFeatures);
-    REQUIRE(flags.sum() == 1.f);
-    return Action(std::max_element(flags.data(), flags.data() + kWayFeatures) - flags.data());
-  };
   const rl::Observation first = env.reset(3);
   const deck::Grid& g = env.deck().grid;
   CHECK(env.state().standing[size_t(g.index({1, 0}))]);
