@@ -7,8 +7,10 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <filesystem>
+#include <iostream>
 #include <new>
 #include <stdexcept>
 
@@ -68,23 +70,41 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool)
   return std::nullopt;
 }
 
-int guard(const char* tool, const std::function<int()>& body, bool speak) {
+namespace {
+
+/// Results on stdout that did not all arrive (a full disk, a closed pipe) fail the run: core::Error.
+void flushStdout() {
+  errno = 0;
+  std::cout.flush();
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout) && std::cout.good()) return;
+  throw core::Error("stdout", std::string("cannot write the results: ") + (errno != 0 ? std::strerror(errno) : "a write failed"));
+}
+
+}  // namespace
+
+int guard(const char* tool, const std::function<int()>& body, const std::function<bool()>& speak) {
   g_tool = tool;
   std::signal(SIGPIPE, SIG_IGN);
   std::set_terminate(onTerminate);
   try {
-    return body();
+    const int code = body();
+    if (code == 0) flushStdout();
+    return code;
   } catch (const core::Error& e) {
-    return speak ? fail(tool, e.what()) : kExitBadInput;
+    return speak() ? fail(tool, e.what()) : kExitBadInput;
   } catch (const std::bad_alloc&) {
-    return speak ? fail(tool, "out of memory (a setting asks for more than this machine has)") : kExitBadInput;
+    return speak() ? fail(tool, "out of memory (a setting asks for more than this machine has)") : kExitBadInput;
   } catch (const std::logic_error& e) {
-    return speak ? internalFault(tool, e.what()) : kExitInternal;
+    return speak() ? internalFault(tool, e.what()) : kExitInternal;
   } catch (const std::exception& e) {
-    return speak ? fail(tool, e.what()) : kExitBadInput;
+    return speak() ? fail(tool, e.what()) : kExitBadInput;
   } catch (...) {
-    return speak ? internalFault(tool, "unknown exception") : kExitInternal;
+    return speak() ? internalFault(tool, "unknown exception") : kExitInternal;
   }
+}
+
+int guard(const char* tool, const std::function<int()>& body, bool speak) {
+  return guard(tool, body, [speak] { return speak; });
 }
 
 const CLI::Validator kNonNegativeInteger(

@@ -27,8 +27,11 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool)
 
 /// Runs a tool's work: ignores SIGPIPE, makes std::terminate print one line and exit 3, and turns
 /// every exception escaping `body` into one line and exit 2 (std::exception) or 3 (std::logic_error,
-/// anything else). `speak` false keeps the line to itself (MPI ranks other than 0: rank 0 reports).
+/// anything else). Results on stdout that cannot all be written (a full disk) are exit 2 too. `speak` false keeps the line to itself (MPI ranks other than 0: rank 0 reports).
 int guard(const char* tool, const std::function<int()>& body, bool speak = true);
+/// guard, asking `speak` at the failure whether this process reports it (an MPI rank that failed
+/// alone, past the checks every rank makes alike, reports its own failure).
+int guard(const char* tool, const std::function<int()>& body, const std::function<bool()>& speak);
 
 /// Validator: a whole number >= 0 (a seed), so "-1" is refused instead of wrapping to 2^64 - 1.
 extern const CLI::Validator kNonNegativeInteger;

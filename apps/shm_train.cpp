@@ -52,12 +52,10 @@ namespace {
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
-extern "C" void onSignal(int sig) {
+extern "C" void onStopSignal(int sig) {
   g_signal = sig;
   g_stop = true;
 }
-
-int fail(const std::string& msg) { return apps::fail("shm_train", msg); }
 
 void addRunFlags(CLI::App& app, experiment::TrainingArgs& a) {
   app.add_option("--config", a.config, "YAML config (default: built-in paper defaults, see configs/default.yaml)");
@@ -85,10 +83,40 @@ void addRunFlags(CLI::App& app, experiment::TrainingArgs& a) {
 
 std::string fmt(double v, int digits = 1) { return std::isfinite(v) ? core::fixed(v, digits) : "-"; }
 
+/// The run's set-up on stderr: the bridge and its grid, the mix of envs, the steps.
+void describe(experiment::TrainingRun& run, const experiment::MixBundle& mix, double setup_s, int ranks) {
+  const env::InspectionEnv& env = *mix.members.front().env;
+  const experiment::Settings& settings = run.settings();
+  const deck::Grid& g = env.deck().grid;
+  std::fprintf(stderr, "shm_train: %s, grid %dx%d of %.0f m, %d surveyable cells, observation %d, detector %s, "
+                       "density %s, traffic %s",
+               run.net().c_str(), g.cols, g.rows, g.cell_m, env.deck().surveyableCount(), env.observationSize(),
+               config::toString(settings.detect.kind), config::toString(settings.traffic.density),
+               experiment::toString(run.envOptions().traffic));
+  if (const auto& rec = mix.members.front().recording)
+    std::fprintf(stderr, " (%.0f s recorded, %.1f vehicles on the deck on average, in %.1f s)",
+                 double(rec->frames()) * rec->stepLength(), rec->meanVehicles(), setup_s);
+  std::fprintf(stderr, "\n");
+  for (std::size_t b = 1; b < run.bridges().size(); ++b) {
+    const deck::Grid& bg = mix.bridge(b).env->deck().grid;
+    std::fprintf(stderr, "shm_train: and %s, grid %dx%d of %.0f m\n", run.bridges()[b].net.c_str(), bg.cols, bg.rows,
+                 bg.cell_m);
+  }
+  if (mix.members.size() > 1) {
+    std::string shares;
+    for (std::size_t m = 0; m < mix.members.size(); ++m)
+      shares += (m ? ", " : "") + core::significant(100.0 * mix.env->share(m), 3) + " %";
+    std::fprintf(stderr, "shm_train: %zu envs (bridges x detectors), each episode's seed picks one: %s of the episodes\n",
+                 mix.members.size(), shares.c_str());
+  }
+  std::fprintf(stderr, "shm_train: %lld steps in rollouts of %lld -> %s%s\n", run.roundedSteps(), run.updateSteps(),
+               run.dir().c_str(), run.trainOptions().resume ? " (resuming)" : "");
+  if (ranks > 1) std::fprintf(stderr, "shm_train: data-parallel over %d ranks\n", ranks);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::signal(SIGPIPE, SIG_IGN);  // a closed stderr pipe is a write error, not a silent death
   dist::Communicator comm(argc, argv);
   const bool root = comm.rank() == 0;
   CLI::App app{"shm_train: PPO training of the UAV inspection policy on a bridge with SUMO traffic (SHM-Traffic)"};
@@ -109,7 +137,7 @@ int main(int argc, char** argv) {
   quiet = quiet || !root;
   bool running = false;  // past the checks every rank makes alike: a failure now is one rank's alone
 
-  try {
+  const int code = apps::guard("shm_train", [&] {
     const double every_s = experiment::parseSeconds(checkpointSeconds, "--checkpoint-every-s", true);
     experiment::TrainingRun run(args, place, every_s, comm.size(), comm.rank());
     rl::TrainOptions& topts = run.trainOptions();
@@ -117,54 +145,24 @@ int main(int argc, char** argv) {
     topts.group = &group;
     topts.interrupt = &g_stop;
     const long long stopAfterSteps = stopAfter.empty() ? 0 : experiment::parseCount(stopAfter, "--stop-after", 1);
-    const experiment::Settings& settings = run.settings();
 
     // Flags checked: build the env (this reads the net and starts SUMO, which may still reject
     // them), and only then write into the output directory.
     detect::setImageThreads(1);  // one core: the machine is shared, and the speed figures assume it
     running = true;
     const auto t0 = std::chrono::steady_clock::now();
+    auto seconds = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     experiment::MixBundle mix = experiment::makeEnvMix(run.bridges(), run.envOptions());
-    const experiment::EnvBundle& bundle = mix.members.front();
-    const env::InspectionEnv& env = *bundle.env;
     if (root) run.store();
     const std::string dir = run.dir().string();
     const long long rounded = run.roundedSteps(), buffer = run.updateSteps();
     if (run.restart() && root)  // said even with --quiet: the user asked to continue and gets a fresh start
       std::fprintf(stderr, "shm_train: no checkpoint in '%s' yet: starting the run again from its stored settings\n",
                    dir.c_str());
-    if (!quiet) {
-      const deck::Grid& g = env.deck().grid;
-      std::fprintf(stderr, "shm_train: %s, grid %dx%d of %.0f m, %d surveyable cells, observation %d, detector %s, "
-                           "density %s, traffic %s",
-                   run.net().c_str(), g.cols, g.rows, g.cell_m, env.deck().surveyableCount(), env.observationSize(),
-                   config::toString(settings.detect.kind), config::toString(settings.traffic.density),
-                   experiment::toString(run.envOptions().traffic));
-      if (bundle.recording)
-        std::fprintf(stderr, " (%.0f s recorded, %.1f vehicles on the deck on average, in %.1f s)",
-                     double(bundle.recording->frames()) * bundle.recording->stepLength(),
-                     bundle.recording->meanVehicles(),
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      std::fprintf(stderr, "\n");
-      for (std::size_t b = 1; b < run.bridges().size(); ++b) {
-        const deck::Grid& bg = mix.members[b * run.bridges()[b].by_detector.size()].env->deck().grid;
-        std::fprintf(stderr, "shm_train: and %s, grid %dx%d of %.0f m\n", run.bridges()[b].net.c_str(), bg.cols,
-                     bg.rows, bg.cell_m);
-      }
-      if (mix.members.size() > 1) {
-        std::string shares;
-        for (std::size_t m = 0; m < mix.members.size(); ++m)
-          shares += (m ? ", " : "") + core::significant(100.0 * mix.env->share(m), 3) + " %";
-        std::fprintf(stderr, "shm_train: %zu envs (bridges x detectors), each episode's seed picks one: %s of the episodes\n",
-                     mix.members.size(), shares.c_str());
-      }
-      std::fprintf(stderr, "shm_train: %lld steps in rollouts of %lld -> %s%s\n", rounded, buffer, dir.c_str(),
-                   topts.resume ? " (resuming)" : "");
-      if (comm.size() > 1) std::fprintf(stderr, "shm_train: data-parallel over %d ranks\n", comm.size());
-    }
+    if (!quiet) describe(run, mix, seconds(), comm.size());
 
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
     std::optional<core::Progress> progress;
     std::int64_t firstSteps = -1;
     double lastEval = NAN;
@@ -190,31 +188,21 @@ int main(int argc, char** argv) {
       if (stopAfterSteps > 0 && log.steps - firstSteps >= stopAfterSteps) planned = true;
       return !planned;
     };
-    const rl::TrainResult res = rl::train(*mix.env, settings.ppo, topts, callback);
+    const rl::TrainResult res = rl::train(*mix.env, run.settings().ppo, topts, callback);
     if (progress) progress->finish();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (res.stopped) {
       std::fprintf(stderr, "shm_train: stopped at step %lld after %s; continue with: shm_train --resume %s\n",
-                   (long long)res.steps, core::formatDuration(wall).c_str(), dir.c_str());
+                   (long long)res.steps, core::formatDuration(seconds()).c_str(), dir.c_str());
       return planned ? 0 : 128 + g_signal.load();
     }
     if (!quiet)
       std::fprintf(stderr, "shm_train: %lld steps, %lld updates in %s; final eval mean reward %s; wrote %s\n",
-                   (long long)res.steps, (long long)res.updates, core::formatDuration(wall).c_str(),
+                   (long long)res.steps, (long long)res.updates, core::formatDuration(seconds()).c_str(),
                    res.last_eval.episodes.empty() ? "-" : fmt(res.last_eval.mean_reward).c_str(),
                    res.policy_path.c_str());
     return 0;
-  } catch (const core::Error& e) {
-    const int code = fail(e.what());
-    if (running && comm.size() > 1) comm.abort(code);
-    return code;
-  } catch (const std::bad_alloc&) {
-    const int code = fail("out of memory (std::bad_alloc) while setting up or training");
-    if (running && comm.size() > 1) comm.abort(code);
-    return code;
-  } catch (const std::exception& e) {  // a library's own exception (filesystem, say): one line too
-    const int code = fail(e.what());
-    if (running && comm.size() > 1) comm.abort(code);
-    return code;
-  }
+  }, [&] { return root || running; });
+  // A rank that failed alone would leave the others waiting in the next all-reduce.
+  if (code != 0 && code < 128 && running && comm.size() > 1) comm.abort(code);
+  return code;
 }

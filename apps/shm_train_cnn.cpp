@@ -10,6 +10,7 @@
 // epoch and a final line with the held-out accuracy, overall and per data set.
 
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "detect/cnn.hpp"
 #include "detect/dataset.hpp"
 #include "detect/photo_patches.hpp"
@@ -78,20 +79,28 @@ int main(int argc, char** argv) {
   if (!o.init.empty() && epochs->count() == 0) o.epochs = detect::kFineTuneEpochs;
 
   return apps::guard("shm_train_cnn", [&] {
+    // Each data set is staged and replaces its folder whole (core/output_dir.hpp): never mixed with
+    // an earlier set's files, never written into a user's folder.
     if (!makeDataset.empty()) {
-      detect::writeSyntheticDataset(makeDataset, images, seed, quiet);
+      core::OutputDir dir(makeDataset, "shm_train_cnn --make-dataset", "--make-dataset");
+      detect::writeSyntheticDataset(dir.staging().string(), images, seed, quiet);
+      dir.commit();
       std::cout << nlohmann::json{{"dataset", makeDataset}, {"images", images}, {"seed", seed}}.dump() << std::endl;
       return 0;
     }
     if (!makeTiles.empty()) {
-      const auto [pos, neg] = detect::writeTileDataset(makeTiles, frames, seed, o.tile_px, 12, quiet);
+      core::OutputDir dir(makeTiles, "shm_train_cnn --make-tiles", "--make-tiles");
+      const auto [pos, neg] = detect::writeTileDataset(dir.staging().string(), frames, seed, o.tile_px, 12, quiet);
+      dir.commit();
       std::cout << nlohmann::json{{"dataset", makeTiles}, {"frames", frames}, {"positive", pos}, {"negative", neg}, {"seed", seed}}.dump()
                 << std::endl;
       return 0;
     }
     if (!makePatches.empty()) {
-      const detect::PatchCounts n =
-          detect::writePhotoPatches(photos, makePatches, patch, kHoldoutStride, config::LimitsConfig{}.max_image_mb, quiet);
+      core::OutputDir dir(makePatches, "shm_train_cnn --make-patches", "--make-patches");
+      const detect::PatchCounts n = detect::writePhotoPatches(photos, dir.staging().string(), patch, kHoldoutStride,
+                                                              config::LimitsConfig{}.max_image_mb, quiet);
+      dir.commit();
       std::cout << nlohmann::json{{"dataset", makePatches},       {"photos", n.photos},
                                   {"patch_px", patch},            {"train_positive", n.train_positive},
                                   {"train_negative", n.train_negative}, {"heldout_positive", n.heldout_positive},

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "detect/detector.hpp"
 #include "experiment/env_factory.hpp"
+#include "experiment/training_folder.hpp"
 #include "rl/policy.hpp"
 #include "rl/policy_file.hpp"
 #include "rl/trainer.hpp"
@@ -219,7 +220,10 @@ py::dict train(const std::string& net, const std::string& config, const std::vec
   rl::TrainResult r;
   {
     py::gil_scoped_release release;
+    // The folder rule of shm_train: a user's folder is refused, a run's folder locked while in use.
+    experiment::TrainingFolder folder(out_dir, resume, "out_dir", true);
     experiment::EnvBundle bundle = experiment::makeEnv(settings, netOf(net, settings), opts);
+    folder.open();
     r = rl::train(*bundle.env, settings.ppo, t, cb);
   }
   py::dict d;

@@ -153,5 +153,95 @@ row extra 2 $B/shm_train --quiet --resume "$T/nothing"
 row extra 2 $B/shm_train --quiet --steps -5 --out "$O"
 row extra 2 $B/shm_train --quiet --checkpoint-every-s -1 --steps 10 --out "$O"
 
+# 8. Outputs: a user's folder is never touched, a full disk never ends in silence, a run folder in use
+#    is refused. Each function runs the tool, then checks the user's files; a harmed file is exit 99.
+U="$T/user"           # a folder of the user's own
+user_folder() {  # user_folder MARKER: U holds the user's files and a file named MARKER
+  rm -rf "$U"; mkdir -p "$U/src"
+  echo 'int main(){}' > "$U/src/main.c"; echo 'chapter 1' > "$U/thesis.txt"; echo '{}' > "$U/$1"
+}
+intact() {  # exit code $1 unless the user's files in U changed
+  local code=$1
+  [ "$(cat "$U/src/main.c" 2>/dev/null)" = 'int main(){}' ] && [ "$(cat "$U/thesis.txt" 2>/dev/null)" = 'chapter 1' ] || code=99
+  compgen -G "$T/.user.staging-*" >/dev/null && code=98
+  return $code
+}
+NONE_CFG=$(yaml none8 "${NOTRAFFIC}camera:\n  frame_px: 64\n")
+SURVEY="--config $NONE_CFG --policy lawnmower --cracks 1 --episodes 1"
+TINY=$(yaml tiny8 "${NOTRAFFIC}camera:\n  frame_px: 64\ncracks:\n  count: 2\nenv:\n  max_steps: 100\nppo:\n  hidden: [8, 8]\n  buffer: 32\n  minibatch: 16\n  epochs: 1\n")
+cosim_into_user() { user_folder "$1"; $C $SURVEY --out "$U"; intact $?; }
+report_into_user() { user_folder report.json; $B/shm_report --cells "$O.cells" --out "$U"; intact $?; }
+train_into_user() { user_folder policy.shmnn; $B/shm_train --quiet --config "$TINY" --steps 32 --eval-episodes 0 --out "$U"; intact $?; }
+dataset_into_user() { user_folder Positive; $B/shm_train_cnn --quiet --make-dataset "$U" --images 2; intact $?; }
+tiles_into_user() { user_folder Negative; $B/shm_train_cnn --quiet --make-tiles "$U" --frames 1; intact $?; }
+cosim_into_link() { user_folder summary.json; ln -sfn "$U" "$T/link8"; $C $SURVEY --out "$T/link8"; intact $?; }
+added_to_run() {  # a results folder the user then added a file to
+  rm -rf "$U"; $C $SURVEY --out "$U" 2>/dev/null || return 97
+  mkdir -p "$U/src"; echo 'int main(){}' > "$U/src/main.c"; echo 'chapter 1' > "$U/thesis.txt"
+  $C $SURVEY --out "$U"; intact $?
+}
+report_over_cosim() { rm -rf "$U"; $C $SURVEY --out "$U" 2>/dev/null || return 97; $B/shm_report --cells "$U" --out "$U"; }
+cosim_over_own() { rm -rf "$U"; $C $SURVEY --out "$U" 2>/dev/null && $C $SURVEY --out "$U" && [ -f "$U/summary.json" ]; }
+$C $SURVEY --out "$O.cells" 2>/dev/null
+row extra 2 cosim_into_user summary.json
+row extra 2 cosim_into_user shm_manifest.txt
+row extra 2 cosim_into_user episodes.csv
+row extra 2 report_into_user
+row extra 2 train_into_user
+row extra 2 dataset_into_user
+row extra 2 tiles_into_user
+row extra 2 cosim_into_link
+row extra 2 added_to_run
+row extra 2 report_over_cosim
+row extra 0 cosim_over_own
+
+# A full disk (a 1 MiB tmpfs, where this user may mount one) at every tool's outputs, and stdout to /dev/full.
+F="$T/full"
+mkdir -p "$F"
+if mount -t tmpfs -o size=1m tmpfs "$F" 2>/dev/null; then
+  trap 'umount "$F" 2>/dev/null; rm -rf "$T"' EXIT
+  fill() { rm -rf "${F:?}"/* "$F"/.[!.]* 2>/dev/null; head -c 900k /dev/zero > "$F/ballast"; }
+  left() {  # exit code $1 unless something but the ballast is left on the full disk
+    local code=$1
+    [ "$(ls -A "$F")" = ballast ] || code=96
+    return $code
+  }
+  full_cosim() { fill; $C $SURVEY --cracks 10 --out "$F/out"; left $?; }
+  full_record() { fill; $C $SURVEY --record "$F/v.mp4" --out "$O"; left $?; }
+  full_report() { fill; $B/shm_report --cells "$O.cells" --out "$F/report"; left $?; }
+  full_train() { fill; $B/shm_train --quiet --config "$TINY" --steps 32 --eval-episodes 0 --out "$F/run"; left $?; }
+  full_dataset() { fill; $B/shm_train_cnn --quiet --make-dataset "$F/set" --images 40; left $?; }
+  row extra 2 full_cosim
+  row extra 2 full_record
+  row extra 2 full_report
+  row extra 2 full_train
+  row extra 2 full_dataset
+fi
+row extra 2 sh -c "$B/shm_detect --quiet --dataset $O.cells/none 2>/dev/null; $B/shm_train_cnn --quiet --make-dataset $T/set8 --images 2 >/dev/full"
+row extra 2 sh -c "$B/shm_detect --quiet README.md >/dev/full"
+
+# Two training runs into one folder at once: the second is refused, naming the first's pid.
+two_trainers() {
+  rm -rf "$U"
+  $B/shm_train --quiet --config "$TINY" --steps 100000 --eval-episodes 0 --out "$U" 2>/dev/null &
+  local first=$!
+  while [ ! -f "$U/train_args.txt" ] && kill -0 $first 2>/dev/null; do sleep 0.1; done
+  $B/shm_train --quiet --resume "$U"
+  local code=$?
+  kill -INT $first; wait $first
+  return $code
+}
+two_resumes() {
+  $B/shm_train --quiet --resume "$U" --stop-after 100000 2>/dev/null &
+  local first=$!
+  sleep 1
+  $B/shm_train --quiet --resume "$U"
+  local code=$?
+  kill -INT $first; wait $first
+  return $code
+}
+row extra 2 two_trainers
+row extra 2 two_resumes
+
 echo "$held of $rows rows held"
 [ ${#failed[@]} -eq 0 ]

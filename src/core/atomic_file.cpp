@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 
+#include <fcntl.h>
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -12,6 +13,29 @@
 #include <filesystem>
 
 namespace shm::core {
+namespace {
+
+/// Writes all of `bytes` to `fd`; errno of the failure, or 0.
+int writeAll(int fd, const std::string& bytes) {
+  for (std::size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    if (n == 0) return ENOSPC;
+    done += std::size_t(n);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void writeFile(const std::string& path, const std::string& bytes, bool append) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (append ? O_APPEND : O_TRUNC), 0644);
+  if (fd < 0) throw Error("io", "cannot write " + path + ": " + std::strerror(errno));
+  const int err = writeAll(fd, bytes);
+  const int closed = ::close(fd) == 0 ? 0 : errno;
+  if (err || closed) throw Error("io", "cannot write " + path + ": " + std::strerror(err ? err : closed));
+}
 
 void writeFileAtomic(const std::string& path, const std::string& bytes) {
   namespace fs = std::filesystem;
@@ -24,15 +48,9 @@ void writeFileAtomic(const std::string& path, const std::string& bytes) {
     ::unlink(tmp.c_str());
     throw Error("io", what + " " + path + ": " + std::strerror(err));
   };
-  for (std::size_t done = 0; done < bytes.size();) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = errno;
-      ::close(fd);
-      fail("cannot write", err);
-    }
-    done += std::size_t(n);
+  if (const int err = writeAll(fd, bytes)) {
+    ::close(fd);
+    fail("cannot write", err);
   }
   // fsync before rename: otherwise a crash can leave the new name pointing at an empty file.
   // mkstemp creates the file private (0600); what this writes is ordinary data.

@@ -1,5 +1,6 @@
 #include "deck/crack_map.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/number_text.hpp"
 #include "core/raster.hpp"
@@ -64,11 +65,7 @@ std::string csvField(const std::string& s) {
 
 std::string num(double v, int digits = 3) { return core::fixed(v, digits); }
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw core::Error("deck", "cannot write " + path.string());
-}
+void writeText(const std::filesystem::path& path, const std::string& text) { core::writeFile(path.string(), text); }
 
 }  // namespace
 

@@ -1,9 +1,12 @@
 #include "deck/image.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include <filesystem>
 
 namespace shm::deck {
 
@@ -14,13 +17,18 @@ void writePng(const std::string& path, const Image& image) {
                      const_cast<std::uint8_t*>(image.data.data()));
   cv::Mat out = view;
   if (image.channels == 3) cv::cvtColor(view, out, cv::COLOR_RGB2BGR);  // OpenCV writes BGR
+  // Encoded in memory and written by core::writeFile: a full disk is an error naming the file, not
+  // libpng's own line on stderr and a cut file.
+  std::vector<uchar> bytes;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, out);
+    const std::string ext = std::filesystem::path(path).extension().string();
+    ok = cv::imencode(ext.empty() ? ".png" : ext, out, bytes);  // the format by its name, as imwrite picks it
   } catch (const cv::Exception& e) {
     throw core::Error("deck", "cannot write " + path + ": " + e.what());
   }
   if (!ok) throw core::Error("deck", "cannot write " + path);
+  core::writeFile(path, std::string(bytes.begin(), bytes.end()));
 }
 
 Image readImage(const std::string& path, int channels) {

@@ -97,6 +97,7 @@ MixBundle makeEnvMix(const std::vector<MixBridge>& bridges, const EnvOptions& op
   for (const MixBridge& b : bridges) {
     if (b.by_detector.empty()) throw core::Error("--bridge", "'" + b.net + "' has no detector to train with");
     const Feed f = feed(b.by_detector.front().traffic, b.net, opts);
+    m.first.push_back(m.members.size());
     for (const config::Settings& s : b.by_detector) {
       m.members.push_back(bundle(s, f));
       envs.push_back(m.members.back().env.get());

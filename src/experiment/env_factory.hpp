@@ -59,7 +59,11 @@ struct MixBridge {
 /// episode seed picks one, rl/env_mix.hpp). Destroy the mix first (declaration order does).
 struct MixBundle {
   std::vector<EnvBundle> members;  ///< bridge-major: bridges[0]'s detectors first
+  std::vector<std::size_t> first;  ///< per bridge: the index of its first member
   std::unique_ptr<rl::EnvMix> env;
+
+  /// The env of bridge `b`'s first detector.
+  const EnvBundle& bridge(std::size_t b) const { return members.at(first.at(b)); }
 };
 
 /// makeEnv for every bridge and detector, each bridge's traffic fed once (one SUMO run per bridge

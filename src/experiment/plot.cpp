@@ -89,7 +89,7 @@ std::string cellLabel(const nlohmann::json& run) {
          run.at("policy").get<std::string>();
 }
 
-void writePlots(OutputDir& dir, const nlohmann::json& runs) {
+void writePlots(core::OutputDir& dir, const nlohmann::json& runs) {
   std::vector<Bar> reward, time, found;
   for (const nlohmann::json& j : runs) {
     const std::string label = cellLabel(j);

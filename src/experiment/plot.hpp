@@ -3,7 +3,7 @@
 // with its 95 % interval, drawn with OpenCV so the main job needs no plotting package.
 
 #include "deck/image.hpp"
-#include "experiment/output_dir.hpp"
+#include "core/output_dir.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +28,6 @@ std::string cellLabel(const nlohmann::json& run);
 
 /// Writes plots/reward.png, plots/completion_time.png and plots/cracks_detected.png (the share
 /// of real cracks found) into `dir`, a bar per cell of `runs` (summary.json's array).
-void writePlots(OutputDir& dir, const nlohmann::json& runs);
+void writePlots(core::OutputDir& dir, const nlohmann::json& runs);
 
 }  // namespace shm::experiment

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 
@@ -41,6 +42,9 @@ void drawPolygon(cv::Mat& img, const core::Polygon& poly, double scale, const cv
 
 Recorder::Recorder(std::string path, double fps, int width_px)
     : impl_(std::make_unique<Impl>()), path_(std::move(path)) {
+  // FFmpeg's own log lines (a cut file's "moov atom not found") stay out of the tool's one line;
+  // OpenCV reads this once, at its first use of FFmpeg. A user's own setting is kept.
+  setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);
   impl_->fps = fps;
   impl_->width = width_px;
   const std::filesystem::path p = std::filesystem::absolute(path_);
@@ -54,7 +58,7 @@ Recorder::Recorder(std::string path, double fps, int width_px)
   if (probe < 0)
     throw core::Error("--record", "cannot write '" + path_ + "': folder '" + folder.string() + "' is not writable");
   close(probe);
-  onSignal_ = std::make_unique<RemoveOnSignal>(partial_);
+  onSignal_ = std::make_unique<core::RemoveOnSignal>(partial_);
 }
 
 Recorder::~Recorder() {
@@ -103,15 +107,29 @@ void Recorder::frame(const env::InspectionEnv& env) {
   ++frames_;
 }
 
-void Recorder::commit() {
+void Recorder::finish() {
+  if (finished_) return;
   if (!impl_->writer.isOpened()) throw core::Error("record", "no frames were recorded for '" + path_ + "'");
   impl_->writer.release();
+  // The encoder reports no failed write (a full disk cuts the file short, without its index): the
+  // finished file is opened again and must hold every frame.
+  cv::VideoCapture check(partial_, cv::CAP_FFMPEG);
+  const double stored = check.isOpened() ? check.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
+  check.release();
+  if (std::lround(stored) != frames_)
+    throw core::Error("record", "cannot write '" + path_ + "': the video holds " + std::to_string(std::lround(stored)) +
+                                    " of its " + std::to_string(frames_) + " frames (is the disk full?)");
+  finished_ = true;
+}
+
+void Recorder::commit() {
+  finish();
   std::error_code ec;
   std::filesystem::rename(partial_, path_, ec);
   if (ec) throw core::Error("record", "cannot write '" + path_ + "': " + ec.message());
 }
 
-void writeCrackMap(OutputDir& dir, const std::string& name, const env::InspectionEnv& env,
+void writeCrackMap(core::OutputDir& dir, const std::string& name, const env::InspectionEnv& env,
                    const env::EpisodeResult& result, const std::string& net, const config::GeoConfig& geo) {
   const traffic::NetLocation loc = traffic::readNetLocation(net);
   const env::EpisodeState& st = env.state();

@@ -6,8 +6,8 @@
 
 #include "env/inspection_env.hpp"
 #include "env/run_episode.hpp"
-#include "experiment/output_dir.hpp"
-#include "experiment/remove_on_signal.hpp"
+#include "core/output_dir.hpp"
+#include "core/remove_on_signal.hpp"
 
 #include <memory>
 #include <string>
@@ -25,7 +25,9 @@ public:
 
   /// Adds the env's current state as one frame; the deck backdrop is redrawn when a new episode starts.
   void frame(const env::InspectionEnv& env);
-  /// Finishes the video and moves it to its path; throws core::Error("record", ...) on failure.
+  /// Finishes the video and checks that the file holds every frame: core::Error("record", ...) if not.
+  void finish();
+  /// Finishes the video if need be and moves it to its path; core::Error("record", ...) on failure.
   void commit();
   int frames() const { return frames_; }
 
@@ -33,14 +35,15 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string path_, partial_;
-  std::unique_ptr<RemoveOnSignal> onSignal_;  ///< the partial video goes if the run is interrupted
+  std::unique_ptr<core::RemoveOnSignal> onSignal_;  ///< the partial video goes if the run is interrupted
   int frames_ = 0;
+  bool finished_ = false;  ///< finish() found the file whole
 };
 
 /// Writes the crack map of the env's last episode (`result`) into the staged folder `name` of `dir`:
 /// crack_map.png, detections.csv, detections.geojson, survey.geojson and a crop per detection. The
 /// GeoJSON is placed by the projection of `net` (the env's net), else by `geo`.
-void writeCrackMap(OutputDir& dir, const std::string& name, const env::InspectionEnv& env,
+void writeCrackMap(core::OutputDir& dir, const std::string& name, const env::InspectionEnv& env,
                    const env::EpisodeResult& result, const std::string& net, const config::GeoConfig& geo);
 
 }  // namespace shm::experiment

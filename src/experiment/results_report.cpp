@@ -2,7 +2,7 @@
 
 #include "core/error.hpp"
 #include "experiment/claims.hpp"
-#include "experiment/output_dir.hpp"
+#include "core/output_dir.hpp"
 #include "experiment/report.hpp"
 
 #include <fstream>
@@ -38,7 +38,7 @@ std::vector<nlohmann::json> readJsonLines(const fs::path& file) {
 
 void writeReport(const ReportInputs& in, const fs::path& out) {
   const ReportCells cells(in.cells);
-  OutputDir dir(out, "report.json");
+  core::OutputDir dir(out, "shm_report");
   dir.writeText("tables/table3_detectors.md", detectorsTable(in.detectors, in.bench));
   for (const std::string& d : reportDetectors()) {
     const std::string name = d == "cnn" ? "CNN" : "Canny";

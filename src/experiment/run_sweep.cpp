@@ -3,7 +3,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "experiment/failure.hpp"
-#include "experiment/output_dir.hpp"
+#include "core/output_dir.hpp"
 #include "experiment/plot.hpp"
 #include "experiment/recorder.hpp"
 #include "experiment/report.hpp"
@@ -19,29 +19,30 @@ namespace fs = std::filesystem;
 namespace shm::experiment {
 namespace {
 
-/// The video's file: inside --out it is staged with the rest, so it arrives with them.
-std::unique_ptr<Recorder> makeRecorder(const std::string& record, const fs::path& out, OutputDir& dir) {
+/// The video's file: inside --out it is staged with the rest, so it arrives with them (`inside`).
+std::unique_ptr<Recorder> makeRecorder(const std::string& record, const fs::path& out, core::OutputDir& dir,
+                                       bool& inside) {
   const fs::path rel = fs::weakly_canonical(fs::absolute(record)).lexically_relative(fs::weakly_canonical(fs::absolute(out)));
-  const bool inside = !rel.empty() && *rel.begin() != "..";
+  inside = !rel.empty() && *rel.begin() != "..";
   return std::make_unique<Recorder>(inside ? dir.stage(rel.string()).string() : record);
 }
 
 /// The staging folder, made by rank 0 and joined by the others; a failure on rank 0 fails all.
-OutputDir stagingFor(const fs::path& out, const dist::Communicator& comm) {
-  std::optional<OutputDir> dir;
+core::OutputDir stagingFor(const fs::path& out, const dist::Communicator& comm) {
+  std::optional<core::OutputDir> dir;
   std::string staging;
   try {
-    if (comm.rank() == 0) staging = dir.emplace(out).staging().string();
+    if (comm.rank() == 0) staging = dir.emplace(out, "shm_cosim").staging().string();
   } catch (...) {
     staging = "!" + encodeFailure(std::current_exception());
   }
   comm.broadcast(staging);
   if (staging.starts_with("!")) rethrowFailure(staging.substr(1));
-  return dir ? std::move(*dir) : OutputDir::join(out, staging);
+  return dir ? std::move(*dir) : core::OutputDir::join(out, staging);
 }
 
 /// This rank's cells as {"cell", "summary", "csv"} (csv for inspection cells only).
-nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, OutputDir& dir,
+nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, core::OutputDir& dir,
                        std::unique_ptr<Recorder>& recorder, size_t& cells) {
   const bool root = comm.rank() == 0;
   auto mine = [&](size_t cell) { return int(cell % size_t(comm.size())) == comm.rank(); };
@@ -99,16 +100,17 @@ std::string cellName(const CellSpec& c) {
 
 void runSweep(const SweepPlan& plan, const dist::Communicator& comm, const fs::path& out) {
   const bool root = comm.rank() == 0;
-  OutputDir dir = stagingFor(out, comm);
+  core::OutputDir dir = stagingFor(out, comm);
   // A failure is kept so that every rank still reaches the gather below instead of leaving the
   // others waiting.
   nlohmann::json local;
   std::string error;
   size_t cells = 0;
   std::unique_ptr<Recorder> recorder;
+  bool videoInside = false;
   try {
     // The video's folder is checked before anything runs.
-    if (!plan.record.empty() && root && plan.duration_s <= 0) recorder = makeRecorder(plan.record, out, dir);
+    if (!plan.record.empty() && root && plan.duration_s <= 0) recorder = makeRecorder(plan.record, out, dir, videoInside);
     local = runMine(plan, comm, dir, recorder, cells);
   } catch (...) {
     error = encodeFailure(std::current_exception());
@@ -140,15 +142,19 @@ void runSweep(const SweepPlan& plan, const dist::Communicator& comm, const fs::p
       tables += tablesMarkdownRow(c["summary"]);
     }
   }
+  // The video is finished first and moved to its name last, beside the rest of the results: a
+  // failure anywhere leaves neither it nor --out.
+  if (recorder) recorder->finish();
   if (plan.duration_s <= 0) {
     dir.writeText("episodes.csv", csv);
     dir.writeText("tables.md", tables);
     writePlots(dir, runs);
-    if (recorder) recorder->commit();
   }
   nlohmann::json summary = {{"tool", "shm_cosim " SHM_VERSION}, {"runs", runs}};
   dir.writeText("summary.json", summary.dump(2) + "\n");
+  if (recorder && videoInside) recorder->commit();
   dir.commit();
+  if (recorder && !videoInside) recorder->commit();
 }
 
 }  // namespace shm::experiment

@@ -174,8 +174,8 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
                                    "' (a resumed run stays in its directory)");
   dir_ = resume ? fs::path(place.resume) : fs::path(place.out);
   if (dir_.empty()) throw core::Error("--out", "an output directory is required");
+  folder_.emplace(dir_, resume, resume ? "--resume" : "--out", rank == 0);
   if (resume) {
-    if (!fs::is_directory(dir_)) throw core::Error("--resume", "'" + place.resume + "' is not a directory");
     const std::vector<std::string> stored = readArgsFile(dir_ / kArgsFile);
     // Flags given with --resume must repeat the stored ones (the defaults of --traffic and
     // --traffic-record aside, which a bare `--resume DIR` also carries).
@@ -184,9 +184,6 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
       throw core::Error("--resume", "'" + place.resume + "' was trained with: " + joined(stored) +
                                         " (given: " + joined(tokens) + ")");
     args_ = TrainingArgs::fromTokens(stored, (dir_ / kArgsFile).string());
-  } else if (fs::exists(dir_ / "checkpoint.shmnn")) {
-    throw core::Error("--out", "'" + place.out + "' already holds a training run; continue it with --resume " +
-                                   place.out + " or choose another directory");
   }
 
   if (args_.steps.empty()) throw core::Error("--steps", "required (environment steps to train)");
@@ -239,10 +236,8 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   if (restart_) train_.resume = false;
 }
 
-void TrainingRun::store() const {
-  std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec) throw core::Error("--out", "cannot create '" + dir_.string() + "': " + ec.message());
+void TrainingRun::store() {
+  folder_->open();
   if (!train_.resume) writeArgsFile(dir_ / kArgsFile, args_.tokens());
 }
 

@@ -6,9 +6,11 @@
 
 #include "experiment/settings.hpp"
 #include "experiment/env_factory.hpp"
+#include "experiment/training_folder.hpp"
 #include "rl/trainer.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,8 +53,9 @@ public:
   /// core::Error whose `where` is the flag at fault ("--steps", "--resume", ...). Writes nothing.
   TrainingRun(const TrainingArgs& given, const RunPlace& place, double checkpoint_every_s, int ranks, int rank);
 
-  /// Creates the folder and stores the arguments (atomically) unless the run is a resume.
-  void store() const;
+  /// Creates and locks the folder (TrainingFolder::open) and stores the arguments (atomically)
+  /// unless the run is a resume.
+  void store();
 
   /// The settings of the first bridge with the first detector (the PPO settings of the run).
   const Settings& settings() const { return settings_; }
@@ -70,11 +73,12 @@ public:
   /// A --resume that found no checkpoint: the run starts again from its stored settings.
   bool restart() const { return restart_; }
 
-  static constexpr const char* kArgsFile = "train_args.txt";
+  static constexpr const char* kArgsFile = TrainingFolder::kArgsFile;
 
 private:
   TrainingArgs args_;
   std::filesystem::path dir_;
+  std::optional<TrainingFolder> folder_;  ///< checked, and locked, before anything is built
   Settings settings_;
   std::string net_;
   std::vector<MixBridge> bridges_;

@@ -1,5 +1,6 @@
 #include "rl/training_log.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/number_text.hpp"
 
@@ -29,16 +30,10 @@ void start(const fs::path& path, const std::string& header, bool resume, std::in
       if (end != line.c_str() && *end == ',' && update <= keep_upto) body += line + "\n";
     }
   }
-  std::ofstream out(path, std::ios::trunc);
-  out << body;
-  if (!out) throw core::Error("train", "cannot write '" + path.string() + "'");
+  core::writeFile(path.string(), body);
 }
 
-void append(const fs::path& path, const std::string& line) {
-  std::ofstream out(path, std::ios::app);
-  out << line << "\n";
-  if (!out) throw core::Error("train", "cannot write '" + path.string() + "'");
-}
+void append(const fs::path& path, const std::string& line) { core::writeFile(path.string(), line + "\n", true); }
 
 }  // namespace
 

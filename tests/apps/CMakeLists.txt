@@ -12,3 +12,15 @@ target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 shm_add_test(test_shm_detect SOURCES test_shm_detect.cpp)
 target_compile_definitions(test_shm_detect PRIVATE SHM_DETECT="$<TARGET_FILE:app_shm_detect>")
 add_dependencies(test_shm_detect app_shm_detect)
+
+# A full disk at every output site (write_fault.cpp through LD_PRELOAD, which a sanitized build's
+# runtime does not allow in front of it).
+if(NOT SHM_SANITIZE)
+  add_library(shm_write_fault MODULE write_fault.cpp)
+  target_link_libraries(shm_write_fault PRIVATE ${CMAKE_DL_LIBS})
+  shm_add_test(test_write_faults SOURCES test_write_faults.cpp)
+  target_compile_definitions(test_write_faults PRIVATE SHM_WRITE_FAULT="$<TARGET_FILE:shm_write_fault>"
+    SHM_COSIM="$<TARGET_FILE:shm_cosim>" SHM_TRAIN="$<TARGET_FILE:shm_train>"
+    SHM_TRAIN_CNN="$<TARGET_FILE:app_shm_train_cnn>" SHM_DETECT="$<TARGET_FILE:app_shm_detect>")
+  add_dependencies(test_write_faults shm_write_fault shm_cosim shm_train app_shm_train_cnn app_shm_detect)
+endif()

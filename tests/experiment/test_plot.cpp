@@ -79,7 +79,7 @@ TEST_CASE("a sweep's plots land in --out/plots on commit", "[experiment]") {
     cell.episodes.push_back(e);
   }
   {
-    experiment::OutputDir dir(out);
+    core::OutputDir dir(out, "test");
     const nlohmann::json run = experiment::summaryJson(cell);
     experiment::writePlots(dir, nlohmann::json::array({run, run}));
     CHECK_FALSE(std::filesystem::exists(out / "plots"));

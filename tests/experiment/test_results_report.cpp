@@ -61,6 +61,6 @@ TEST_CASE("report: every table file and report.json with the cells and the claim
   // A rerun replaces its own earlier report; a folder of other files is refused.
   ex::writeReport(in, dir / "report");
   write(dir / "other.txt", "x");
-  CHECK_THROWS_WITH(ex::writeReport(in, dir), Catch::Contains("holds files but no report.json"));
+  CHECK_THROWS_WITH(ex::writeReport(in, dir), Catch::Contains("holds files that no shm_report run wrote"));
   fs::remove_all(dir);
 }

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "experiment/training_run.hpp"
 
 #include <algorithm>
@@ -50,26 +51,57 @@ TEST_CASE("training arguments round-trip through their stored tokens", "[experim
 TEST_CASE("a training run turns its arguments into trainer options, and a resume takes the stored ones", "[experiment]") {
   const fs::path d = scratch("run");
   const TrainingArgs a = tiny(d);
-  TrainingRun run(a, {(d / "out").string(), ""}, 300, 2, 0);
-  CHECK(run.settings().ppo.epochs == 3);
-  CHECK(run.updateSteps() == 128);     // 64 a rank, 2 ranks
-  CHECK(run.roundedSteps() == 1024);
-  CHECK(run.trainOptions().eval_every == 128);  // a tenth of the run, at least one update
-  CHECK(run.trainOptions().checkpoint_every == 0);
-  CHECK(run.trainOptions().checkpoint_every_s == 300);
-  CHECK(run.trainOptions().seed == 9);
-  CHECK_FALSE(run.restart());
-  run.store();
-  CHECK(fs::is_regular_file(d / "out" / TrainingRun::kArgsFile));
+  {
+    TrainingRun run(a, {(d / "out").string(), ""}, 300, 2, 0);
+    CHECK(run.settings().ppo.epochs == 3);
+    CHECK(run.updateSteps() == 128);     // 64 a rank, 2 ranks
+    CHECK(run.roundedSteps() == 1024);
+    CHECK(run.trainOptions().eval_every == 128);  // a tenth of the run, at least one update
+    CHECK(run.trainOptions().checkpoint_every == 0);
+    CHECK(run.trainOptions().checkpoint_every_s == 300);
+    CHECK(run.trainOptions().seed == 9);
+    CHECK_FALSE(run.restart());
+    run.store();
+    CHECK(fs::is_regular_file(d / "out" / TrainingRun::kArgsFile));
+    // While it lives its folder is locked: a second run into it is refused.
+    CHECK_THROWS_WITH(TrainingRun(TrainingArgs{}, {"", (d / "out").string()}, 60, 1, 0),
+                      Catch::Contains("in use by another process"));
+  }
 
   // A bare resume takes the stored arguments; with no checkpoint yet it is a restart.
-  TrainingRun again(TrainingArgs{}, {"", (d / "out").string()}, 60, 1, 0);
-  CHECK(again.settings().ppo.epochs == 3);
-  CHECK(again.restart());
-  CHECK_FALSE(again.trainOptions().resume);
+  {
+    TrainingRun again(TrainingArgs{}, {"", (d / "out").string()}, 60, 1, 0);
+    CHECK(again.settings().ppo.epochs == 3);
+    CHECK(again.restart());
+    CHECK_FALSE(again.trainOptions().resume);
+  }
   TrainingArgs other = a;
   other.seed = "10";
   CHECK_THROWS_WITH(TrainingRun(other, {"", (d / "out").string()}, 60, 1, 0), Catch::Contains("was trained with"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("a run never writes into a user's folder, and a failed one takes its own folder with it", "[experiment]") {
+  const fs::path d = scratch("folder");
+  const TrainingArgs a = tiny(d);
+  fs::create_directories(d / "mine");
+  std::ofstream(d / "mine" / "policy.shmnn") << "my policy";
+  CHECK_THROWS_WITH(TrainingRun(a, {(d / "mine").string(), ""}, 300, 1, 0), Catch::Contains("no shm_train run wrote"));
+  std::ifstream mine(d / "mine" / "policy.shmnn");
+  CHECK(std::string(std::istreambuf_iterator<char>(mine), {}) == "my policy");
+
+  try {
+    TrainingRun run(a, {(d / "new").string(), ""}, 300, 1, 0);
+    run.store();
+    CHECK(fs::is_regular_file(d / "new" / shm::core::kManifest));
+    throw std::runtime_error("the run fails before its first checkpoint");
+  } catch (const std::runtime_error&) {
+  }
+  CHECK_FALSE(fs::exists(d / "new"));
+
+  // A folder the run made and left before its first checkpoint is its own: a new run may replace it.
+  { TrainingRun(a, {(d / "again").string(), ""}, 300, 1, 0).store(); }
+  CHECK_NOTHROW(TrainingRun(a, {(d / "again").string(), ""}, 300, 1, 0));
   fs::remove_all(d);
 }
 

@@ -9,7 +9,7 @@
 
 #include <filesystem>
 
-namespace shm::experiment {
+namespace shm::core {
 
 class RemoveOnSignal {
 public:
@@ -27,4 +27,4 @@ private:
 /// Removes `path` and, if it is a folder, everything in it, with signal-safe system calls only.
 void removeTreeSignalSafe(const char* path);
 
-}  // namespace shm::experiment
+}  // namespace shm::core

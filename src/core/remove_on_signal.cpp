@@ -1,4 +1,4 @@
-#include "experiment/remove_on_signal.hpp"
+#include "core/remove_on_signal.hpp"
 
 #include <atomic>
 #include <csignal>
@@ -10,7 +10,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-namespace shm::experiment {
+namespace shm::core {
 namespace {
 
 constexpr int kSlots = 16;
@@ -106,4 +106,4 @@ RemoveOnSignal::~RemoveOnSignal() {
   if (slot_ >= 0) g_slots[slot_].state.store(kFree, std::memory_order_release);
 }
 
-}  // namespace shm::experiment
+}  // namespace shm::core
