@@ -195,18 +195,18 @@ row extra 2 added_to_run
 row extra 2 report_over_cosim
 row extra 0 cosim_over_own
 
-# A full disk (a 1 MiB tmpfs, where this user may mount one) at every tool's outputs, and stdout to /dev/full.
+# A full disk (a 1 MiB tmpfs filled to its last block, where this user may mount one) at every tool's outputs, and stdout to /dev/full.
 F="$T/full"
 mkdir -p "$F"
 if mount -t tmpfs -o size=1m tmpfs "$F" 2>/dev/null; then
   trap 'umount "$F" 2>/dev/null; rm -rf "$T"' EXIT
-  fill() { rm -rf "${F:?}"/* "$F"/.[!.]* 2>/dev/null; head -c 900k /dev/zero > "$F/ballast"; }
+  fill() { rm -rf "${F:?}"/* "$F"/.[!.]* 2>/dev/null; cat /dev/zero > "$F/ballast" 2>/dev/null; }  # every block taken
   left() {  # exit code $1 unless something but the ballast is left on the full disk
     local code=$1
     [ "$(ls -A "$F")" = ballast ] || code=96
     return $code
   }
-  full_cosim() { fill; $C $SURVEY --cracks 10 --out "$F/out"; left $?; }
+  full_cosim() { fill; $C --config "$NONE_CFG" --policy lawnmower --cracks 10 --episodes 1 --out "$F/out"; left $?; }
   full_record() { fill; $C $SURVEY --record "$F/v.mp4" --out "$O"; left $?; }
   full_report() { fill; $B/shm_report --cells "$O.cells" --out "$F/report"; left $?; }
   full_train() { fill; $B/shm_train --quiet --config "$TINY" --steps 32 --eval-episodes 0 --out "$F/run"; left $?; }
@@ -217,8 +217,10 @@ if mount -t tmpfs -o size=1m tmpfs "$F" 2>/dev/null; then
   row extra 2 full_train
   row extra 2 full_dataset
 fi
-row extra 2 sh -c "$B/shm_detect --quiet --dataset $O.cells/none 2>/dev/null; $B/shm_train_cnn --quiet --make-dataset $T/set8 --images 2 >/dev/full"
-row extra 2 sh -c "$B/shm_detect --quiet README.md >/dev/full"
+$B/shm_train_cnn --quiet --make-dataset "$T/set8" --images 4 >/dev/null
+row extra 2 sh -c "$B/shm_detect --quiet --dataset $T/set8 >/dev/full"
+row extra 2 sh -c "$B/shm_detect --quiet --detector cnn $T/set8/Positive/00001.png >/dev/full"
+row extra 2 sh -c "$B/shm_cosim --help >/dev/full"
 
 # Two training runs into one folder at once: the second is refused, naming the first's pid.
 two_trainers() {
