@@ -2,7 +2,7 @@
 # Regenerates results/: the paper's Table III (detectors), Tables IV and V (false cracks x cars, Canny
 # and CNN), the same tables over traffic density, the figures (reward convergence, detection and time
 # per scheme, time/pauses/skips against density, PPO against the lawnmower plan), one episode video,
-# a crack map and results/README.md. Independent runs go to parallel processes (libsumo is one
+# a crack map, results/README.md and the headline table of README.md. Independent runs go to parallel processes (libsumo is one
 # simulation per process); a line per finished run shows the progress and the ETA.
 #
 #   scripts/make_results.sh                # the full suite, about 30-60 minutes on 2 cores
@@ -144,4 +144,6 @@ stage="$WORK/stage"
 mkdir -p "$OUT"
 for d in tables figures data; do rm -rf "$OUT/$d.old"; [[ -d "$OUT/$d" ]] && mv "$OUT/$d" "$OUT/$d.old"; mv "$stage/$d" "$OUT/$d"; rm -rf "$OUT/$d.old"; done
 for f in "$stage"/*; do [[ -f "$f" ]] && mv "$f" "$OUT/"; done
+# README.md's headline table comes from the results it describes (only those in the repository).
+if [[ "$OUT" -ef "$ROOT/results" ]]; then "$PY" "$ROOT/scripts/results_report.py" --report "$OUT/data" --readme "$ROOT/README.md"; fi
 echo "make_results.sh: wrote $OUT in $(( $(date +%s) - start )) s" >&2
