@@ -11,19 +11,21 @@
 
 namespace shm::deck {
 
-struct Camera {
-  double altitude_m = 50.0;   ///< height above the deck, m
-  double fov_rad = M_PI / 2;  ///< full field of view across the square frame, rad
-  double footprint_m = 100.0; ///< side of the square footprint on the deck, m
-  double gsd_m = 100.0 / 512; ///< ground sample distance, m per pixel
-  int frame_px = 512;         ///< frame side, pixels
-};
-
 /// Footprint side on flat ground for a nadir camera: 2 h tan(fov / 2), m.
 double footprintSide(double altitude_m, double fov_rad);
 
 /// Field of view that gives a footprint of `footprint_m` from `altitude_m`: 2 atan(f / 2h), rad.
 double fieldOfView(double footprint_m, double altitude_m);
+
+/// A nadir camera. A default one is what makeCamera makes of the default configs
+/// (config::UavConfig, config::CameraConfig).
+struct Camera {
+  double altitude_m = config::UavConfig{}.altitude_m;     ///< height above the deck, m
+  double footprint_m = config::UavConfig{}.scan_range_m;  ///< side of the square footprint on the deck, m
+  int frame_px = config::CameraConfig{}.frame_px;         ///< frame side, pixels
+  double fov_rad = fieldOfView(footprint_m, altitude_m);  ///< full field of view across the square frame, rad
+  double gsd_m = footprint_m / frame_px;                  ///< ground sample distance, m per pixel
+};
 
 /// The camera from the configs: field of view from camera.fov_deg, or when that is 0 from the
 /// scan range at the altitude; GSD = footprint / frame_px. The settings follow their config

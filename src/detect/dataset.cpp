@@ -22,12 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool isImage(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
-}
-
 std::string contents(const fs::path& dir) {
   std::vector<std::string> names;
   std::error_code ec;
@@ -59,7 +53,7 @@ void addClass(const fs::path& root, const char* cls, bool crack, std::vector<Sam
   std::error_code ec;
   std::vector<std::string> paths;
   for (const auto& e : fs::directory_iterator(dir, ec))
-    if (isImage(e.path())) {
+    if (isImageName(e.path())) {
       requireRegular(e);
       paths.push_back(e.path().string());
     }
@@ -130,6 +124,20 @@ std::array<std::uint32_t, 2> headerSize(const std::vector<std::uint8_t>& b) {
 }
 
 }  // namespace
+
+bool isImageName(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+}
+
+void createClassFolders(const std::string& dir) {
+  for (const char* cls : {"Positive", "Negative"}) {
+    std::error_code ec;
+    fs::create_directories(fs::path(dir) / cls, ec);
+    if (ec) throw core::Error("dataset", "cannot create " + (fs::path(dir) / cls).string() + ": " + ec.message());
+  }
+}
 
 std::vector<Sample> listDataset(const std::string& dir) {
   std::error_code ec;

@@ -5,6 +5,7 @@
 #include "config/limits.hpp"
 #include "deck/image.hpp"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,13 @@ struct Sample {
   std::string path;
   bool crack = false;  ///< from Positive/
 };
+
+/// Whether `path` names an image a set may hold: extension png, jpg or jpeg, in any case.
+bool isImageName(const std::filesystem::path& path);
+
+/// Creates DIR/Positive and DIR/Negative (and DIR) for a set about to be written. Throws
+/// core::Error("dataset", ...) naming the folder and the system's reason when one cannot be made.
+void createClassFolders(const std::string& dir);
 
 /// Every image of DIR/Positive and DIR/Negative (extensions png, jpg, jpeg, any case), sorted by
 /// path within each class, positives first. Throws core::Error("dataset", ...) naming the folder

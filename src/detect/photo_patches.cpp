@@ -8,7 +8,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -18,12 +17,6 @@ namespace shm::detect {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool isImageName(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
-}
 
 // Image files of a folder by stem, sorted by name.
 std::map<std::string, fs::path> imagesIn(const fs::path& dir) {
@@ -49,12 +42,7 @@ PatchCounts writePhotoPatches(const std::string& dir, const std::string& out, in
   if (heldout_stride < 2) throw core::Error("dataset", "the held-out stride must be at least 2, got " + std::to_string(heldout_stride));
   const auto photos = imagesIn(fs::path(dir) / "images");
   const auto masks = imagesIn(fs::path(dir) / "masks");
-  for (const char* part : {"train", "heldout"})
-    for (const char* cls : {"Positive", "Negative"}) {
-      std::error_code ec;
-      fs::create_directories(fs::path(out) / part / cls, ec);
-      if (ec) throw core::Error("dataset", "cannot create " + (fs::path(out) / part / cls).string() + ": " + ec.message());
-    }
+  for (const char* part : {"train", "heldout"}) createClassFolders((fs::path(out) / part).string());
   PatchCounts n;
   core::Progress progress("patches", double(photos.size()), quiet);
   const int half = patch_px / 4, margin = patch_px / 8, step = patch_px / 2;

@@ -6,6 +6,7 @@
 #include "deck/camera.hpp"
 #include "deck/deck_model.hpp"
 #include "deck/surface.hpp"
+#include "detect/dataset.hpp"
 #include "detect/detector.hpp"
 
 #include <algorithm>
@@ -90,11 +91,7 @@ std::pair<int, int> writeTileDataset(const std::string& dir, int frames, std::ui
                                      bool quiet) {
   namespace fs = std::filesystem;
   if (frames < 1) throw core::Error("dataset", "--frames must be at least 1, got " + std::to_string(frames));
-  for (const char* cls : {"Positive", "Negative"}) {
-    std::error_code ec;
-    fs::create_directories(fs::path(dir) / cls, ec);
-    if (ec) throw core::Error("dataset", "cannot create " + (fs::path(dir) / cls).string() + ": " + ec.message());
-  }
+  createClassFolders(dir);
   int pos = 0, neg = 0;
   core::Progress progress("tiles", frames, quiet);
   for (int f = 0; f < frames; ++f) {

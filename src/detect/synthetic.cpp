@@ -7,6 +7,7 @@
 #include "deck/crack.hpp"
 #include "deck/false_crack.hpp"
 #include "deck/paint.hpp"
+#include "detect/dataset.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -138,11 +139,7 @@ deck::Image makeCloseUp(bool crack, std::uint64_t seed, std::uint64_t index) {
 void writeSyntheticDataset(const std::string& dir, int images, std::uint64_t seed, bool quiet) {
   namespace fs = std::filesystem;
   if (images < 2) throw core::Error("dataset", "--images must be at least 2 (one per class), got " + std::to_string(images));
-  for (const char* cls : {"Positive", "Negative"}) {
-    std::error_code ec;
-    fs::create_directories(fs::path(dir) / cls, ec);
-    if (ec) throw core::Error("dataset", "cannot create " + (fs::path(dir) / cls).string() + ": " + ec.message());
-  }
+  createClassFolders(dir);
   const int positives = (images + 1) / 2;
   core::Progress progress("dataset", images, quiet);
   for (int i = 0; i < images; ++i) {

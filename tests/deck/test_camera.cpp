@@ -14,6 +14,16 @@ TEST_CASE("paper camera: 100 m scan range at 50 m is a 90 degree field of view",
   CHECK(c.frame_px == 512);
 }
 
+TEST_CASE("a default camera is the default configs' camera, and follows them", "[deck]") {
+  const Camera d;
+  const Camera c = makeCamera(config::UavConfig{}, config::CameraConfig{});
+  CHECK(d.altitude_m == c.altitude_m);
+  CHECK(d.footprint_m == c.footprint_m);
+  CHECK(d.frame_px == c.frame_px);
+  CHECK(d.fov_rad == c.fov_rad);
+  CHECK(d.gsd_m == c.gsd_m);
+}
+
 TEST_CASE("footprint follows the altitude for a configured field of view", "[deck]") {
   config::UavConfig uav;
   config::CameraConfig cam;

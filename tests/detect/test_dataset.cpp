@@ -178,3 +178,20 @@ TEST_CASE("splits are disjoint, interleaved per class and cover the set", "[dete
   CHECK(test[1].path == "p5");
   CHECK(test[2].path == "n0");
 }
+
+TEST_CASE("image names are png, jpg or jpeg in any case", "[detect]") {
+  for (const char* name : {"a.png", "dir/b.JPG", "c.Jpeg", "d.tar.png"}) CHECK(detect::isImageName(name));
+  for (const char* name : {"a.gif", "png", "b.png.txt", "c.", ".jpgx"}) CHECK_FALSE(detect::isImageName(name));
+}
+
+TEST_CASE("class folders are created for a set to be written, and a blocked one is named", "[detect]") {
+  const fs::path d = freshDir("shm_detect_ds_classes");
+  detect::createClassFolders((d / "new" / "set").string());
+  CHECK(fs::is_directory(d / "new" / "set" / "Positive"));
+  CHECK(fs::is_directory(d / "new" / "set" / "Negative"));
+  detect::createClassFolders((d / "new" / "set").string());  // folders already there: nothing to do
+  std::ofstream(d / "blocked").put('x');                     // a file where the set's folder would go
+  CHECK_THAT(errorOf([&] { detect::createClassFolders((d / "blocked").string()); }),
+             Catch::Contains("cannot create " + (d / "blocked" / "Positive").string()));
+  fs::remove_all(d);
+}
