@@ -3,10 +3,14 @@
 // Checker to settings built in code (config::validate). Downstream code trusts the structs.
 
 #include "core/checker.hpp"
+#include "core/input_file.hpp"
+#include "core/quote.hpp"
 #include "config/reader.hpp"
 #include "config/settings.hpp"
 
-#include <fstream>
+#include <yaml-cpp/depthguard.h>
+
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -223,19 +227,79 @@ Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOri
   return s;
 }
 
-/// Throws for a key given twice in one mapping: yaml-cpp would keep the first silently.
-void rejectDuplicateKeys(const YAML::Node& node, const std::string& origin, const std::string& path) {
-  if (node.IsSequence())
-    for (const auto& item : node) rejectDuplicateKeys(item, origin, path);
-  if (!node.IsMap()) return;
-  std::map<std::string, int> lines;
-  for (const auto& kv : node) {
-    const std::string key = path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar();
-    const int line = kv.first.Mark().line + 1;
-    if (auto [it, fresh] = lines.emplace(key, line); !fresh)
-      throw core::Error("config", origin + ":" + std::to_string(line) + ": duplicate key '" + key + "' (first given at line " +
-                                      std::to_string(it->second) + ")");
-    rejectDuplicateKeys(kv.second, origin, key);
+// A config is a few hundred nodes nested three levels; these bounds are far past any real one. The
+// node count is taken with aliases expanded: each alias repeats its anchor's nodes, so nine levels
+// of ten aliases each ("billion laughs") are 10^9 nodes to walk from a file of a few hundred bytes.
+constexpr long kMaxYamlNodes = 100000;
+constexpr int kMaxYamlDepth = 64;
+
+/// The walk over a parsed document that refuses duplicate keys, alias bombs and deep nesting.
+class DocumentCheck {
+public:
+  explicit DocumentCheck(const std::string& origin) : origin_(origin) {}
+
+  void walk(const YAML::Node& node, const std::string& path, int depth) {
+    if (++nodes_ > kMaxYamlNodes)
+      throw core::Error("config", origin_ + ": more than " + std::to_string(kMaxYamlNodes) +
+                                      " YAML nodes with its aliases expanded (a config has a few hundred): an alias "
+                                      "bomb, or anchors repeated far too often");
+    if (depth > kMaxYamlDepth)
+      throw core::Error("config", at(node) + ": YAML nested more than " + std::to_string(kMaxYamlDepth) +
+                                      " levels deep" + (path.empty() ? "" : " under " + core::quoted(path)) +
+                                      " (a config nests 3 levels)");
+    if (node.IsSequence())
+      for (const auto& item : node) walk(item, path, depth + 1);
+    if (!node.IsMap()) return;
+    // yaml-cpp would keep the first of a key given twice in one mapping, silently.
+    std::map<std::string, int> lines;
+    for (const auto& kv : node) {
+      const std::string key = path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar();
+      const int line = kv.first.Mark().line + 1;
+      if (auto [it, fresh] = lines.emplace(key, line); !fresh)
+        throw core::Error("config", origin_ + ":" + std::to_string(line) + ": duplicate key " + core::quoted(key) +
+                                        " (first given at line " + std::to_string(it->second) + ")");
+      walk(kv.second, key, depth + 1);
+    }
+  }
+
+private:
+  std::string at(const YAML::Node& n) const {
+    return n.Mark().line >= 0 ? origin_ + ":" + std::to_string(n.Mark().line + 1) : origin_;
+  }
+
+  const std::string& origin_;
+  long nodes_ = 0;
+};
+
+/// Throws for a duplicate key, an alias bomb or nesting past kMaxYamlDepth in `node`.
+void checkDocument(const YAML::Node& node, const std::string& origin) { DocumentCheck(origin).walk(node, "", 0); }
+
+// YAML ends a plain key at 1024 characters, so a longer one reads as a syntax error ("illegal map
+// value"): the real cause, when the error's line starts with such a key.
+std::string longKeyHint(const std::string& yaml, int line) {
+  std::size_t begin = 0;
+  for (int i = 0; i < line; ++i) {
+    begin = yaml.find('\n', begin);
+    if (begin == std::string::npos) return "";
+    ++begin;
+  }
+  const std::size_t eol = std::min(yaml.find('\n', begin), yaml.size());
+  const std::size_t start = yaml.find_first_not_of(' ', begin);
+  const std::size_t colon = yaml.find(':', start);
+  if (start >= eol || colon >= eol || colon - start <= 1024) return "";
+  return " (the key there is " + std::to_string(colon - start) + " bytes; a YAML key ends at 1024)";
+}
+
+/// `yaml` parsed; a syntax error or nesting past the parser's own depth limit names origin:line.
+YAML::Node parseYaml(const std::string& yaml, const std::string& origin) {
+  try {
+    return YAML::Load(yaml);
+  } catch (const YAML::DeepRecursion& e) {
+    throw core::Error("config", origin + ":" + std::to_string(e.mark.line + 1) + ": YAML nested " +
+                                    std::to_string(e.depth()) + " levels deep, past the parser's limit (a config nests 3 levels)");
+  } catch (const YAML::ParserException& e) {
+    throw core::Error("config", origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg +
+                                    longKeyHint(yaml, e.mark.line));
   }
 }
 
@@ -248,9 +312,13 @@ void applyOverrides(YAML::Node& root, const std::vector<Override>& overrides, Ov
     YAML::Node value;
     try {
       value = YAML::Load(o.value);
+    } catch (const YAML::DeepRecursion& e) {
+      throw core::Error("config", o.flag + ": YAML nested " + std::to_string(e.depth()) +
+                                      " levels deep, past the parser's limit, in " + core::quoted(o.value));
     } catch (const YAML::Exception&) {
-      throw core::Error("config", o.flag + ": cannot parse '" + o.value + "'");
+      throw core::Error("config", o.flag + ": cannot parse " + core::quoted(o.value));
     }
+    checkDocument(value, o.flag);
     // yaml-cpp's operator= assigns through a handle; reset() rebinds it to walk down the path.
     YAML::Node cur = root;
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -277,26 +345,15 @@ void collectLeaves(const YAML::Node& node, const std::string& path, const std::s
   }
 }
 
-/// The text of `path`; core::Error("config") when it cannot be read.
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw core::Error("config", "cannot read '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+/// The text of `path`; core::Error("config") when it is no regular file or over the config cap.
+std::string readText(const std::string& path) { return core::readInputFile(path, "config", core::kMaxConfigBytes); }
 
 /// `yaml` parsed as a top-level mapping (null as an empty one), duplicates rejected.
 YAML::Node parseRoot(const std::string& yaml, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw core::Error("config", origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  YAML::Node root = parseYaml(yaml, origin);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw core::Error("config", origin + ": must be a YAML mapping at the top level");
-  rejectDuplicateKeys(root, origin, "");
+  checkDocument(root, origin);
   return root;
 }
 

@@ -1,9 +1,13 @@
 #include "config/reader.hpp"
 
 #include "core/checker.hpp"
+#include "core/quote.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace shm::config {
@@ -63,9 +67,9 @@ void Reader::number(const std::string& key, double& out, double lo, double hi, b
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    fail(key, "= '" + n.Scalar() + "' is not a number");
+    fail(key, "= " + core::quoted(n.Scalar()) + " is not a number");
   }
-  if (!core::inRange(v, lo, hi, loOpen, hiOpen)) fail(key, "= " + n.Scalar() + " is out of range " + core::rangeText(lo, hi, loOpen, hiOpen));
+  if (!core::inRange(v, lo, hi, loOpen, hiOpen)) fail(key, "= " + core::clipped(n.Scalar()) + " is out of range " + core::rangeText(lo, hi, loOpen, hiOpen));
   out = v;
 }
 
@@ -76,10 +80,10 @@ void Reader::integer(const std::string& key, int& out, int lo, int hi) {
   try {
     v = n.as<long long>();
   } catch (const YAML::Exception&) {
-    fail(key, "= '" + n.Scalar() + "' is not an integer");
+    fail(key, "= " + core::quoted(n.Scalar()) + " is not an integer");
   }
   if (v < lo || v > hi)
-    fail(key, "= " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail(key, "= " + core::clipped(n.Scalar()) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   out = int(v);
 }
 
@@ -87,9 +91,15 @@ void Reader::unsigned64(const std::string& key, std::uint64_t& out) {
   YAML::Node n = scalar(key);
   if (!n || n.IsNull()) return;
   const std::string& s = n.Scalar();
-  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19)
-    fail(key, "= '" + s + "' is not a non-negative integer");
-  out = std::stoull(s);
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+    fail(key, "= " + core::quoted(s) + " is not a non-negative integer");
+  // Digits only, so no sign or space: a value past the type is the one way strtoull can fail.
+  errno = 0;
+  const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
+  if (errno == ERANGE)
+    fail(key, "= " + core::clipped(s) + " is out of range [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+                  "] (2^64 - 1 is the largest)");
+  out = v;
 }
 
 void Reader::boolean(const std::string& key, bool& out) {
@@ -98,7 +108,7 @@ void Reader::boolean(const std::string& key, bool& out) {
   try {
     out = n.as<bool>();
   } catch (const YAML::Exception&) {
-    fail(key, "= '" + n.Scalar() + "' is not true or false");
+    fail(key, "= " + core::quoted(n.Scalar()) + " is not true or false");
   }
 }
 
@@ -135,9 +145,9 @@ void Reader::integers(const std::string& key, std::vector<int>& out, int lo, int
   for (const auto& s : items) {
     char* end = nullptr;
     const long v = std::strtol(s.c_str(), &end, 10);
-    if (end == s.c_str() || *end != '\0') fail(key, "has '" + s + "', not an integer");
+    if (end == s.c_str() || *end != '\0') fail(key, "has " + core::quoted(s) + ", not an integer");
     if (v < lo || v > hi)
-      fail(key, "has " + s + ", out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      fail(key, "has " + core::clipped(s) + ", out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     out.push_back(int(v));
   }
 }
@@ -149,7 +159,7 @@ void Reader::choiceIndex(const std::string& key, int& out, const std::vector<std
   if (it == names.end()) {
     std::string list;
     for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
-    fail(key, "= '" + n.Scalar() + "' must be one of " + list);
+    fail(key, "= " + core::quoted(n.Scalar()) + " must be one of " + list);
   }
   out = int(it - names.begin());
 }
@@ -161,12 +171,16 @@ void Reader::finish() const {
     if (known_.count(key)) continue;
     std::string best;
     size_t bestD = SIZE_MAX;
+    const size_t near = std::max<size_t>(3, key.size() / 2);
     for (const auto& k : known_) {
-      const size_t d = editDistance(key, k);
+      // The length difference bounds the distance from below: a key far longer than every known
+      // one (a pasted blob) suggests nothing, and is not compared letter by letter.
+      const size_t gap = key.size() > k.size() ? key.size() - k.size() : k.size() - key.size();
+      const size_t d = gap > near ? gap : editDistance(key, k);
       if (d < bestD) bestD = d, best = k;
     }
-    std::string msg = "unknown key '" + full(key) + "'";
-    if (!best.empty() && bestD <= std::max<size_t>(3, key.size() / 2)) msg += " (did you mean '" + full(best) + "'?)";
+    std::string msg = "unknown key " + core::quoted(full(key));
+    if (!best.empty() && bestD <= near) msg += " (did you mean '" + full(best) + "'?)";
     else if (!best.empty()) msg += " (known here: " + [&] {
       std::string l;
       for (const auto& k : known_) l += (l.empty() ? "" : ", ") + k;

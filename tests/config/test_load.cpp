@@ -3,12 +3,14 @@
 #include "config/settings.hpp"
 #include "core/error.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <string>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 using namespace shm::config;
@@ -183,4 +185,60 @@ TEST_CASE("a file's keys become overrides laid over another file, each named by 
   CHECK_THROWS_WITH(fileOverrides(top), Contains("duplicate key 'uav.altitude_m'"));
   std::remove(top.c_str());
   CHECK_THROWS_WITH(fileOverrides(top), Contains("cannot read"));
+}
+
+TEST_CASE("an alias bomb is refused fast, naming the file", "[config]") {
+  // Nine levels of nine aliases: 9^9 = 3.9e8 nodes once expanded, from a few hundred bytes.
+  std::string yaml = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 9; ++i) {
+    yaml += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 9; ++j) yaml += std::string(j ? ", " : "") + "*a" + std::to_string(i - 1);
+    yaml += "]\n";
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string e = errorOf(yaml);
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+  CHECK_THAT(e, Contains("config: test.yaml: more than 100000 YAML nodes with its aliases expanded"));
+  // A few aliases, as a config may use them, are fine.
+  CHECK(parseSettings("uav:\n  max_speed_mps: &v 10\ncamera:\n  noise_sigma: *v\n").camera.noise_sigma == 10.0);
+}
+
+TEST_CASE("deep nesting names the file, the line and the depth", "[config]") {
+  std::string deep;
+  for (int i = 0; i < 100; ++i) deep += std::string(size_t(2 * i), ' ') + "k" + std::to_string(i) + ":\n";
+  CHECK_THAT(errorOf(deep), Contains("test.yaml:66: YAML nested more than 64 levels deep under 'k0.k1."));
+  // Past the parser's own limit the parser stops: its depth is named, not a syntax error.
+  const std::string e = errorOf(std::string(5000, '['));
+  CHECK_THAT(e, Contains("test.yaml:1: YAML nested 500 levels deep, past the parser's limit"));
+  CHECK_THAT(errorOf("", {{"seed", std::string(5000, '['), "--seed"}}), Contains("--seed: YAML nested 500 levels deep"));
+}
+
+TEST_CASE("a seed takes every 64-bit value, and one past it names the range", "[config]") {
+  CHECK(parseSettings("seed: 18446744073709551615\n").seed == 18446744073709551615ULL);
+  CHECK_THAT(errorOf("seed: 18446744073709551616\n"),
+             Contains("seed = 18446744073709551616 is out of range [0, 18446744073709551615]"));
+  CHECK_THAT(errorOf("seed: -1\n"), Contains("seed = '-1' is not a non-negative integer"));
+}
+
+TEST_CASE("a huge value or key is quoted cut, with its size and key", "[config]") {
+  const std::string big(3'000'000, 'x');
+  const std::string e = errorOf("traffic:\n  density: " + big + "\n");
+  CHECK_THAT(e, Contains("test.yaml:2: traffic.density = '" + std::string(200, 'x') + "...' (3000000 bytes) must be one of"));
+  CHECK(e.size() < 500);
+  const std::string k = errorOf("traffic:\n  " + std::string(1000, 'x') + ": 1\n");
+  CHECK_THAT(k, Contains("unknown key 'traffic." + std::string(192, 'x') + "...' (1008 bytes)"));
+  CHECK(k.size() < 800);
+  // Past 1024 characters YAML reads no key at all: the syntax error names the length.
+  CHECK_THAT(errorOf("traffic:\n  " + big + ": 1\n"),
+             Contains("test.yaml:2: YAML syntax error: illegal map value (the key there is 3000000 bytes; a YAML key ends at 1024)"));
+}
+
+TEST_CASE("a config that is a FIFO or a device is refused without reading it", "[config]") {
+  const std::string fifo = "/tmp/shm_config_fifo.yaml";
+  std::remove(fifo.c_str());
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(loadSettings(fifo), Contains("config: cannot read '" + fifo + "': a FIFO (named pipe), not a regular file"));
+  std::remove(fifo.c_str());
+  CHECK_THROWS_WITH(loadSettings("/dev/zero"), Contains("a character device, not a regular file"));
+  CHECK_THROWS_WITH(fileOverrides("/dev/urandom"), Contains("a character device, not a regular file"));
 }
