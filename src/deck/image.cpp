@@ -1,6 +1,7 @@
 #include "deck/image.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -24,8 +25,14 @@ void writePng(const std::string& path, const Image& image) {
 }
 
 Image readImage(const std::string& path, int channels) {
-  const cv::Mat m = cv::imread(path, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
-  if (m.empty()) throw core::Error("deck", "cannot read image " + path);
+  const std::string file = core::readInputFile(path, "deck", core::kMaxResultBytes);
+  cv::Mat m;
+  try {
+    m = cv::imdecode(cv::_InputArray(file.data(), int(file.size())), channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    m.release();  // a decoder that throws is reported like one that returns nothing
+  }
+  if (m.empty()) throw core::Error("deck", "cannot read image " + path + ": the decoder rejected it");
   cv::Mat rgb = m;
   if (channels == 3) cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
   Image img(rgb.cols, rgb.rows, channels);

@@ -1,6 +1,8 @@
 #include "detect/dataset.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/number_text.hpp"
 #include "core/size_limit.hpp"
 #include "detect/cv_view.hpp"
 
@@ -12,9 +14,7 @@
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 
 namespace shm::detect {
 
@@ -144,20 +144,10 @@ std::vector<Sample> listDataset(const std::string& dir) {
 }
 
 deck::Image loadSample(const std::string& path, int side, double max_image_mb) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (fs::exists(st) && !fs::is_regular_file(st)) throw core::Error("dataset", "cannot read image " + path + ": not a regular file");
-  const std::uintmax_t file_bytes = fs::file_size(path, ec);
-  if (!ec && double(file_bytes) > max_image_mb * 1e6) {
-    std::ostringstream s;
-    s.precision(3);
-    s << "cannot read image " << path << ": the file is " << double(file_bytes) / 1e6 << " MB, over limits.max_image_mb = "
-      << max_image_mb;
-    throw core::Error("dataset", s.str());
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::Error("dataset", "cannot read image " + path);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The file is held to the decoded limit too: a compressed image is smaller than its pixels.
+  const std::string file = core::readInputFile(path, "dataset", std::uint64_t(std::min(max_image_mb * 1e6, 9e18)),
+                                               "limits.max_image_mb = " + core::significant(max_image_mb, 3));
+  const std::vector<std::uint8_t> bytes(file.begin(), file.end());
   if (const std::string why = containerProblem(bytes); !why.empty())
     throw core::Error("dataset", "cannot read image " + path + ": " + why);
   const auto [w, h] = headerSize(bytes);

@@ -1,11 +1,12 @@
 #include "experiment/results_report.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "experiment/claims.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/report.hpp"
 
-#include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -13,17 +14,17 @@ namespace shm::experiment {
 
 std::vector<nlohmann::json> readSummaryRuns(const fs::path& dir) {
   const fs::path file = dir / "summary.json";
-  std::ifstream in(file);
-  if (!in) throw core::Error("report", "cannot read " + file.string() + ": give a folder a shm_cosim run wrote (--out)");
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw core::Error("report", "cannot read " + file.string() + ": give a folder a shm_cosim run wrote (--out)");
+  const nlohmann::json j = nlohmann::json::parse(core::readInputFile(file.string(), "report", core::kMaxResultBytes), nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("runs") || !j["runs"].is_array())
     throw core::Error("report", file.string() + " is not a shm_cosim summary (an object with a \"runs\" array)");
   return j["runs"].get<std::vector<nlohmann::json>>();
 }
 
 std::vector<nlohmann::json> readJsonLines(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw core::Error("report", "cannot read " + file.string());
+  std::istringstream in(core::readInputFile(file.string(), "report", core::kMaxResultBytes));
   std::vector<nlohmann::json> out;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "experiment/sweep.hpp"
 #include "rl/seeds.hpp"
 
@@ -9,7 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <sstream>
 
 namespace shm::experiment {
 namespace {
@@ -52,8 +53,9 @@ std::string joined(const std::vector<std::string>& t) {
 }
 
 std::vector<std::string> readArgsFile(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw core::Error("--resume", "no run to resume: cannot read '" + path.string() + "'");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw core::Error("--resume", "no run to resume: cannot read '" + path.string() + "'");
+  std::istringstream in(core::readInputFile(path.string(), "--resume", core::kMaxConfigBytes));
   std::vector<std::string> t;
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) t.push_back(line);
@@ -192,19 +194,18 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   if (args_.steps.empty()) throw core::Error("--steps", "required (environment steps to train)");
   const long long steps = parseCount(args_.steps, "--steps", 1);
   const std::vector<config::Override> o = overrides(args_);
-  if (!args_.config.empty() && !fs::is_regular_file(args_.config))
-    throw core::Error("--config", "cannot read '" + args_.config + "'");
+  if (!args_.config.empty()) core::checkInputFile(args_.config, "--config");
   const std::vector<std::string> kinds = detectors(args_.detector);
   settings_ = experiment::loadSettings(args_.config, withDetector(o, kinds.front()));
   net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
-  if (!fs::is_regular_file(net_)) throw core::Error("--net", "cannot read '" + net_ + "'");
+  core::checkInputFile(net_, "--net");
   bridges_.push_back({net_, perDetector(args_.config, {}, o, kinds)});
   for (const std::string& file : args_.bridges) {
-    if (!fs::is_regular_file(file)) throw core::Error("--bridge", "cannot read '" + file + "'");
+    core::checkInputFile(file, "--bridge");
     MixBridge b{"", perDetector(args_.config, config::fileOverrides(file), o, kinds)};
     b.net = b.by_detector.front().net;
     if (b.net.empty()) throw core::Error("--bridge", "'" + file + "' names no net: add its key 'net'");
-    if (!fs::is_regular_file(b.net)) throw core::Error("--bridge", "'" + file + "': cannot read net '" + b.net + "'");
+    core::checkInputFile(b.net, "--bridge " + file + ": net");
     bridges_.push_back(std::move(b));
   }
   try {

@@ -3,10 +3,9 @@
 #include "core/atomic_file.hpp"
 #include "core/bytes.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
-#include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 namespace shm::nn {
@@ -158,15 +157,6 @@ std::string firstDifference(const NetDesc& file, const NetDesc& net, std::size_t
   return "";
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw fileError(path, "cannot open: " + std::string(std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw fileError(path, "read error");
-  return ss.str();
-}
-
 }  // namespace
 
 std::uint64_t fnv1a(const char* data, std::size_t size) {
@@ -210,7 +200,7 @@ void saveModel(const std::string& path, const std::vector<const Sequential<T>*>&
 template <class T>
 void loadModel(const std::string& path, const std::vector<Sequential<T>*>& nets, AdamState<T>* adam,
                std::string* extra) {
-  const std::string bytes = readFile(path);
+  const std::string bytes = core::readInputFile(path, "model", core::kMaxModelBytes);
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
     throw fileError(path, "not an SHMNN parameter file (bad magic)");
   Reader r(bytes, path);

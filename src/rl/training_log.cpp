@@ -1,6 +1,7 @@
 #include "rl/training_log.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/number_text.hpp"
 
 #include <cstdio>
@@ -19,7 +20,7 @@ std::string num(double v) { return core::significant(v, 9); }
 void start(const fs::path& path, const std::string& header, bool resume, std::int64_t keep_upto) {
   std::string body = header + "\n";
   if (resume && fs::exists(path)) {
-    std::ifstream in(path);
+    std::istringstream in(core::readInputFile(path.string(), "train", core::kMaxResultBytes));
     std::string line;
     std::getline(in, line);
     while (std::getline(in, line)) {

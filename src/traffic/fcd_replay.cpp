@@ -1,6 +1,7 @@
 #include "traffic/fcd_replay.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "traffic/bridge_geometry.hpp"
 #include "traffic/xml_scan.hpp"
 
@@ -31,7 +32,7 @@ VehicleSize classDefault(std::string_view vclass) {
 std::map<std::string, VehicleSize> readVehicleSizes(const std::vector<std::string>& files) {
   std::map<std::string, VehicleSize> sizes{{"DEFAULT_VEHTYPE", {5.0, 1.8}}};
   for (const auto& file : files) {
-    const std::string text = readTextFile(file, "fcd");
+    const std::string text = core::readInputFile(file, "fcd", core::kMaxFcdBytes);
     XmlScanner scan(text);
     XmlTag tag;
     try {
@@ -71,7 +72,7 @@ FcdReplay::FcdReplay(const std::string& fcd, const core::BridgeGeometry& deck, d
   // The sidecar is read when it is there: a plain FCD file of SUMO's default type needs none.
   if (type_files.empty() && std::filesystem::exists(vehicleSizesPath(fcd))) type_files.push_back(vehicleSizesPath(fcd));
   const auto sizes = readVehicleSizes(type_files);
-  const std::string text = readTextFile(fcd, "fcd");
+  const std::string text = core::readInputFile(fcd, "traffic.fcd_input", core::kMaxFcdBytes);
   XmlScanner scan(text);
   XmlTag tag;
   const auto here = [&] { return fcd + ":" + std::to_string(scan.line()) + ": "; };

@@ -1,9 +1,9 @@
 #include "traffic/net_file.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "traffic/xml_scan.hpp"
 
-#include <fstream>
 
 namespace shm::traffic {
 
@@ -22,27 +22,13 @@ void requireNetRoot(const std::string& text, const std::string& path) {
 }  // namespace
 
 void checkNetFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::Error("net", "cannot read '" + path + "'");
   // The root element follows the XML declaration and netconvert's configuration comment, which
-  // lists every option: read until the first element or 1 MB, whichever comes first.
-  std::string head;
-  char buf[65536];
-  while (head.size() < (1u << 20) && in.read(buf, sizeof buf).gcount() > 0) {
-    head.append(buf, size_t(in.gcount()));
-    XmlScanner scan(head);
-    XmlTag tag;
-    try {
-      if (scan.next(tag)) break;
-    } catch (const core::Error&) {
-      // A tag or comment cut by the buffer end: read more.
-    }
-  }
-  requireNetRoot(head, path);
+  // lists every option: 1 MB holds them.
+  requireNetRoot(core::readInputHead(path, "net", 1u << 20), path);
 }
 
 std::vector<NetEdge> readNetEdges(const std::string& path) {
-  const std::string text = readTextFile(path, "net");
+  const std::string text = core::readInputFile(path, "net", core::kMaxNetBytes);
   requireNetRoot(text, path);
   std::vector<NetEdge> edges;
   XmlScanner scan(text);

@@ -1,6 +1,7 @@
 #include "traffic/net_location.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "traffic/net_file.hpp"
 #include "traffic/xml_scan.hpp"
 
@@ -46,7 +47,7 @@ NetLocation parseNetLocation(const std::string& text, const std::string& origin)
 
 NetLocation readNetLocation(const std::string& path) {
   checkNetFile(path);
-  return parseNetLocation(readTextFile(path, "net"), path);
+  return parseNetLocation(core::readInputFile(path, "net", core::kMaxNetBytes), path);
 }
 
 }  // namespace shm::traffic

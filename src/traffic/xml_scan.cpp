@@ -1,10 +1,9 @@
 #include "traffic/xml_scan.hpp"
 
 #include "core/error.hpp"
+#include "core/quote.hpp"
 
 #include <charconv>
-#include <fstream>
-#include <sstream>
 
 namespace shm::traffic {
 
@@ -129,20 +128,11 @@ std::string xmlEscape(std::string_view text) {
   return out;
 }
 
-std::string readTextFile(const std::string& path, const std::string& where) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::Error(where, "cannot read '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw core::Error(where, "cannot read '" + path + "'");
-  return ss.str();
-}
-
 double parseNumber(std::string_view text, std::string_view what, const std::string& where) {
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || ptr != text.data() + text.size())
-    throw core::Error(where, std::string(what) + " '" + std::string(text) + "' is not a number");
+    throw core::Error(where, std::string(what) + " " + core::quoted(text) + " is not a number");
   return v;
 }
 

@@ -45,8 +45,6 @@ private:
 std::string xmlUnescape(std::string_view raw);
 /// Escapes & < > " for an attribute value.
 std::string xmlEscape(std::string_view text);
-/// The whole file; throws core::Error(where, "cannot read '<path>'").
-std::string readTextFile(const std::string& path, const std::string& where);
 /// Parses a decimal number of an attribute; throws core::Error(where, ...) naming it.
 double parseNumber(std::string_view text, std::string_view what, const std::string& where);
 

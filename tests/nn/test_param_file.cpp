@@ -127,7 +127,7 @@ TEST_CASE("every kind of bad parameter file gives a one-line model error naming 
   saveParams(good.string(), net);
   const std::string bytes = slurp(good);
 
-  expectLoadError(dir / "missing.shmnn", other, "cannot open");
+  expectLoadError(dir / "missing.shmnn", other, "No such file or directory");
 
   std::string b = bytes;
   b[0] = 'X';

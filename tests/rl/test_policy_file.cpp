@@ -20,6 +20,6 @@ TEST_CASE("a saved policy loads back into the same networks and refuses another 
   const ActorCritic<float> loaded = loadPolicy(path, 25, 5, {16, 16});
   CHECK(loaded.flatParams() == model.flatParams());
   CHECK_THROWS_WITH(loadPolicy(path, 25, 5, {32}), Catch::Contains("architecture mismatch"));
-  CHECK_THROWS_WITH(loadPolicy((d / "missing.shmnn").string(), 25, 5, {16, 16}), Catch::Contains("cannot open"));
+  CHECK_THROWS_WITH(loadPolicy((d / "missing.shmnn").string(), 25, 5, {16, 16}), Catch::Contains("cannot read"));
   fs::remove_all(d);
 }

@@ -26,5 +26,5 @@ TEST_CASE("net file check: a netconvert net passes, others fail with one line", 
   CHECK_THROWS_WITH(traffic::checkNetFile(other), "net: '" + other + "' is not a SUMO network");
   tt::writeFile(other, "plain text");
   CHECK_THROWS_WITH(traffic::checkNetFile(other), "net: '" + other + "' is not a SUMO network");
-  CHECK_THROWS_WITH(traffic::checkNetFile((dir / "none.xml").string()), "net: cannot read '" + (dir / "none.xml").string() + "'");
+  CHECK_THROWS_WITH(traffic::checkNetFile((dir / "none.xml").string()), "net: cannot read '" + (dir / "none.xml").string() + "': No such file or directory");
 }

@@ -35,5 +35,5 @@ TEST_CASE("net location: a malformed netOffset or a non-net is named", "[traffic
   CHECK_THROWS_WITH(traffic::parseNetLocation("<routes/>", "r.xml"), "net: 'r.xml' is not a SUMO network");
   const auto dir = tt::freshDir("netlocation");
   CHECK_THROWS_WITH(traffic::readNetLocation((dir / "none.xml").string()),
-                    "net: cannot read '" + (dir / "none.xml").string() + "'");
+                    "net: cannot read '" + (dir / "none.xml").string() + "': No such file or directory");
 }
