@@ -2,12 +2,16 @@
 // faster than TraCI), one simulation per process, which libsumo itself reports (isLoaded).
 #include <libsumo/libsumo.h>
 
+#include "core/stderr_capture.hpp"
 #include "traffic/sumo/deck_search.hpp"
 #include "traffic/sumo/net_calls.hpp"
+#include "traffic/sumo/sumo_call.hpp"
 #include "traffic/sumo/sumo_client.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
+#include <stdexcept>
 
 namespace shm::traffic::sumo {
 namespace {
@@ -19,8 +23,8 @@ class LibsumoClient final : public NetCalls<Edge, Lane, VehicleType, Vehicle> {
 public:
   const char* name() const override { return "libsumo"; }
   bool running() const override { return Simulation::isLoaded(); }
-  void start(const std::vector<std::string>& cmd) override { Simulation::start(cmd); }
-  void load(const std::vector<std::string>& args) override { Simulation::load(args); }
+  void start(const std::vector<std::string>& cmd) override { quietly([&] { Simulation::start(cmd); }); }
+  void load(const std::vector<std::string>& args) override { quietly([&] { Simulation::load(args); }); }
   void close() noexcept override {
     try {
       if (Simulation::isLoaded()) Simulation::close();
@@ -98,6 +102,24 @@ public:
   }
 
 private:
+  // SUMO prints its loading errors itself (Xerces' XML errors one line each) before it throws: they
+  // are caught and folded into the exception's one line. On success what it printed (warnings the
+  // quiet options let through) goes on to stderr as it would have.
+  template <class Fn>
+  static void quietly(Fn&& fn) {
+    core::StderrCapture capture;
+    try {
+      fn();
+    } catch (const std::exception& e) {
+      const std::string said = core::foldLines(capture.finish());
+      const std::string first = firstLine(e.what());
+      if (said.empty() || said.find(first) != std::string::npos) throw std::runtime_error(said.empty() ? first : said);
+      throw std::runtime_error(first + " (SUMO: " + said + ")");
+    }
+    const std::string said = capture.finish();
+    std::fputs(said.c_str(), stderr);
+  }
+
   std::vector<LaneGeom> lanes_;
   std::vector<Candidate> candidates_;
   std::set<std::string> parked_;

@@ -1,6 +1,7 @@
 #include "traffic/sumo/step_watchdog.hpp"
 
 #include "core/number_text.hpp"
+#include "core/stderr_capture.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 
 #include <errno.h>  // program_invocation_short_name
+#include <unistd.h>
 
 namespace shm::traffic::sumo {
 namespace {
@@ -66,8 +68,9 @@ void StepWatchdog::watch() {
     if (elapsed_s <= allowed_s) continue;
     const std::string line = std::string(program_invocation_short_name) + ": traffic: " +
                              hangMessage(client, step_.load(), t_s_.load(), allowed_s, limit_s_) + "\n";
-    std::fputs(line.c_str(), stderr);
+    // To the real stderr even while SUMO's own output is being captured (core/stderr_capture.hpp).
     std::fflush(stderr);
+    [[maybe_unused]] const ssize_t written = ::write(core::consoleFd(), line.data(), line.size());
     // The blocked call cannot be unwound. 2: the tools' exit code for a failed backend (apps/cli.hpp);
     // at_quick_exit handlers remove the run's staging folder.
     std::quick_exit(2);

@@ -8,7 +8,9 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <numbers>
 #include <set>
 
@@ -101,10 +103,27 @@ TEST_CASE("bad input: missing net, non-net file, unknown bridge edge give one-li
     }
   };
   const std::string missing = (dir / "missing.net.xml").string();
-  oneLine([&] { traffic::sumo::startEmbedded(shortRun(), {missing, 1, {}}); }, "net: cannot read '" + missing + "'");
+  oneLine([&] { traffic::sumo::startEmbedded(shortRun(), {missing, 1, {}}); }, "net: cannot read '" + missing + "': No such file or directory");
   const std::string routes = (dir / "r.rou.xml").string();
   tt::writeFile(routes, "<routes><vType id='car'/></routes>");
   oneLine([&] { traffic::sumo::startEmbedded(shortRun(), {routes, 1, {}}); }, "net: '" + routes + "' is not a SUMO network");
+  {
+    // A net SUMO's XML parser rejects prints its errors itself: they come folded into the one line.
+    std::ifstream in(tt::straightBridgeNet(dir));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("</edge>"), 7, "</edg>");
+    const std::string bad = (dir / "bad.net.xml").string();
+    tt::writeFile(bad, text);
+    try {
+      traffic::sumo::startEmbedded(shortRun(), {bad, 1, {}});
+      FAIL("no error");
+    } catch (const core::Error& e) {
+      const std::string msg = e.what();
+      CHECK_THAT(msg, Catch::StartsWith("traffic: SUMO could not load " + bad + ": "));
+      CHECK_THAT(msg, Catch::Contains("expected end of tag 'edge'"));
+      CHECK(msg.find('\n') == std::string::npos);
+    }
+  }
   const std::string net = tt::straightBridgeNet(dir);
   auto cfg = shortRun();
   cfg.bridge_edges = {"bc", "nope"};
