@@ -6,6 +6,7 @@
 
 #include "experiment/settings.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "detect/detector.hpp"
 #include "experiment/env_factory.hpp"
 #include "rl/policy.hpp"
@@ -19,6 +20,7 @@
 
 #include <chrono>
 #include <memory>
+#include <stdexcept>
 
 namespace py = pybind11;
 using namespace shm;
@@ -45,7 +47,7 @@ py::array_t<std::int8_t> maskArray(const rl::ActionMask& mask) {
 // Settings from a YAML file (empty: defaults) and "key=value" overrides, each named in errors.
 experiment::Settings settingsOf(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
   std::vector<config::Override> o;
-  for (const auto& [k, v] : kv) o.push_back({k, v, k + "="});
+  for (const auto& [k, v] : kv) o.push_back({k, v, core::clipped(k) + "="});
   return experiment::loadSettings(config, o);
 }
 
@@ -95,13 +97,14 @@ public:
       py::gil_scoped_release release;
       o = env().reset(seed);
     }
+    started_ = true;
     return toNumpy(std::move(o));
   }
 
   py::tuple step(int action) {
-    if (action < 0 || action >= env().numActions())
-      throw core::Error("env", "action " + std::to_string(action) + " is outside [0, " +
-                                   std::to_string(env().numActions() - 1) + "]");
+    episode("step");
+    if (env().done()) throw std::runtime_error("step() after the episode ended: call reset()");
+    checkAction(action);
     rl::StepResult r;
     {
       py::gil_scoped_release release;
@@ -112,10 +115,14 @@ public:
     return py::make_tuple(toNumpy(std::move(r.observation)), r.reward, r.terminated, r.truncated, info);
   }
 
-  py::array_t<std::int8_t> actionMask() const { return maskArray(env().actionMask()); }
+  py::array_t<std::int8_t> actionMask() const {
+    episode("action_mask");
+    return maskArray(env().actionMask());
+  }
 
   // The camera frame under the UAV as RGB (the camera is grey: the level in all three channels).
   py::array_t<std::uint8_t> frame() const {
+    episode("frame");
     const deck::Image& img = env().frame().image;
     py::array_t<std::uint8_t> a({img.height, img.width, 3});
     auto m = a.mutable_unchecked<3>();
@@ -130,6 +137,7 @@ public:
   // end resetting with the next seed inside it (as the Python loop does). Wall seconds.
   double replay(const std::vector<std::uint64_t>& seeds, const std::vector<int>& actions) {
     if (seeds.empty()) throw core::Error("env", "replay needs at least one episode seed");
+    for (const int a : actions) checkAction(a);
     py::gil_scoped_release release;
     size_t episode = 0;
     env().reset(seeds[0]);
@@ -141,7 +149,10 @@ public:
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
-  py::dict metrics() const { return metricsDict(env().metrics()); }
+  py::dict metrics() const {
+    episode("metrics");
+    return metricsDict(env().metrics());
+  }
   py::dict describe() const {
     py::dict d;
     const deck::DeckModel& deck = env().deck();
@@ -160,6 +171,19 @@ public:
   env::InspectionEnv& env() const { return *bundle_.env; }
 
 private:
+  // The calls that read an episode's state have none to read before the first reset: Python's
+  // RuntimeError (a call out of order), never a read of state that is not there.
+  void episode(const char* method) const {
+    if (!started_) throw std::runtime_error(std::string(method) + "() before reset(): call reset() first");
+  }
+
+  void checkAction(int action) const {
+    if (action < 0 || action >= env().numActions())
+      throw core::Error("env", "action " + std::to_string(action) + " is outside [0, " +
+                                   std::to_string(env().numActions() - 1) + "]");
+  }
+
+  bool started_ = false;
   experiment::Settings settings_;
   std::string net_;
   experiment::EnvBundle bundle_;
@@ -173,8 +197,10 @@ public:
       : policy_(rl::loadPolicy(path.empty() ? kShippedPolicy : path, obs_size, num_actions, hidden), greedy),
         rng_(seed) {}
 
-  int act(py::array_t<float, py::array::c_style | py::array::forcecast> obs, py::array_t<std::int8_t> mask) {
+  int act(py::array_t<float, py::array::c_style | py::array::forcecast> obs,
+          py::array_t<std::int8_t, py::array::c_style | py::array::forcecast> mask) {
     if (obs.ndim() != 1) throw core::Error("policy", "observation must be one-dimensional");
+    if (mask.ndim() != 1) throw core::Error("policy", "action mask must be one-dimensional");
     const Eigen::Map<const rl::Observation> o(obs.data(), obs.shape(0));
     rl::ActionMask m(size_t(mask.size()));
     for (py::ssize_t i = 0; i < mask.size(); ++i) m[size_t(i)] = mask.data()[i] != 0;

@@ -52,6 +52,8 @@ class BridgeInspectionEnv(_Base):
     shm_cosim. ``traffic_mode``: "per-episode" (a fresh SUMO run per episode, the main job's way),
     "recorded" (one run recorded once and replayed; SUMO leaves the loop) or "continuing".
     libsumo holds one simulation per process: one live env per process (VectorEnv uses workers).
+    A call out of order (``step``, ``action_masks``, ``metrics`` or ``render`` before the first ``reset``,
+    any call after ``close``) raises RuntimeError.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
@@ -71,12 +73,21 @@ class BridgeInspectionEnv(_Base):
         self.action_space = Discrete(self._core.num_actions)
         self._rng = np.random.default_rng()
         self._started = False
+        self._episode = False
         self._done = False
+
+    def _live(self, method, episode=True):
+        """The C++ env for ``method``; RuntimeError once closed or, when ``episode``, before the first reset()."""
+        if self._core is None:
+            raise RuntimeError(f"{method}() on a closed BridgeInspectionEnv: make a new one")
+        if episode and not self._episode:
+            raise RuntimeError(f"{method}() before reset(): call reset() first")
+        return self._core
 
     @property
     def deck(self):
         """Grid size, cell side, surveyable cells, step limit and net of this env."""
-        return self._core.describe()
+        return self._live("deck", episode=False).describe()
 
     def _episode_seed(self, seed):
         if HAVE_GYMNASIUM:
@@ -92,39 +103,41 @@ class BridgeInspectionEnv(_Base):
 
     def reset(self, seed=None, options=None):
         """Starts an episode: (observation, info). The same ``seed`` replays the same episodes."""
-        obs = self._core.reset(self._episode_seed(seed))
+        core = self._live("reset", episode=False)
+        obs = core.reset(self._episode_seed(seed))
+        self._episode = True
         self._done = False
-        return obs, {"action_mask": self._core.action_mask()}
+        return obs, {"action_mask": core.action_mask()}
 
     def step(self, action):
         """(observation, reward, terminated, truncated, info); terminated once the survey is complete."""
-        if not self._started:
-            raise RuntimeError("step() before reset()")
+        core = self._live("step")
         if self._done:
             raise RuntimeError("step() after the episode ended: call reset()")
         if not self.action_space.contains(action):
             raise ValueError(f"action {action!r} is not in {self.action_space}")
-        obs, reward, terminated, truncated, info = self._core.step(int(action))
-        info["action_mask"] = self._core.action_mask()
+        obs, reward, terminated, truncated, info = core.step(int(action))
+        info["action_mask"] = core.action_mask()
         if terminated or truncated:
             self._done = True
-            info["episode"] = self._core.metrics()
+            info["episode"] = core.metrics()
         return obs, float(reward), bool(terminated), bool(truncated), info
 
     def action_masks(self):
         """The current mask (int8), the name sb3-contrib's MaskablePPO looks for."""
-        return self._core.action_mask()
+        return self._live("action_masks").action_mask()
 
     def metrics(self):
         """The episode's figures so far (as in summary.json)."""
-        return self._core.metrics()
+        return self._live("metrics").metrics()
 
     def render(self):
         """The camera frame under the UAV, HxWx3 uint8, for render_mode="rgb_array"; else None."""
+        core = self._live("render")
         if self.render_mode != "rgb_array":
             return None
-        return self._core.frame()
+        return core.frame()
 
     def close(self):
-        """Ends the env's SUMO run; the env cannot be used afterwards."""
+        """Ends the env's SUMO run; the env cannot be used afterwards (closing again does nothing)."""
         self._core = None

@@ -1,6 +1,8 @@
 """BridgeInspectionEnv against Gymnasium's Env contract (gymnasium.farama.org, Env API):
 reset(seed, options) -> (obs, info), step -> (obs, reward, terminated, truncated, info), the same
 seed replays the same episode, observations lie in observation_space, masks are int8 per action."""
+import os
+import tempfile
 import unittest
 
 import numpy as np
@@ -141,6 +143,18 @@ class EnvArguments(unittest.TestCase):
         self.assertEqual(info["episode"]["cracks_total"], 0)
         env.close()
 
+    def test_a_config_that_is_no_file_is_refused_at_once(self):
+        d = tempfile.mkdtemp()
+        fifo = os.path.join(d, "config.yaml")
+        os.mkfifo(fifo)  # no writer: reading it would never return
+        try:
+            for config, why in ((fifo, "a FIFO"), ("/dev/zero", "a character device"), (d, "a directory")):
+                with self.assertRaisesRegex(ValueError, "config: cannot read .*" + why):
+                    shm_traffic.BridgeInspectionEnv(config=config, **SMALL)
+        finally:
+            os.remove(fifo)
+            os.rmdir(d)
+
     def test_gymnasium_when_installed(self):
         if not shm_traffic.HAVE_GYMNASIUM:
             self.skipTest("gymnasium is not installed")
@@ -148,6 +162,49 @@ class EnvArguments(unittest.TestCase):
         env = gymnasium.make("shm_traffic/BridgeInspection-v0", **SMALL)
         self.assertIsInstance(env.unwrapped, gymnasium.Env)
         env.close()
+
+
+class CallOrder(unittest.TestCase):
+    """Calls before the first reset() and after close() are RuntimeErrors, never a crash."""
+
+    def test_episode_calls_before_reset(self):
+        env = shm_traffic.BridgeInspectionEnv(render_mode="rgb_array", **SMALL)
+        for call in (env.action_masks, env.metrics, env.render, lambda: env.step(0)):
+            with self.assertRaisesRegex(RuntimeError, r"before reset\(\): call reset\(\) first"):
+                call()
+        self.assertEqual(env.deck["grid_cols"], 8)  # what the env is needs no episode
+        env.reset(seed=0)
+        self.assertEqual(env.action_masks().shape, (5,))
+        env.close()
+
+    def test_core_calls_before_reset(self):
+        core = shm_traffic._core.CoreEnv("", "", config_overrides(**SMALL), "per-episode", 1)
+        for call in (core.action_mask, core.metrics, core.frame, lambda: core.step(0)):
+            with self.assertRaisesRegex(RuntimeError, "before reset"):
+                call()
+        core.reset(1)
+        with self.assertRaisesRegex(ValueError, "action 9 is outside"):
+            core.replay([1], [0, 9])
+
+    def test_every_call_after_close(self):
+        env = shm_traffic.BridgeInspectionEnv(render_mode="rgb_array", **SMALL)
+        env.reset(seed=0)
+        env.close()
+        for call in (env.reset, env.action_masks, env.metrics, env.render, lambda: env.step(0), lambda: env.deck):
+            with self.assertRaisesRegex(RuntimeError, "closed BridgeInspectionEnv"):
+                call()
+        env.close()  # closing again is no error
+
+    def test_a_policy_given_a_mask_with_no_action(self):
+        policy = shm_traffic.load_policy()
+        n_obs, _ = shm_traffic._core.space_sizes("", [])
+        obs = np.zeros(n_obs, dtype=np.float32)
+        with self.assertRaisesRegex(ValueError, "has no valid action"):
+            policy.act(obs, np.zeros(5, dtype=np.int8))
+        with self.assertRaisesRegex(ValueError, "observation of 3 values"):
+            policy.act(np.zeros(3, dtype=np.float32), np.ones(5, dtype=np.int8))
+        # A strided view is copied before it is read.
+        self.assertIn(policy.act(obs, np.ones(10, dtype=np.int8)[::2]), range(5))
 
 
 if __name__ == "__main__":
