@@ -1,6 +1,8 @@
 #include "cli.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/quote.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -9,6 +11,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <new>
 #include <stdexcept>
 
@@ -19,11 +22,23 @@ namespace {
 
 const char* g_tool = "tool";
 
+// Past this a message is cut (values in messages are cut to core::kQuoteMaxBytes where they are
+// quoted; this holds for text from libraries too, CLI11's echo of a flag's value among them).
+constexpr std::size_t kLineMaxBytes = 2000;
+
 std::string oneLine(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
-  return s;
+  return core::clipped(s, kLineMaxBytes);
+}
+
+// Under mpirun every rank reads the same flags and files and fails alike: rank 0 says it once. The
+// launchers' variables tell the rank before (and without) MPI_Init.
+bool quietRank() {
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* rank = std::getenv(var); rank && *rank) return std::string(rank) != "0";
+  return false;
 }
 
 int internalFault(const char* tool, const std::string& what) {
@@ -51,7 +66,7 @@ int internalFault(const char* tool, const std::string& what) {
 }  // namespace
 
 int fail(const char* tool, const std::string& msg) {
-  std::fprintf(stderr, "%s: %s\n", tool, oneLine(msg).c_str());
+  if (!quietRank()) std::fprintf(stderr, "%s: %s\n", tool, oneLine(msg).c_str());
   return kExitBadInput;
 }
 
@@ -91,8 +106,12 @@ const CLI::Validator kNonNegativeInteger(
     [](std::string& v) {
       errno = 0;
       const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
-      if (digits && (std::strtoull(v.c_str(), nullptr, 10), errno != ERANGE)) return std::string();
-      return "'" + v + "' must be a whole number >= 0";
+      if (!digits) return core::quoted(v) + " must be a whole number >= 0";
+      std::strtoull(v.c_str(), nullptr, 10);
+      if (errno == ERANGE)
+        return core::clipped(v) + " is over " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+               " (2^64 - 1), the largest whole number it may be";
+      return std::string();
     },
     "UINT");
 
@@ -103,7 +122,7 @@ const CLI::Validator kPositiveSeconds(
       // A year bounds it: longer is no study of a bridge's traffic, and 1e300 s would never end.
       constexpr double kYear_s = 365.0 * 86400.0;
       if (!v.empty() && *end == '\0' && std::isfinite(d) && d > 0 && d <= kYear_s) return std::string();
-      return "'" + v + "' must be a positive number of seconds, at most 31536000 (one year)";
+      return core::quoted(v) + " must be a positive number of seconds, at most 31536000 (one year)";
     },
     "SECONDS");
 
@@ -111,7 +130,7 @@ const CLI::Validator kNotADirectory(
     [](std::string& v) {
       std::error_code ec;
       if (!std::filesystem::is_directory(v, ec)) return std::string();
-      return "'" + v + "' is a directory; give a YAML file";
+      return core::quoted(v) + " is a directory; give a YAML file";
     },
     "FILE");
 
@@ -141,7 +160,7 @@ std::string resolveNet(const std::string& flagValue, const config::Settings& set
   const std::string net = !flagValue.empty()      ? flagValue
                           : !settings.net.empty() ? settings.net
                                                   : SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
-  if (!std::filesystem::is_regular_file(net)) throw core::Error("--net", "cannot read '" + net + "'");
+  core::checkInputFile(net, "--net");
   return net;
 }
 

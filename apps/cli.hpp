@@ -19,7 +19,8 @@ namespace shm::apps {
 constexpr int kExitBadInput = 2;  ///< bad input, unreadable file, failed backend
 constexpr int kExitInternal = 3;  ///< a fault in the tool itself: please report it
 
-/// Prints "tool: msg" on stderr as one line (newlines inside `msg` become spaces) and returns 2.
+/// Prints "tool: msg" on stderr as one line (newlines inside `msg` become spaces, a message past
+/// 2000 bytes is cut) and returns 2. Under mpirun only rank 0 prints: every rank fails alike.
 int fail(const char* tool, const std::string& msg);
 
 /// Parses the command line; returns the exit code when the tool should stop (help, version, error).
@@ -27,7 +28,8 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool)
 
 /// Runs a tool's work: ignores SIGPIPE, makes std::terminate print one line and exit 3, and turns
 /// every exception escaping `body` into one line and exit 2 (std::exception) or 3 (std::logic_error,
-/// anything else). `speak` false keeps the line to itself (MPI ranks other than 0: rank 0 reports).
+/// anything else). `speak` false keeps the line to itself; bad input (exit 2) is said by rank 0
+/// alone under mpirun either way, an internal fault by the rank it happened on.
 int guard(const char* tool, const std::function<int()>& body, bool speak = true);
 
 /// Validator: a whole number >= 0 (a seed), so "-1" is refused instead of wrapping to 2^64 - 1.
