@@ -153,5 +153,123 @@ row extra 2 $B/shm_train --quiet --resume "$T/nothing"
 row extra 2 $B/shm_train --quiet --steps -5 --out "$O"
 row extra 2 $B/shm_train --quiet --checkpoint-every-s -1 --steps 10 --out "$O"
 
+# 7. Inputs that are not files, and messages. Every input path is read only if it is a regular file
+# and within its cap (core/input_file.hpp); `timeout 30` turns a hang into a failed row.
+# says PATTERN COMMAND...: the command's run, failing (exit 99) unless its stderr matches PATTERN
+# and is at most 1000 bytes (a value quoted in a message is cut).
+says() {
+  local want=$1
+  shift
+  local err code
+  if declare -F "$1" >/dev/null; then err=$("$@" 2>&1 >/dev/null); else err=$(timeout 30 "$@" 2>&1 >/dev/null); fi
+  code=$?
+  printf '%s\n' "$err" >&2
+  [ ${#err} -le 1000 ] && printf '%s' "$err" | grep -q -- "$want" || return 99
+  return $code
+}
+# py CODE: the Python snippet CODE run against the built package; a RuntimeError or ValueError is
+# said on one line and exit 2, anything else (a traceback, a signal) fails the row.
+PY="$(cd "${1:-build}" && pwd)/python"
+py() {
+  printf 'import sys\nimport shm_traffic\nfrom shm_traffic import _core\nSMALL = dict(traffic__backend="none", camera__frame_px=64, env__max_steps=40)\ntry:\n%s\nexcept (RuntimeError, ValueError) as e:\n    print(f"python: {type(e).__name__}: {e}", file=sys.stderr)\n    sys.exit(2)\n' \
+    "$(printf '%s\n' "$1" | sed 's/^/    /')" > "$T/row.py"
+  timeout 60 env PYTHONPATH="$PY" /usr/bin/python3 "$T/row.py"
+}
+mkfifo "$T/fifo"
+FIFO="$T/fifo"
+$B/shm_train_cnn --quiet --make-dataset "$T/ds" --images 4 --seed 1 >/dev/null
+# A FIFO with no writer, for every flag and key that names an input file.
+row matrix 2 says 'a FIFO' $C --config "$FIFO" $D
+row matrix 2 says 'a FIFO' $C --model "$FIFO" --cracks 1 --episodes 1 --out "$O"
+row matrix 2 says 'traffic.fcd_input.*a FIFO' $C --config "$(yaml fcdfifo "traffic:\n  backend: fcd\n  fcd_input: $FIFO\n")" $D
+row matrix 2 says 'a FIFO' $B/shm_detect --quiet --config "$FIFO" README.md
+row matrix 2 says 'a FIFO' $B/shm_train_cnn --quiet --dataset "$T/ds" --init "$FIFO" --epochs 1 --out "$T/m.shmnn"
+row matrix 2 says 'a FIFO' py "shm_traffic.BridgeInspectionEnv(config='$FIFO', **SMALL)"
+row extra 2 says 'a FIFO' $C --net "$FIFO" $D
+row extra 2 says 'a FIFO' $C --config "$(yaml netfifo "net: $FIFO\n")" $D
+row extra 2 says 'a FIFO' $B/shm_detect --quiet --detector cnn --model "$FIFO" README.md
+row extra 2 says 'a FIFO' $B/shm_detect --quiet "$FIFO"
+row extra 2 says 'a FIFO' $B/shm_train --quiet --config "$FIFO" --steps 64 --out "$O"
+row extra 2 says 'a FIFO' $B/shm_train --quiet --bridge "$FIFO" --steps 64 --out "$O"
+mkdir -p "$T/cells"
+ln -s "$FIFO" "$T/cells/summary.json"
+row extra 2 says 'a FIFO' $B/shm_report --cells "$T/cells" --out "$O"
+row extra 2 says 'a FIFO' py "shm_traffic.load_policy('$FIFO')"
+row extra 2 says 'a FIFO' py "shm_traffic.BridgeInspectionEnv(net='$FIFO', **SMALL)"
+# Devices that never end, and a folder, where a file is expected.
+row matrix 2 says 'a character device' $C --config /dev/zero $D
+row matrix 2 says 'a character device' $C --config /dev/urandom $D
+row matrix 2 says 'a character device' $C --model /dev/zero --cracks 1 --episodes 1 --out "$O"
+row matrix 2 says 'a character device' $C --model /dev/urandom --cracks 1 --episodes 1 --out "$O"
+row extra 2 says 'a character device' $B/shm_detect --quiet --config /dev/urandom README.md
+row extra 2 says 'a character device' $B/shm_detect --quiet --detector cnn --model /dev/zero README.md
+row extra 2 says 'a character device' $B/shm_train_cnn --quiet --dataset "$T/ds" --init /dev/urandom --epochs 1 --out "$T/m.shmnn"
+mkdir -p "$T/cells2"
+echo '{"runs": []}' > "$T/cells2/summary.json"
+row extra 2 says 'a character device' $B/shm_report --cells "$T/cells2" --detectors /dev/zero --out "$O"
+row extra 2 says 'a directory' $C --model "$T" --cracks 1 --episodes 1 --out "$O"
+row extra 2 says 'a character device' py 'shm_traffic.BridgeInspectionEnv(config="/dev/zero", **SMALL)'
+# Sizes: a file over its cap is refused before it is parsed.
+/usr/bin/python3 -c "import sys; open(sys.argv[1], 'w').write('traffic:\n  density: ' + 'x' * 50_000_000 + '\n')" "$T/huge.yaml"
+/usr/bin/python3 -c "import sys; open(sys.argv[1], 'w').write('traffic:\n  density: ' + 'x' * 3_000_000 + '\n')" "$T/long.yaml"
+row matrix 2 says 'bytes, over the 4 MB' $C --config "$T/huge.yaml" $D
+row matrix 2 says "traffic.density = 'xxx.*' (3000000 bytes) must be one of" $C --config "$T/long.yaml" $D
+row extra 2 says 'bytes) must be one of' $C --density "$(printf 'x%.0s' $(seq 1 100000))" $D
+row extra 2 says "unknown key 'xxx.*' (1000 bytes)" $C --config "$(yaml longkey "$(printf 'x%.0s' $(seq 1 1000)): 1\n")" $D
+row extra 2 says 'the key there is 100000 bytes; a YAML key ends at 1024' $C --config "$(yaml longerkey "$(printf 'x%.0s' $(seq 1 100000)): 1\n")" $D
+# YAML: aliases of aliases (billion laughs), nesting deeper than a config goes.
+bomb="a0: &a0 [x, x, x, x, x, x, x, x, x]\n"
+for i in 1 2 3 4 5 6 7 8 9; do bomb+="a$i: &a$i [$(printf "*a$((i - 1)), %.0s" 1 2 3 4 5 6 7 8)*a$((i - 1))]\n"; done
+row matrix 2 says 'more than 100000 YAML nodes with its aliases expanded' $C --config "$(yaml bomb "$bomb")" $D
+row extra 2 says 'more than 100000 YAML nodes' $B/shm_detect --quiet --config "$T/bomb.yaml" README.md
+row extra 2 says 'more than 100000 YAML nodes' $B/shm_train --quiet --config "$T/bomb.yaml" --steps 64 --out "$O"
+mapbomb="a0: &a0 {a: 1, b: 1, c: 1, d: 1, e: 1, f: 1, g: 1, h: 1}\n"
+for i in 1 2 3 4 5 6 7 8 9; do mapbomb+="a$i: &a$i [$(printf "*a$((i - 1)), %.0s" 1 2 3 4 5 6 7)*a$((i - 1))]\n"; done
+row extra 2 says 'more than 100000 YAML nodes' $C --config "$(yaml mapbomb "$mapbomb")" $D
+deep=""
+for i in $(seq 0 99); do deep+="$(printf '%*s' $((2 * i)) '')k$i:\n"; done
+row matrix 2 says 'YAML nested more than 64 levels deep' $C --config "$(yaml deepblock "$deep")" $D
+row extra 2 says 'levels deep, past the parser.s limit' $C --config "$(yaml deepflow "$(printf '{a: %.0s' $(seq 1 5000))")" $D
+row extra 2 says 'levels deep, past the parser.s limit' $C --config "$T/deep.yaml" $D
+# Wrong causes once: a 20-digit seed, a path past PATH_MAX.
+row matrix 2 says 'is over 18446744073709551615' $C --seed 99999999999999999999 $D
+row extra 2 says 'seed = 18446744073709551616 is out of range \[0, 18446744073709551615\]' $C --config "$(yaml seed20 "seed: 18446744073709551616\n")" $D
+row extra 0 $C --config "$(yaml seedmax "${NOTRAFFIC}seed: 18446744073709551615\n")" --cracks 1 --episodes 1 --out "$O"
+long="$T/$(printf 'a%.0s' $(seq 1 5000))"
+row matrix 2 says 'over the system.s PATH_MAX' $C --config "$long" $D
+row extra 2 says 'over the system.s PATH_MAX' $C --net "$long" $D
+row extra 2 says 'over the system.s PATH_MAX' $C --model "$long" --cracks 1 --episodes 1 --out "$O"
+row extra 2 says 'over the system.s NAME_MAX' $C --config "$T/$(printf 'b%.0s' $(seq 1 300))" $D
+# A net SUMO's XML parser rejects: its lines are folded into the one line.
+sed 's|</edge>|</edg>|' sumo_scenarios/bridge/bridge.net.xml > "$T/mismatched.net.xml"
+row matrix 2 says "expected end of tag 'edge'" $C --net "$T/mismatched.net.xml" $D
+head -c 60000 sumo_scenarios/bridge/bridge.net.xml > "$T/cut.net.xml"
+row extra 2 $C --net "$T/cut.net.xml" $D
+{ head -c 130000 sumo_scenarios/bridge/bridge.net.xml | sed '$d'; echo '</net'; } > "$T/unclosed.net.xml"
+row extra 2 $C --net "$T/unclosed.net.xml" $D
+# Python calls out of order: a RuntimeError, never a signal.
+row matrix 2 says 'action_masks() before reset()' py 'shm_traffic.BridgeInspectionEnv(**SMALL).action_masks()'
+row extra 2 says 'metrics() before reset()' py 'shm_traffic.BridgeInspectionEnv(**SMALL).metrics()'
+row extra 2 says 'render() before reset()' py 'shm_traffic.BridgeInspectionEnv(render_mode="rgb_array", **SMALL).render()'
+row extra 2 says 'frame() before reset()' py '_core.CoreEnv("", "", [("traffic.backend", "none")], "per-episode", 1).frame()'
+row matrix 2 says 'step() on a closed' py 'env = shm_traffic.BridgeInspectionEnv(**SMALL)
+env.reset(seed=1)
+env.close()
+env.step(0)'
+row extra 2 says 'reset() on a closed' py 'env = shm_traffic.BridgeInspectionEnv(**SMALL)
+env.close()
+env.reset()'
+row extra 2 says 'has no valid action' py 'import numpy as np
+n, _ = _core.space_sizes("", [])
+shm_traffic.load_policy().act(np.zeros(n, dtype=np.float32), np.zeros(5, dtype=np.int8))'
+# Under mpirun every rank fails alike; rank 0 alone says so (-q: mpirun's own notice of the exit).
+if command -v mpirun >/dev/null; then
+  MPI="mpirun --allow-run-as-root --oversubscribe -q -np 2"
+  row matrix 2 says 'a FIFO' $MPI $C --config "$FIFO" $D
+  row extra 2 says 'more than 100000 YAML nodes' $MPI $C --config "$T/bomb.yaml" $D
+  row extra 2 says 'is over 18446744073709551615' $MPI $C --seed 99999999999999999999 $D
+  row extra 2 says 'a FIFO' $MPI $B/shm_train --quiet --config "$FIFO" --steps 64 --out "$O"
+fi
+
 echo "$held of $rows rows held"
 [ ${#failed[@]} -eq 0 ]
