@@ -26,7 +26,8 @@ void saveModel(const std::string& path, const std::vector<const Sequential<T>*>&
 
 /// Loads `path` into networks of the same architecture (values stored as float or double are both
 /// accepted). When `adam` is given the file must hold optimiser state; when `extra` is given it
-/// receives the caller bytes. On any error nothing is modified.
+/// receives the caller bytes. On any error nothing is modified; the file must be a regular file of at
+/// most core::kMaxModelBytes (core/input_file.hpp).
 template <class T>
 void loadModel(const std::string& path, const std::vector<Sequential<T>*>& nets, AdamState<T>* adam = nullptr,
                std::string* extra = nullptr);

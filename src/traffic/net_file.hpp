@@ -16,11 +16,13 @@ struct NetEdge {
   std::string to;
 };
 
-/// Checks that `path` is a readable SUMO network: throws core::Error("net", "cannot read '<path>'")
-/// or core::Error("net", "'<path>' is not a SUMO network") (root element other than <net>).
+/// Checks that `path` is a readable SUMO network: throws core::Error("net", "cannot read '<path>': <why>")
+/// (missing, not a regular file: core/input_file.hpp) or core::Error("net", "'<path>' is not a SUMO
+/// network") (root element other than <net>).
 void checkNetFile(const std::string& path);
 
-/// The normal edges of a SUMO network file, in file order; checks the file as checkNetFile does.
+/// The normal edges of a SUMO network file (at most core::kMaxNetBytes), in file order; checks the
+/// file as checkNetFile does.
 std::vector<NetEdge> readNetEdges(const std::string& path);
 
 }  // namespace shm::traffic
