@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/number_text.hpp"
+#include "core/stderr_capture.hpp"
 #include "core/size_limit.hpp"
 #include "detect/cv_view.hpp"
 
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdio>
 #include <cstdint>
 #include <filesystem>
 #include <iterator>
@@ -155,12 +157,18 @@ deck::Image loadSample(const std::string& path, int side, double max_image_mb) {
   core::requireWithin({"dataset", "decoded image", path + " (header: " + std::to_string(w) + " x " + std::to_string(h) + " px)",
                        double(w), double(h), 3.0, max_image_mb, "limits.max_image_mb"});
   cv::Mat bgr;
+  // libpng and libjpeg print their own complaints: caught, and part of the one error line.
+  core::StderrCapture capture;
   try {
     bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
   } catch (const cv::Exception&) {
     bgr.release();  // a decoder that throws is reported like one that returns nothing
   }
-  if (bgr.empty()) throw core::Error("dataset", "cannot read image " + path + ": the decoder rejected it");
+  const std::string said = capture.finish();
+  if (bgr.empty())
+    throw core::Error("dataset", "cannot read image " + path + ": the decoder rejected it" +
+                                     (said.empty() ? "" : " (" + core::foldLines(said) + ")"));
+  std::fputs(said.c_str(), stderr);
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   if (side > 0 && (rgb.cols != side || rgb.rows != side)) {

@@ -1,10 +1,12 @@
 #include "core/error.hpp"
+#include "core/stderr_capture.hpp"
 #include "detect/dataset.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -109,6 +111,33 @@ TEST_CASE("the dataset reader rejects a corrupt image naming the file", "[detect
   CHECK(errorOf([&] { detect::loadSample(cut.string()); }).find("cut.png") != std::string::npos);
   CHECK(detect::loadSample(whole.string()).width == 64);
   CHECK(errorOf([&] { detect::loadSample((d / "missing.png").string()); }).find("missing.png") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("a decoder's own complaint is part of the one error, not a line of its own", "[detect]") {
+  const fs::path d = freshDir("shm_detect_ds_decoder");
+  deck::writePng((d / "whole.png").string(), deck::Image(64, 64, 3, 120));
+  std::vector<std::uint8_t> b = bytesOf(d / "whole.png");
+  // The IDAT chunk keeps half its data under a checksum that matches: a whole file to every check
+  // but the decoder's, which stops short and says so through libpng.
+  const auto idat = std::search(b.begin(), b.end(), std::begin("IDAT"), std::end("IDAT") - 1) - b.begin();
+  const std::uint32_t len = std::uint32_t(b[idat - 4]) << 24 | b[idat - 3] << 16 | b[idat - 2] << 8 | b[idat - 1];
+  std::vector<std::uint8_t> cut(b.begin(), b.begin() + idat + 4 + len / 2);
+  put(cut, size_t(idat - 4), len / 2, 4);
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (size_t i = size_t(idat); i < cut.size(); ++i) {
+    crc ^= cut[i];
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  cut.resize(cut.size() + 4);
+  put(cut, cut.size() - 4, crc ^ 0xFFFFFFFFu, 4);
+  cut.insert(cut.end(), b.end() - 12, b.end());  // IEND
+  writeBytes(d / "short.png", cut);
+  core::StderrCapture around;  // what reaches this process's stderr during the load
+  const std::string msg = errorOf([&] { detect::loadSample((d / "short.png").string()); });
+  CHECK(around.finish().empty());
+  CHECK_THAT(msg, Catch::Contains("short.png: the decoder rejected it (libpng"));
+  CHECK(msg.find('\n') == std::string::npos);
   fs::remove_all(d);
 }
 
