@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <new>
@@ -68,4 +69,29 @@ TEST_CASE("a rank that does not speak keeps the exit code and prints nothing", "
   Ended e = guarded([]() -> int { throw shm::core::Error("config", "bad"); }, false);
   CHECK(e.code == 2);
   CHECK(e.err.empty());
+}
+
+TEST_CASE("under mpirun rank 0 alone says a bad-input error; an internal fault is said where it happens", "[apps]") {
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"}) {
+    ::setenv(var, "1", 1);
+    Ended e = guarded([]() -> int { throw shm::core::Error("config", "bad"); });
+    CHECK(e.code == 2);
+    CHECK(e.err.empty());
+    e = guarded([]() -> int { throw std::out_of_range("index"); });
+    CHECK(e.code == 3);
+    CHECK_THAT(e.err, Catch::Matchers::Contains("internal fault"));
+    ::setenv(var, "0", 1);
+    CHECK(guarded([]() -> int { throw shm::core::Error("config", "bad"); }).err == "tool: config: bad\n");
+    ::unsetenv(var);
+  }
+  ::setenv("OMPI_COMM_WORLD_RANK", "1", 1);
+  CHECK(guarded([] { return shm::apps::fail("tool", "bad flag"); }).err.empty());
+  ::unsetenv("OMPI_COMM_WORLD_RANK");
+}
+
+TEST_CASE("a message past 2000 bytes is cut, with its size", "[apps]") {
+  const Ended e = guarded([]() -> int { throw shm::core::Error("config", std::string(50000, 'x')); });
+  CHECK(e.code == 2);
+  CHECK(e.err.size() < 2100);
+  CHECK_THAT(e.err, Catch::Matchers::EndsWith("... (50008 bytes)\n"));
 }

@@ -15,6 +15,7 @@
 
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -46,6 +47,7 @@ TEST_CASE("bad input fails with one line naming it, exit 2, nothing in --out", "
   std::ofstream(dir / "speed.yaml") << "uav:\n  max_speed_mps: -4\n";
   std::ofstream(dir / "cell.yaml") << "deck:\n  coverage_resolution_m: 0\n";
   std::ofstream(dir / "file") << "x";
+  REQUIRE(::mkfifo((dir / "fifo.yaml").c_str(), 0600) == 0);  // no writer: reading it would never return
   struct Case {
     std::string args, expect;
   };
@@ -61,6 +63,10 @@ TEST_CASE("bad input fails with one line naming it, exit 2, nothing in --out", "
       {"--config " + (dir / "speed.yaml").string(), "uav.max_speed_mps = -4 is out of range"},
       {"--config " + (dir / "cell.yaml").string(), "deck.coverage_resolution_m = 0 is out of range"},
       {"--config " + (dir / "missing.yaml").string(), "cannot read"},
+      {"--config " + (dir / "fifo.yaml").string(), "config: cannot read '" + (dir / "fifo.yaml").string() + "': a FIFO"},
+      {"--config /dev/zero", "config: cannot read '/dev/zero': a character device, not a regular file"},
+      {"--net /dev/urandom", "--net: cannot read '/dev/urandom': a character device, not a regular file"},
+      {"--seed 99999999999999999999", "--seed: 99999999999999999999 is over 18446744073709551615 (2^64 - 1)"},
       {"--duration -1", "--duration"},
       {"--no-such-flag", "--no-such-flag"},
   };

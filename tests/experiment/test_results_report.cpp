@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -39,6 +40,11 @@ TEST_CASE("report inputs: a sweep's runs, JSON lines with notes skipped, errors 
   CHECK_THROWS_WITH(ex::readSummaryRuns(dir / "missing"), Catch::Contains("missing/summary.json"));
   write(dir / "summary.json", R"({"runs": 3})");
   CHECK_THROWS_WITH(ex::readSummaryRuns(dir), Catch::Contains("is not a shm_cosim summary"));
+  // A FIFO in a result folder (no writer: reading it would never end) or a device is refused at once.
+  fs::remove(dir / "summary.json");
+  REQUIRE(::mkfifo((dir / "summary.json").c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(ex::readSummaryRuns(dir), Catch::Contains("summary.json': a FIFO (named pipe), not a regular file"));
+  CHECK_THROWS_WITH(ex::readJsonLines("/dev/zero"), Catch::Contains("'/dev/zero': a character device"));
   fs::remove_all(dir);
 }
 
