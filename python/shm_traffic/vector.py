@@ -97,12 +97,15 @@ class VectorEnv(_Base):
 
     ``reset(seed=s)`` seeds sub-env i with s + i (Gymnasium's convention for an int seed).
     ``batch_size`` (1 to n, default n) is how many sub-envs ``recv()`` returns at a time.
+    A call out of order (``step``, ``send`` or ``action_masks`` before the first ``reset`` or
+    ``async_reset``, any call after ``close``) raises RuntimeError.
     """
 
     metadata = {"autoreset_mode": "NextStep"}
 
     def __init__(self, n, backend="auto", batch_size=None, **kwargs):
         self._closed = True
+        self._started = False
         if int(n) < 1:
             raise ValueError(f"n={n!r}: needs at least one env")
         self.batch_size = int(n) if batch_size is None else int(batch_size)
@@ -215,6 +218,13 @@ class VectorEnv(_Base):
         done, _ = wait([self._pending[i] for i in among], return_when=FIRST_COMPLETED)
         return sorted(i for i in among if self._pending[i] in done)
 
+    def _live(self, method, episode=True):
+        """RuntimeError for ``method`` once closed or, when ``episode``, before the first reset."""
+        if self._closed:
+            raise RuntimeError(f"{method}() on a closed VectorEnv: make a new one")
+        if episode and not self._started:
+            raise RuntimeError(f"{method}() before reset(): call reset() or async_reset() first")
+
     def _dispatch(self, commands):
         """Runs command i on sub-env i, all at once; the infos in env order."""
         if self._pending:
@@ -222,7 +232,19 @@ class VectorEnv(_Base):
                                "from send()/async_reset(): recv() them first")
         for i, message in enumerate(commands):
             self._start(i, message)
-        return [self._finish(i) for i in range(self.num_envs)]
+        # Every call is waited for even when one fails, so none is left in flight for the next.
+        infos, failure = [], None
+        for i in range(self.num_envs):
+            if self._closed:  # a worker's failure closed the vector
+                self._pending.clear()
+                break
+            try:
+                infos.append(self._finish(i))
+            except RuntimeError as e:
+                failure = failure or e
+        if failure is not None:
+            raise failure
+        return infos
 
     def _batched_infos(self, infos, ids):
         """Gymnasium's batched info over sub-envs ``ids`` (``infos`` in that order)."""
@@ -246,12 +268,15 @@ class VectorEnv(_Base):
 
     def reset(self, seed=None, options=None):
         """Resets every sub-env: (observations (n, obs), batched info)."""
+        self._live("reset", episode=False)
         infos = self._dispatch([("reset", s) for s in self._seeds(seed)])
+        self._started = True
         self._ended[:] = False
         return self._obs.copy(), self._batched_infos(infos, np.arange(self.num_envs))
 
     def step(self, actions):
         """One step of every sub-env: batched (obs, rewards, terminated, truncated, info)."""
+        self._live("step")
         actions = np.asarray(actions)
         if actions.shape != (self.num_envs,):
             raise ValueError(f"actions must have shape ({self.num_envs},), got {actions.shape}")
@@ -266,16 +291,19 @@ class VectorEnv(_Base):
 
     def async_reset(self, seed=None):
         """Starts a reset of every sub-env (seeds as ``reset``) without waiting: ``recv()`` returns them."""
+        self._live("async_reset", episode=False)
         if self._pending:
             raise RuntimeError(f"shm_traffic.VectorEnv: sub-envs {sorted(self._pending)} have calls in flight: "
                                "recv() them first")
         for i, s in enumerate(self._seeds(seed)):
             self._start(i, ("reset", s))
+        self._started = True
         self._ended[:] = False
 
     def send(self, actions, env_ids):
         """Starts one step of each sub-env in ``env_ids`` with its action (next-step autoreset as
         ``step``) without waiting: ``recv()`` returns them."""
+        self._live("send")
         actions, env_ids = np.atleast_1d(np.asarray(actions)), np.atleast_1d(np.asarray(env_ids))
         if actions.shape != env_ids.shape:
             raise ValueError(f"send: {actions.shape[0]} actions for {env_ids.shape[0]} env_ids")
@@ -291,6 +319,7 @@ class VectorEnv(_Base):
         """The first ``batch_size`` sub-envs to finish their call (lowest id first when several have):
         (obs, rewards, terminated, truncated, info), each with one row per sub-env and
         ``info["env_id"]`` naming them."""
+        self._live("recv", episode=False)  # before a reset nothing is in flight, which it says
         if len(self._pending) < self.batch_size:
             raise RuntimeError(f"recv: {len(self._pending)} calls in flight, fewer than batch_size="
                                f"{self.batch_size}: send() or async_reset() first")
@@ -307,6 +336,7 @@ class VectorEnv(_Base):
 
     def action_masks(self):
         """The current masks, (n, actions) int8."""
+        self._live("action_masks")
         return self._mask.copy()
 
     def close(self, **kwargs):

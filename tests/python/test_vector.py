@@ -163,6 +163,22 @@ class Vector(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "cracks.count"):
             shm_traffic.VectorEnv(2, cracks=-1, **SMALL)
 
+    def test_calls_out_of_order_are_runtime_errors(self):
+        for backend, kw in (("threads", dict(SMALL, traffic_mode="continuing")), ("processes", SMALL)):
+            venv = shm_traffic.VectorEnv(2, backend=backend, **kw)
+            for name, call in (("step", lambda: venv.step(np.zeros(2, dtype=int))),
+                               ("send", lambda: venv.send([0], [0])), ("action_masks", venv.action_masks)):
+                with self.assertRaisesRegex(RuntimeError, rf"{name}\(\) before reset\(\)"):
+                    call()
+            obs, _ = venv.reset(seed=0)  # nothing was left in flight by the refused calls
+            self.assertEqual(obs.shape[0], 2)
+            venv.close()
+            for name, call in (("reset", venv.reset), ("step", lambda: venv.step(np.zeros(2, dtype=int))),
+                               ("async_reset", venv.async_reset), ("recv", venv.recv)):
+                with self.assertRaisesRegex(RuntimeError, rf"{name}\(\) on a closed VectorEnv"):
+                    call()
+            venv.close()
+
 
 if __name__ == "__main__":
     unittest.main()
