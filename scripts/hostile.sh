@@ -298,6 +298,16 @@ added_to_run() {  # a results folder the user then added a file to
   $C $SURVEY --out "$U"; intact $?
 }
 report_over_cosim() { rm -rf "$U"; $C $SURVEY --out "$U" 2>/dev/null || return 97; $B/shm_report --cells "$U" --out "$U"; }
+patches_into_user() { user_folder train; $B/shm_train_cnn --quiet --make-patches "$U" --photos "$T/set8" --patch 32; intact $?; }
+report_into_link() { user_folder report.json; ln -sfn "$U" "$T/link8"; $B/shm_report --cells "$O.cells" --out "$T/link8"; intact $?; }
+train_over_finished() {  # a finished run is continued with --resume only, never overwritten
+  rm -rf "$U"; $B/shm_train --quiet --config "$TINY" --steps 32 --eval-episodes 0 --out "$U" 2>/dev/null || return 97
+  local before; before=$(md5sum "$U/policy.shmnn")
+  $B/shm_train --quiet --config "$TINY" --steps 32 --eval-episodes 0 --out "$U"
+  local code=$?
+  [ "$(md5sum "$U/policy.shmnn")" = "$before" ] || code=99
+  return $code
+}
 cosim_over_own() { rm -rf "$U"; $C $SURVEY --out "$U" 2>/dev/null && $C $SURVEY --out "$U" && [ -f "$U/summary.json" ]; }
 $C $SURVEY --out "$O.cells" 2>/dev/null
 row extra 2 cosim_into_user summary.json
@@ -310,6 +320,8 @@ row extra 2 tiles_into_user
 row extra 2 cosim_into_link
 row extra 2 added_to_run
 row extra 2 report_over_cosim
+row extra 2 report_into_link
+row extra 2 train_over_finished
 row extra 0 cosim_over_own
 
 # A full disk (a 1 MiB tmpfs filled to its last block, where this user may mount one) at every tool's outputs, and stdout to /dev/full.
@@ -335,6 +347,7 @@ if mount -t tmpfs -o size=1m tmpfs "$F" 2>/dev/null; then
   row extra 2 full_dataset
 fi
 $B/shm_train_cnn --quiet --make-dataset "$T/set8" --images 4 >/dev/null
+row extra 2 patches_into_user
 row extra 2 sh -c "$B/shm_detect --quiet --dataset $T/set8 >/dev/full"
 row extra 2 sh -c "$B/shm_detect --quiet --detector cnn $T/set8/Positive/00001.png >/dev/full"
 row extra 2 sh -c "$B/shm_cosim --help >/dev/full"
