@@ -110,40 +110,73 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const
   return result;
 }
 
+namespace {
+
+using Metric = double (*)(const env::EpisodeMetrics&);
+
+/// The cell's settings in summary.json, each with its JSON kind.
+struct SettingKey {
+  const char* key;
+  bool text;  ///< a string; else a whole number
+  nlohmann::json (*value)(const CellResult&);
+};
+const SettingKey kSettingKeys[] = {
+    {"density", true, [](const CellResult& r) -> nlohmann::json { return config::toString(r.spec.settings.traffic.density); }},
+    {"cars", false, [](const CellResult& r) -> nlohmann::json { return r.spec.settings.traffic.fixed_count; }},
+    {"cracks", false, [](const CellResult& r) -> nlohmann::json { return r.spec.settings.cracks.count; }},
+    {"false_cracks", false, [](const CellResult& r) -> nlohmann::json { return r.spec.settings.cracks.false_count; }},
+    {"incidents", false, [](const CellResult& r) -> nlohmann::json { return r.spec.settings.traffic.incidents; }},
+    {"detector", true, [](const CellResult& r) -> nlohmann::json { return config::toString(r.spec.settings.detect.kind); }},
+    {"policy", true, [](const CellResult& r) -> nlohmann::json { return toString(r.spec.policy); }},
+    {"backend", true, [](const CellResult& r) -> nlohmann::json { return config::toString(r.spec.settings.traffic.backend); }},
+    {"net", true, [](const CellResult& r) -> nlohmann::json { return r.spec.net; }},
+    {"seed", false, [](const CellResult& r) -> nlohmann::json { return r.spec.settings.seed; }},
+    {"episodes", false, [](const CellResult& r) -> nlohmann::json { return r.episodes.size(); }},
+};
+
+// Every figure is a per-episode mean with the half-width of its 95 % interval beside it (key_ci95).
+const std::pair<const char*, Metric> kPerEpisode[] = {
+    {"mean_reward", [](const env::EpisodeMetrics& m) { return m.total_reward; }},
+    {"mean_completion_time_s", [](const env::EpisodeMetrics& m) { return m.completion_time_s; }},
+    {"completed_fraction", [](const env::EpisodeMetrics& m) { return double(m.completed); }},
+    {"mean_steps", [](const env::EpisodeMetrics& m) { return double(m.steps); }},
+    {"cracks_total", [](const env::EpisodeMetrics& m) { return double(m.cracks_total); }},
+    {"cracks_detected", [](const env::EpisodeMetrics& m) { return double(m.cracks_detected); }},
+    {"false_detections", [](const env::EpisodeMetrics& m) { return double(m.false_detections); }},
+    {"detection_recall",
+     [](const env::EpisodeMetrics& m) { return m.cracks_total > 0 ? double(m.cracks_detected) / m.cracks_total : 1.0; }},
+    {"coverage", [](const env::EpisodeMetrics& m) { return m.coverage; }},
+    {"pauses", [](const env::EpisodeMetrics& m) { return double(m.pauses); }},
+    {"skips", [](const env::EpisodeMetrics& m) { return double(m.skips); }},
+    {"revisits", [](const env::EpisodeMetrics& m) { return double(m.revisits); }},
+    {"cells_given_up", [](const env::EpisodeMetrics& m) { return double(m.cells_given_up); }},
+    {"cells_revisited", [](const env::EpisodeMetrics& m) { return double(m.cells_revisited); }},
+    {"mean_vehicles_on_deck", [](const env::EpisodeMetrics& m) { return m.mean_vehicles_on_deck; }},
+    {"mean_occupancy", [](const env::EpisodeMetrics& m) { return m.mean_occupancy; }},
+};
+
+// What each false report lay on, per-episode means; they add up to false_detections.
+const std::pair<const char*, int env::EpisodeMetrics::*> kFalseKinds[] = {
+    {"false_crack", &env::EpisodeMetrics::false_on_false_cracks},
+    {"vehicle", &env::EpisodeMetrics::false_on_vehicles},
+    {"other", &env::EpisodeMetrics::false_other},
+};
+
+/// A figure as summary.json holds it: a number, or null where the mean is not one (no episodes).
+bool isFigure(const nlohmann::json& v) { return v.is_number() || v.is_null(); }
+
+/// core::Error naming `where` and `key` unless `group` holds `key` as a figure.
+void requireFigure(const nlohmann::json& group, const std::string& key, const std::string& where) {
+  const auto it = group.find(key);
+  if (it == group.end()) throw core::Error("summary", where + ": '" + key + "' is missing");
+  if (!isFigure(*it)) throw core::Error("summary", where + ": '" + key + "' is " + it->dump() + ", not a number");
+}
+
+}  // namespace
+
 nlohmann::json summaryJson(const CellResult& r) {
-  const config::Settings& s = r.spec.settings;
-  using Metric = double (*)(const env::EpisodeMetrics&);
-  // Every figure is a per-episode mean with the half-width of its 95 % interval beside it (key_ci95).
-  static const std::pair<const char*, Metric> kPerEpisode[] = {
-      {"mean_reward", [](const env::EpisodeMetrics& m) { return m.total_reward; }},
-      {"mean_completion_time_s", [](const env::EpisodeMetrics& m) { return m.completion_time_s; }},
-      {"completed_fraction", [](const env::EpisodeMetrics& m) { return double(m.completed); }},
-      {"mean_steps", [](const env::EpisodeMetrics& m) { return double(m.steps); }},
-      {"cracks_total", [](const env::EpisodeMetrics& m) { return double(m.cracks_total); }},
-      {"cracks_detected", [](const env::EpisodeMetrics& m) { return double(m.cracks_detected); }},
-      {"false_detections", [](const env::EpisodeMetrics& m) { return double(m.false_detections); }},
-      {"detection_recall",
-       [](const env::EpisodeMetrics& m) { return m.cracks_total > 0 ? double(m.cracks_detected) / m.cracks_total : 1.0; }},
-      {"coverage", [](const env::EpisodeMetrics& m) { return m.coverage; }},
-      {"pauses", [](const env::EpisodeMetrics& m) { return double(m.pauses); }},
-      {"skips", [](const env::EpisodeMetrics& m) { return double(m.skips); }},
-      {"revisits", [](const env::EpisodeMetrics& m) { return double(m.revisits); }},
-      {"cells_given_up", [](const env::EpisodeMetrics& m) { return double(m.cells_given_up); }},
-      {"cells_revisited", [](const env::EpisodeMetrics& m) { return double(m.cells_revisited); }},
-      {"mean_vehicles_on_deck", [](const env::EpisodeMetrics& m) { return m.mean_vehicles_on_deck; }},
-      {"mean_occupancy", [](const env::EpisodeMetrics& m) { return m.mean_occupancy; }},
-  };
-  nlohmann::json j = {{"density", config::toString(s.traffic.density)},
-                      {"cars", s.traffic.fixed_count},
-                      {"cracks", s.cracks.count},
-                      {"false_cracks", s.cracks.false_count},
-                      {"incidents", s.traffic.incidents},
-                      {"detector", config::toString(s.detect.kind)},
-                      {"policy", toString(r.spec.policy)},
-                      {"backend", config::toString(s.traffic.backend)},
-                      {"net", r.spec.net},
-                      {"seed", s.seed},
-                      {"episodes", r.episodes.size()}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const SettingKey& k : kSettingKeys) j[k.key] = k.value(r);
   for (const auto& [key, metric] : kPerEpisode) {
     const MeanCi m = meanCi(collect(r, metric));
     j[key] = m.mean;
@@ -154,14 +187,32 @@ nlohmann::json summaryJson(const CellResult& r) {
     missReasons[deck::toString(deck::MissReason(k))] =
         meanCi(collect(r, [k](const env::EpisodeMetrics& m) { return double(m.miss_reasons[size_t(k)]); })).mean;
   j["miss_reasons"] = missReasons;
-  // What each false report lay on, per-episode means; they add up to false_detections.
-  const auto mean = [&r](int env::EpisodeMetrics::*count) {
-    return meanCi(collect(r, [count](const env::EpisodeMetrics& m) { return double(m.*count); })).mean;
-  };
-  j["false_detection_kinds"] = {{"false_crack", mean(&env::EpisodeMetrics::false_on_false_cracks)},
-                                {"vehicle", mean(&env::EpisodeMetrics::false_on_vehicles)},
-                                {"other", mean(&env::EpisodeMetrics::false_other)}};
+  nlohmann::json kinds = nlohmann::json::object();
+  for (const auto& [key, count] : kFalseKinds)
+    kinds[key] = meanCi(collect(r, [count](const env::EpisodeMetrics& m) { return double(m.*count); })).mean;
+  j["false_detection_kinds"] = kinds;
   return j;
+}
+
+void checkSummary(const nlohmann::json& run, const std::string& where) {
+  if (!run.is_object()) throw core::Error("summary", where + ": not an object");
+  for (const SettingKey& k : kSettingKeys) {
+    const auto it = run.find(k.key);
+    if (it == run.end()) throw core::Error("summary", where + ": '" + k.key + "' is missing");
+    if (k.text ? !it->is_string() : !it->is_number_integer())
+      throw core::Error("summary", where + ": '" + k.key + "' is " + it->dump() + ", not " +
+                                       (k.text ? "a string" : "a whole number"));
+  }
+  for (const auto& [key, metric] : kPerEpisode) {
+    requireFigure(run, key, where);
+    requireFigure(run, std::string(key) + "_ci95", where);
+  }
+  for (const char* group : {"miss_reasons", "false_detection_kinds"})
+    if (!run.contains(group) || !run[group].is_object())
+      throw core::Error("summary", where + ": '" + group + "' is missing or not an object");
+  for (int k = 0; k < deck::kMissReasonCount; ++k)
+    requireFigure(run["miss_reasons"], deck::toString(deck::MissReason(k)), where + ": miss_reasons");
+  for (const auto& [key, count] : kFalseKinds) requireFigure(run["false_detection_kinds"], key, where + ": false_detection_kinds");
 }
 
 std::string episodesCsvHeader() {

@@ -55,6 +55,9 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode = {}, 
 
 /// The summary.json object: the sweep values and the means (95 % intervals where they help).
 nlohmann::json summaryJson(const CellResult& r);
+/// core::Error("summary", ...) naming `where` and the key unless `run` holds every setting and
+/// figure summaryJson writes, each of its kind (a figure may be null: a mean of no episodes).
+void checkSummary(const nlohmann::json& run, const std::string& where);
 
 /// The header of episodes.csv and one line per episode of a cell.
 std::string episodesCsvHeader();

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "experiment/claims.hpp"
+#include "experiment/inspection_run.hpp"
 #include "core/output_dir.hpp"
 #include "experiment/report.hpp"
 
@@ -20,7 +21,9 @@ std::vector<nlohmann::json> readSummaryRuns(const fs::path& dir) {
   const nlohmann::json j = nlohmann::json::parse(core::readInputFile(file.string(), "report", core::kMaxResultBytes), nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("runs") || !j["runs"].is_array())
     throw core::Error("report", file.string() + " is not a shm_cosim summary (an object with a \"runs\" array)");
-  return j["runs"].get<std::vector<nlohmann::json>>();
+  std::vector<nlohmann::json> runs = j["runs"].get<std::vector<nlohmann::json>>();
+  for (std::size_t i = 0; i < runs.size(); ++i) checkSummary(runs[i], file.string() + ": runs[" + std::to_string(i) + "]");
+  return runs;
 }
 
 std::vector<nlohmann::json> readJsonLines(const fs::path& file) {

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
+#include "experiment/inspection_run.hpp"
 #include "experiment/results_report.hpp"
 
 #include <filesystem>
@@ -27,11 +28,52 @@ std::string read(const fs::path& p) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
+/// A summary.json cell as shm_cosim writes it: two episodes of a lawnmower survey.
+nlohmann::json cellRun() {
+  ex::CellResult cell;
+  cell.spec.policy = ex::PolicyKind::Lawnmower;
+  for (double t : {100.0, 120.0}) {
+    shm::env::EpisodeResult e;
+    e.metrics.completion_time_s = t;
+    cell.episodes.push_back(e);
+  }
+  return ex::summaryJson(cell);
+}
+
 }  // namespace
+
+TEST_CASE("a summary with a figure or setting missing or mistyped fails, naming the cell and the key", "[experiment]") {
+  const fs::path dir = freshDir("schema");
+  auto failure = [&](nlohmann::json second) {
+    write(dir / "summary.json", nlohmann::json{{"runs", {cellRun(), second}}}.dump());
+    try {
+      ex::readSummaryRuns(dir);
+    } catch (const shm::core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  nlohmann::json run = cellRun();
+  run.erase("mean_completion_time_s");
+  CHECK_THAT(failure(run), Catch::Contains("summary.json: runs[1]: 'mean_completion_time_s' is missing"));
+  run = cellRun();
+  run.erase("cars");  // once read as a fixed-count cell of 0 cars
+  CHECK_THAT(failure(run), Catch::Contains("runs[1]: 'cars' is missing"));
+  run = cellRun();
+  run["pauses_ci95"] = "3";
+  CHECK_THAT(failure(run), Catch::Contains("'pauses_ci95' is \"3\", not a number"));
+  run = cellRun();
+  run["miss_reasons"].erase("never_seen_unoccluded");
+  CHECK_THAT(failure(run), Catch::Contains("miss_reasons: 'never_seen_unoccluded' is missing"));
+  run = cellRun();
+  run["mean_reward"] = nullptr;  // a mean of no episodes is written as null
+  CHECK(failure(run).empty());
+  fs::remove_all(dir);
+}
 
 TEST_CASE("report inputs: a sweep's runs, JSON lines with notes skipped, errors naming the file", "[experiment]") {
   const fs::path dir = freshDir("inputs");
-  write(dir / "summary.json", R"({"tool": "shm_cosim", "runs": [{"density": "low"}, {"density": "high"}]})");
+  write(dir / "summary.json", nlohmann::json{{"tool", "shm_cosim"}, {"runs", {cellRun(), cellRun()}}}.dump());
   CHECK(ex::readSummaryRuns(dir).size() == 2);
   write(dir / "lines.jsonl", "shm_bench: note\n{\"name\": \"a\", \"value\": 1}\n\n{\"name\": \"b\", \"value\": 2}\n");
   CHECK(ex::readJsonLines(dir / "lines.jsonl").size() == 2);
