@@ -20,7 +20,7 @@ if(NOT SHM_SANITIZE)
   target_link_libraries(shm_write_fault PRIVATE ${CMAKE_DL_LIBS})
   shm_add_test(test_write_faults SOURCES test_write_faults.cpp)
   target_compile_definitions(test_write_faults PRIVATE SHM_WRITE_FAULT="$<TARGET_FILE:shm_write_fault>"
-    SHM_COSIM="$<TARGET_FILE:shm_cosim>" SHM_TRAIN="$<TARGET_FILE:shm_train>"
+    SHM_COSIM="$<TARGET_FILE:shm_cosim>" SHM_REPORT="$<TARGET_FILE:shm_report>" SHM_TRAIN="$<TARGET_FILE:shm_train>"
     SHM_TRAIN_CNN="$<TARGET_FILE:app_shm_train_cnn>" SHM_DETECT="$<TARGET_FILE:app_shm_detect>")
-  add_dependencies(test_write_faults shm_write_fault shm_cosim shm_train app_shm_train_cnn app_shm_detect)
+  add_dependencies(test_write_faults shm_write_fault shm_cosim shm_report shm_train app_shm_train_cnn app_shm_detect)
 endif()

@@ -105,6 +105,18 @@ TEST_CASE("shm_cosim --record: a full disk never leaves a video cut short", "[ap
   fs::remove_all(dir);
 }
 
+TEST_CASE("shm_report: a full disk at any write leaves no --out", "[apps]") {
+  const fs::path dir = shm::test::scratch("faults", "report");
+  const std::string cfg = noTraffic(dir).string();
+  const Result cells = shm::test::runTool(SHM_COSIM, "--config " + cfg + " --policy lawnmower --cracks 1 --episodes 1 --out " +
+                                                         (dir / "cells").string());
+  REQUIRE(cells.code == 0);
+  // shm_report prints no progress, so it has no --quiet: the shell drops the one runTool adds.
+  failEachWrite("sh -c 'shift; exec " SHM_REPORT " \"$@\"' sh", "--cells " + (dir / "cells").string() + " --out " + (dir / "report").string(), dir,
+                {"none.yaml", "count", "cells"});
+  fs::remove_all(dir);
+}
+
 TEST_CASE("shm_train: a full disk leaves no half-written run folder", "[apps]") {
   const fs::path dir = shm::test::scratch("faults", "train");
   const fs::path cfg = dir / "tiny.yaml";
