@@ -171,7 +171,8 @@ says() {
 # said on one line and exit 2, anything else (a traceback, a signal) fails the row.
 PY="$(cd "${1:-build}" && pwd)/python"
 py() {
-  printf 'import sys\nimport shm_traffic\nfrom shm_traffic import _core\nSMALL = dict(traffic__backend="none", camera__frame_px=64, env__max_steps=40)\ntry:\n%s\nexcept (RuntimeError, ValueError) as e:\n    print(f"python: {type(e).__name__}: {e}", file=sys.stderr)\n    sys.exit(2)\n' \
+  # main() under the __main__ guard: VectorEnv's worker processes import this file again.
+  printf 'import sys\nimport shm_traffic\nfrom shm_traffic import _core\nSMALL = dict(traffic__backend="none", camera__frame_px=64, env__max_steps=40)\ndef main():\n%s\nif __name__ == "__main__":\n    try:\n        main()\n    except (RuntimeError, ValueError) as e:\n        print(f"python: {type(e).__name__}: {e}", file=sys.stderr)\n        sys.exit(2)\n' \
     "$(printf '%s\n' "$1" | sed 's/^/    /')" > "$T/row.py"
   timeout 60 env PYTHONPATH="$PY" /usr/bin/python3 "$T/row.py"
 }
@@ -243,6 +244,16 @@ row extra 2 says 'over the system.s NAME_MAX' $C --config "$T/$(printf 'b%.0s' $
 # A net SUMO's XML parser rejects: its lines are folded into the one line.
 sed 's|</edge>|</edg>|' sumo_scenarios/bridge/bridge.net.xml > "$T/mismatched.net.xml"
 row matrix 2 says "expected end of tag 'edge'" $C --net "$T/mismatched.net.xml" $D
+row extra 2 says "expected end of tag 'edge'" $C --traci --net "$T/mismatched.net.xml" $D
+# An image whose compressed data stops short under a matching checksum: libpng's own complaint.
+/usr/bin/python3 - "$T/short.png" <<'PNG'
+import struct, sys, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+raw = zlib.compress(b''.join(b'\0' + bytes([128] * 64 * 3) for _ in range(64)))
+open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 64, 64, 8, 2, 0, 0, 0)) +
+                              chunk(b'IDAT', raw[:len(raw) // 2]) + chunk(b'IEND', b''))
+PNG
+row extra 2 says 'the decoder rejected it (libpng error' $B/shm_detect --quiet "$T/short.png"
 head -c 60000 sumo_scenarios/bridge/bridge.net.xml > "$T/cut.net.xml"
 row extra 2 $C --net "$T/cut.net.xml" $D
 { head -c 130000 sumo_scenarios/bridge/bridge.net.xml | sed '$d'; echo '</net'; } > "$T/unclosed.net.xml"
@@ -262,6 +273,11 @@ env.reset()'
 row extra 2 says 'has no valid action' py 'import numpy as np
 n, _ = _core.space_sizes("", [])
 shm_traffic.load_policy().act(np.zeros(n, dtype=np.float32), np.zeros(5, dtype=np.int8))'
+row extra 2 says 'step() before reset()' py 'import numpy as np
+shm_traffic.VectorEnv(2, backend="processes", **SMALL).step(np.zeros(2, dtype=int))'
+row extra 2 says 'reset() on a closed VectorEnv' py 'venv = shm_traffic.VectorEnv(2, traffic_mode="continuing", **SMALL)
+venv.close()
+venv.reset(seed=0)'
 # Under mpirun every rank fails alike; rank 0 alone says so (-q: mpirun's own notice of the exit).
 if command -v mpirun >/dev/null; then
   MPI="mpirun --allow-run-as-root --oversubscribe -q -np 2"

@@ -227,7 +227,7 @@ Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOri
   return s;
 }
 
-// A config is a few hundred nodes nested three levels; these bounds are far past any real one. The
+// configs/default.yaml is 134 nodes nested 3 levels; these bounds are far past any real config. The
 // node count is taken with aliases expanded: each alias repeats its anchor's nodes, so nine levels
 // of ten aliases each ("billion laughs") are 10^9 nodes to walk from a file of a few hundred bytes.
 constexpr long kMaxYamlNodes = 100000;
@@ -241,7 +241,7 @@ public:
   void walk(const YAML::Node& node, const std::string& path, int depth) {
     if (++nodes_ > kMaxYamlNodes)
       throw core::Error("config", origin_ + ": more than " + std::to_string(kMaxYamlNodes) +
-                                      " YAML nodes with its aliases expanded (a config has a few hundred): an alias "
+                                      " YAML nodes with its aliases expanded (every shipped config has fewer than 200): an alias "
                                       "bomb, or anchors repeated far too often");
     if (depth > kMaxYamlDepth)
       throw core::Error("config", at(node) + ": YAML nested more than " + std::to_string(kMaxYamlDepth) +
@@ -348,7 +348,7 @@ void collectLeaves(const YAML::Node& node, const std::string& path, const std::s
 /// The text of `path`; core::Error("config") when it is no regular file or over the config cap.
 std::string readText(const std::string& path) { return core::readInputFile(path, "config", core::kMaxConfigBytes); }
 
-/// `yaml` parsed as a top-level mapping (null as an empty one), duplicates rejected.
+/// `yaml` parsed as a top-level mapping (null as an empty one) and passed by checkDocument.
 YAML::Node parseRoot(const std::string& yaml, const std::string& origin) {
   YAML::Node root = parseYaml(yaml, origin);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
