@@ -35,8 +35,8 @@ std::string oneLine(std::string s) {
   return core::clipped(s, kLineMaxBytes);
 }
 
-// Under mpirun every rank reads the same flags and files and fails alike: rank 0 says it once. The
-// launchers' variables tell the rank before (and without) MPI_Init.
+// Under mpirun every rank parses the same command line and fails alike: rank 0 says it once. The
+// launchers' variables tell the rank before (and without) MPI_Init, which a tool may not reach.
 bool quietRank() {
   for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
     if (const char* rank = std::getenv(var); rank && *rank) return std::string(rank) != "0";
@@ -68,7 +68,7 @@ int internalFault(const char* tool, const std::string& what) {
 }  // namespace
 
 int fail(const char* tool, const std::string& msg) {
-  if (!quietRank()) std::fprintf(stderr, "%s: %s\n", tool, oneLine(msg).c_str());
+  std::fprintf(stderr, "%s: %s\n", tool, oneLine(msg).c_str());
   return kExitBadInput;
 }
 
@@ -80,7 +80,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool)
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(tool, e.what());
+    return quietRank() ? kExitBadInput : fail(tool, e.what());
   }
   return std::nullopt;
 }

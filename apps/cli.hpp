@@ -20,17 +20,17 @@ constexpr int kExitBadInput = 2;  ///< bad input, unreadable file, failed backen
 constexpr int kExitInternal = 3;  ///< a fault in the tool itself: please report it
 
 /// Prints "tool: msg" on stderr as one line (newlines inside `msg` become spaces, a message past
-/// 2000 bytes is cut) and returns 2. Under mpirun only rank 0 prints: every rank fails alike.
+/// 2000 bytes is cut) and returns 2.
 int fail(const char* tool, const std::string& msg);
 
 /// Parses the command line; returns the exit code when the tool should stop (help, version, error).
+/// Under mpirun a bad flag is said by rank 0 alone: every rank parses the same command line.
 std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool);
 
 /// Runs a tool's work: ignores SIGPIPE, makes std::terminate print one line and exit 3, and turns
 /// every exception escaping `body` into one line and exit 2 (std::exception) or 3 (std::logic_error,
 /// anything else). Results on stdout that cannot all be written (a full disk) are exit 2 too. `speak`
-/// false keeps the line to itself; bad input (exit 2) is said by rank 0 alone under mpirun either way,
-/// an internal fault by the rank it happened on.
+/// false keeps the line to itself (MPI ranks other than 0: rank 0 reports).
 int guard(const char* tool, const std::function<int()>& body, bool speak = true);
 /// guard, asking `speak` at the failure whether this process reports it (an MPI rank that failed
 /// alone, past the checks every rank makes alike, reports its own failure).

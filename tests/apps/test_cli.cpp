@@ -71,22 +71,27 @@ TEST_CASE("a rank that does not speak keeps the exit code and prints nothing", "
   CHECK(e.err.empty());
 }
 
-TEST_CASE("under mpirun rank 0 alone says a bad-input error; an internal fault is said where it happens", "[apps]") {
-  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"}) {
+TEST_CASE("under mpirun rank 0 alone says a bad flag; a rank that fails alone still says its failure", "[apps]") {
+  const auto parsed = [] {
+    CLI::App app{"tool"};
+    char name[] = "tool", flag[] = "--no-such-flag";
+    char* argv[] = {name, flag};
+    return guarded([&] { return shm::apps::parse(app, 2, argv, "tool").value_or(0); });
+  };
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
     ::setenv(var, "1", 1);
-    Ended e = guarded([]() -> int { throw shm::core::Error("config", "bad"); });
+    Ended e = parsed();
     CHECK(e.code == 2);
     CHECK(e.err.empty());
-    e = guarded([]() -> int { throw std::out_of_range("index"); });
-    CHECK(e.code == 3);
-    CHECK_THAT(e.err, Catch::Matchers::Contains("internal fault"));
+    // Past the command line the tool decides (shm_train: a rank failing alone speaks for itself).
+    CHECK(guarded([]() -> int { throw shm::core::Error("traffic", "SUMO died"); }).err == "tool: traffic: SUMO died\n");
     ::setenv(var, "0", 1);
-    CHECK(guarded([]() -> int { throw shm::core::Error("config", "bad"); }).err == "tool: config: bad\n");
+    e = parsed();
+    CHECK(e.code == 2);
+    CHECK_THAT(e.err, Catch::Matchers::StartsWith("tool: "));
+    CHECK_THAT(e.err, Catch::Matchers::Contains("--no-such-flag"));
     ::unsetenv(var);
   }
-  ::setenv("OMPI_COMM_WORLD_RANK", "1", 1);
-  CHECK(guarded([] { return shm::apps::fail("tool", "bad flag"); }).err.empty());
-  ::unsetenv("OMPI_COMM_WORLD_RANK");
 }
 
 TEST_CASE("a message past 2000 bytes is cut, with its size", "[apps]") {
