@@ -17,6 +17,12 @@ DETECTORS = ("canny", "cnn")
 TRAFFIC_MODES = ("per-episode", "recorded", "continuing")
 
 
+def shown(value, limit=200):
+    """``repr(value)`` for a message, cut to ``limit`` characters with its length, as the C++ errors cut."""
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text)} characters)"
+
+
 def _yaml(value):
     """A Python value as the YAML text the config reader parses."""
     if isinstance(value, bool):
@@ -33,9 +39,9 @@ def config_overrides(density="high", cars=-1, cracks=5, false_cracks=0, detector
     ``env.max_steps``). Values are checked by the C++ config reader, which names key, value and range.
     """
     if density not in DENSITIES:
-        raise ValueError(f"density={density!r}: must be one of {', '.join(DENSITIES)}")
+        raise ValueError(f"density={shown(density)}: must be one of {', '.join(DENSITIES)}")
     if detector not in DETECTORS:
-        raise ValueError(f"detector={detector!r}: must be one of {', '.join(DETECTORS)}")
+        raise ValueError(f"detector={shown(detector)}: must be one of {', '.join(DETECTORS)}")
     kv = [("traffic.density", density), ("traffic.fixed_count", cars), ("cracks.count", cracks),
           ("cracks.false_count", false_cracks), ("detect.detector", detector), ("traffic.incidents", incidents)]
     kv += [(k.replace("__", "."), v) for k, v in overrides.items()]
@@ -61,9 +67,9 @@ class BridgeInspectionEnv(_Base):
     def __init__(self, net=None, density="high", cars=-1, cracks=5, false_cracks=0, detector="canny",
                  incidents=0, config=None, render_mode=None, traffic_mode="per-episode", **overrides):
         if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode={render_mode!r}: must be None or 'rgb_array'")
+            raise ValueError(f"render_mode={shown(render_mode)}: must be None or 'rgb_array'")
         if traffic_mode not in TRAFFIC_MODES:
-            raise ValueError(f"traffic_mode={traffic_mode!r}: must be one of {', '.join(TRAFFIC_MODES)}")
+            raise ValueError(f"traffic_mode={shown(traffic_mode)}: must be one of {', '.join(TRAFFIC_MODES)}")
         kv = config_overrides(density, cars, cracks, false_cracks, detector, incidents, **overrides)
         self.render_mode = render_mode
         self._core = _core.CoreEnv(net or "", config or "", kv, traffic_mode, 1)
@@ -115,7 +121,7 @@ class BridgeInspectionEnv(_Base):
         if self._done:
             raise RuntimeError("step() after the episode ended: call reset()")
         if not self.action_space.contains(action):
-            raise ValueError(f"action {action!r} is not in {self.action_space}")
+            raise ValueError(f"action {shown(action)} is not in {self.action_space}")
         obs, reward, terminated, truncated, info = core.step(int(action))
         info["action_mask"] = core.action_mask()
         if terminated or truncated:

@@ -5,7 +5,7 @@ shm_train writes (learning_curve.csv, eval.csv, checkpoint.shmnn, policy.shmnn).
 loads such a policy.shmnn, or the shipped one, to fly a BridgeInspectionEnv.
 """
 from . import _core
-from .env import TRAFFIC_MODES, config_overrides
+from .env import TRAFFIC_MODES, config_overrides, shown
 
 
 def train(steps, out_dir, net=None, config=None, traffic_mode="recorded", eval_episodes=5, resume=False,
@@ -18,7 +18,7 @@ def train(steps, out_dir, net=None, config=None, traffic_mode="recorded", eval_e
     after a checkpoint. Returns the paths written and the counts.
     """
     if traffic_mode not in TRAFFIC_MODES:
-        raise ValueError(f"traffic_mode={traffic_mode!r}: must be one of {', '.join(TRAFFIC_MODES)}")
+        raise ValueError(f"traffic_mode={shown(traffic_mode)}: must be one of {', '.join(TRAFFIC_MODES)}")
     cb = None if callback is None else (lambda log: callback(log) is not False)
     return _core.train(net or "", config or "", config_overrides(**env_kwargs), int(steps), str(out_dir),
                        traffic_mode, int(eval_episodes), bool(resume), cb)

@@ -26,7 +26,7 @@ from multiprocessing import shared_memory
 import numpy as np
 
 from . import _core
-from .env import BridgeInspectionEnv, config_overrides
+from .env import BridgeInspectionEnv, config_overrides, shown
 from .spaces import HAVE_GYMNASIUM, Box, Discrete, gymnasium
 
 _Base = gymnasium.vector.VectorEnv if HAVE_GYMNASIUM else object
@@ -107,20 +107,20 @@ class VectorEnv(_Base):
         self._closed = True
         self._started = False
         if int(n) < 1:
-            raise ValueError(f"n={n!r}: needs at least one env")
+            raise ValueError(f"n={shown(n)}: needs at least one env")
         self.batch_size = int(n) if batch_size is None else int(batch_size)
         if not 1 <= self.batch_size <= int(n):
-            raise ValueError(f"batch_size={batch_size!r}: must be between 1 and n={n}")
+            raise ValueError(f"batch_size={shown(batch_size)}: must be between 1 and n={n}")
         if kwargs.get("render_mode") not in (None,):
             raise ValueError("VectorEnv renders nothing: leave render_mode unset")
         if backend not in BACKENDS:
-            raise ValueError(f"backend={backend!r}: must be one of {', '.join(BACKENDS)}")
+            raise ValueError(f"backend={shown(backend)}: must be one of {', '.join(BACKENDS)}")
         self.num_envs = int(n)
         # Sizes (and the settings' validity) from the config alone: no SUMO in this process.
         n_obs, n_act = _core.space_sizes(kwargs.get("config") or "", config_overrides(**_env_settings(kwargs)))
         live = needs_sumo(kwargs)
         if backend == "threads" and live:
-            raise ValueError(f"backend='threads': traffic_mode={kwargs.get('traffic_mode', 'per-episode')!r} "
+            raise ValueError(f"backend='threads': traffic_mode={shown(kwargs.get('traffic_mode', 'per-episode'))} "
                              "calls SUMO while the envs run, and SUMO is one simulation per process and not "
                              "thread-safe; use backend='processes', or traffic_mode='recorded'")
         self.backend = backend if backend != "auto" else ("processes" if live else "threads")

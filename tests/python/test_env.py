@@ -129,6 +129,14 @@ class EnvArguments(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "max_steps"):
             shm_traffic.BridgeInspectionEnv(env__max_stepz=3, traffic__backend="none")
 
+    def test_a_huge_value_is_quoted_cut(self):
+        huge = "x" * 50_000_000
+        for kw, key in ((dict(density=huge), "density="), (dict(env__max_steps=huge), "env.max_steps = ")):
+            with self.assertRaises(ValueError) as e:
+                shm_traffic.BridgeInspectionEnv(**dict(SMALL, **kw))
+            self.assertIn(key, str(e.exception))
+            self.assertLess(len(str(e.exception)), 500)
+
     def test_congestion_settings_are_config_keys(self):
         kv = dict(config_overrides(density="jam", incidents=2))
         self.assertEqual(kv["traffic.density"], "jam")
