@@ -171,7 +171,8 @@ says() {
 # said on one line and exit 2, anything else (a traceback, a signal) fails the row.
 PY="$(cd "${1:-build}" && pwd)/python"
 py() {
-  printf 'import sys\nimport shm_traffic\nfrom shm_traffic import _core\nSMALL = dict(traffic__backend="none", camera__frame_px=64, env__max_steps=40)\ntry:\n%s\nexcept (RuntimeError, ValueError) as e:\n    print(f"python: {type(e).__name__}: {e}", file=sys.stderr)\n    sys.exit(2)\n' \
+  # main() under the __main__ guard: VectorEnv's worker processes import this file again.
+  printf 'import sys\nimport shm_traffic\nfrom shm_traffic import _core\nSMALL = dict(traffic__backend="none", camera__frame_px=64, env__max_steps=40)\ndef main():\n%s\nif __name__ == "__main__":\n    try:\n        main()\n    except (RuntimeError, ValueError) as e:\n        print(f"python: {type(e).__name__}: {e}", file=sys.stderr)\n        sys.exit(2)\n' \
     "$(printf '%s\n' "$1" | sed 's/^/    /')" > "$T/row.py"
   timeout 60 env PYTHONPATH="$PY" /usr/bin/python3 "$T/row.py"
 }
@@ -217,6 +218,8 @@ row matrix 2 says "traffic.density = 'xxx.*' (3000000 bytes) must be one of" $C 
 row extra 2 says 'bytes) must be one of' $C --density "$(printf 'x%.0s' $(seq 1 100000))" $D
 row extra 2 says "unknown key 'xxx.*' (1000 bytes)" $C --config "$(yaml longkey "$(printf 'x%.0s' $(seq 1 1000)): 1\n")" $D
 row extra 2 says 'the key there is 100000 bytes; a YAML key ends at 1024' $C --config "$(yaml longerkey "$(printf 'x%.0s' $(seq 1 100000)): 1\n")" $D
+row extra 2 says "density='xxx.*(50000002 characters): must be one of" py 'shm_traffic.BridgeInspectionEnv(density="x" * 50_000_000, **SMALL)'
+row extra 2 says "env.max_steps = 'xxx.*' (50000000 bytes) is not an integer" py 'shm_traffic.BridgeInspectionEnv(**dict(SMALL, env__max_steps="x" * 50_000_000))'
 # YAML: aliases of aliases (billion laughs), nesting deeper than a config goes.
 bomb="a0: &a0 [x, x, x, x, x, x, x, x, x]\n"
 for i in 1 2 3 4 5 6 7 8 9; do bomb+="a$i: &a$i [$(printf "*a$((i - 1)), %.0s" 1 2 3 4 5 6 7 8)*a$((i - 1))]\n"; done
@@ -243,6 +246,16 @@ row extra 2 says 'over the system.s NAME_MAX' $C --config "$T/$(printf 'b%.0s' $
 # A net SUMO's XML parser rejects: its lines are folded into the one line.
 sed 's|</edge>|</edg>|' sumo_scenarios/bridge/bridge.net.xml > "$T/mismatched.net.xml"
 row matrix 2 says "expected end of tag 'edge'" $C --net "$T/mismatched.net.xml" $D
+row extra 2 says "expected end of tag 'edge'" $C --traci --net "$T/mismatched.net.xml" $D
+# An image whose compressed data stops short under a matching checksum: libpng's own complaint.
+/usr/bin/python3 - "$T/short.png" <<'PNG'
+import struct, sys, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+raw = zlib.compress(b''.join(b'\0' + bytes([128] * 64 * 3) for _ in range(64)))
+open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 64, 64, 8, 2, 0, 0, 0)) +
+                              chunk(b'IDAT', raw[:len(raw) // 2]) + chunk(b'IEND', b''))
+PNG
+row extra 2 says 'the decoder rejected it (libpng error' $B/shm_detect --quiet "$T/short.png"
 head -c 60000 sumo_scenarios/bridge/bridge.net.xml > "$T/cut.net.xml"
 row extra 2 $C --net "$T/cut.net.xml" $D
 { head -c 130000 sumo_scenarios/bridge/bridge.net.xml | sed '$d'; echo '</net'; } > "$T/unclosed.net.xml"
@@ -262,6 +275,11 @@ env.reset()'
 row extra 2 says 'has no valid action' py 'import numpy as np
 n, _ = _core.space_sizes("", [])
 shm_traffic.load_policy().act(np.zeros(n, dtype=np.float32), np.zeros(5, dtype=np.int8))'
+row extra 2 says 'step() before reset()' py 'import numpy as np
+shm_traffic.VectorEnv(2, backend="processes", **SMALL).step(np.zeros(2, dtype=int))'
+row extra 2 says 'reset() on a closed VectorEnv' py 'venv = shm_traffic.VectorEnv(2, traffic_mode="continuing", **SMALL)
+venv.close()
+venv.reset(seed=0)'
 # Under mpirun every rank fails alike; rank 0 alone says so (-q: mpirun's own notice of the exit).
 if command -v mpirun >/dev/null; then
   MPI="mpirun --allow-run-as-root --oversubscribe -q -np 2"
