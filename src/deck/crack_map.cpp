@@ -126,14 +126,15 @@ Image detectionCrop(const DeckTexture& texture, const Detection& d, double margi
 
 std::string detectionsCsv(const std::vector<Detection>& detections, const core::Frame2& frame) {
   std::ostringstream s;
-  s << "id,label,confidence,deck_x,deck_y,net_x,net_y,min_x,min_y,max_x,max_y,crop\n";
+  s << "id,label,confidence,deck_x,deck_y,net_x,net_y,min_x,min_y,max_x,max_y,crop,length_m,width_m,heading_deg\n";
   for (size_t i = 0; i < detections.size(); ++i) {
     const Detection& d = detections[i];
     const Vec2 net = frame.toParent(d.centre_deck);
     const auto [lo, hi] = boundsOf(d);
     s << i << ',' << csvField(d.label) << ',' << num(d.confidence, 4) << ',' << num(d.centre_deck.x()) << ','
       << num(d.centre_deck.y()) << ',' << num(net.x()) << ',' << num(net.y()) << ',' << num(lo.x()) << ',' << num(lo.y())
-      << ',' << num(hi.x()) << ',' << num(hi.y()) << ',' << cropName(i) << '\n';
+      << ',' << num(hi.x()) << ',' << num(hi.y()) << ',' << cropName(i) << ',' << num(d.length_m) << ','
+      << num(d.width_m) << ',' << num(d.heading_rad * 180.0 / M_PI, 2) << '\n';
   }
   return s.str();
 }
@@ -247,7 +248,9 @@ std::string detectionsGeoJson(const std::vector<Detection>& detections, const co
     else w.point(d.centre_deck);
     w.properties("detection", d.centre_deck,
                  ",\"id\":" + std::to_string(i) + ",\"label\":" + jsonString(d.label) +
-                     ",\"confidence\":" + num(d.confidence, 4) + ",\"crop\":" + jsonString(cropName(i)));
+                     ",\"confidence\":" + num(d.confidence, 4) + ",\"crop\":" + jsonString(cropName(i)) +
+                     ",\"length_m\":" + num(d.length_m) + ",\"width_m\":" + num(d.width_m) +
+                     ",\"heading_deg\":" + num(d.heading_rad * 180.0 / M_PI, 2));
   }
   return w.collection("detections");
 }

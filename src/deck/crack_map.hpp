@@ -24,6 +24,9 @@ struct Detection {
   core::Polygon outline;                        ///< region or bounding box, deck coordinates; may be empty
   double confidence = 0.0;                      ///< 0-1
   std::string label = "crack";                  ///< what the detector calls it
+  double length_m = 0.0;                        ///< length measured from the frame, m; 0 = not measured
+  double width_m = 0.0;                         ///< width measured from the frame, m; 0 = not measured
+  double heading_rad = 0.0;                     ///< direction of the main axis, rad CCW from deck +x
 };
 
 /// The deck map, RGB, at most `max_px` pixels on its longer side (never finer than the
@@ -38,7 +41,9 @@ Image crackMapImage(const DeckModel& model, const DeckTexture& texture, const Gr
 Image detectionCrop(const DeckTexture& texture, const Detection& d, double margin_m = 2.0);
 
 /// CSV, one row per detection: id,label,confidence,deck_x,deck_y,net_x,net_y,min_x,min_y,max_x,
-/// max_y,crop (bounds in deck m; crop = the crop file name). Net coordinates through `frame`.
+/// max_y,crop,length_m,width_m,heading_deg (bounds, length and width in deck m, heading of the main
+/// axis in deg CCW from deck +x; crop = the crop file name). Net
+/// coordinates through `frame`.
 std::string detectionsCsv(const std::vector<Detection>& detections, const core::Frame2& frame);
 
 /// What became of a surveyable cell by the end of the survey (Alg. 1): Revisited is complete after
@@ -62,7 +67,8 @@ std::vector<SurveyCell> surveyCells(const DeckModel& model, const std::vector<ch
 
 /// RFC 7946 FeatureCollection "detections" in WGS84 longitude/latitude through `geo` (net
 /// coordinates from the deck frame): a Polygon per detection with an outline, else a Point, with
-/// kind "detection", id, label, confidence, crop and the centre's deck_x, deck_y, net_x, net_y.
+/// kind "detection", id, label, confidence, crop, length_m, width_m, heading_deg and the centre's deck_x, deck_y,
+/// net_x, net_y.
 std::string detectionsGeoJson(const std::vector<Detection>& detections, const core::Frame2& frame,
                               const geo::GeoReference& geo);
 

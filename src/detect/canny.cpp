@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "detect/cv_view.hpp"
+#include "detect/measure.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -189,6 +190,8 @@ std::vector<Detection> CannyDetector::detect(const deck::Image& frame, const cor
   for (const Candidate& c : cannyCandidates(frame, occlusion, cfg_)) {
     if (c.score < cfg_.score_threshold) break;  // sorted best first
     Detection d = region(c, where);
+    const CrackSize size = measureCrack(frame, occlusion, where, d.region);
+    d.length_m = size.length_m, d.width_m = size.width_m;
     d.crop = cropImage(frame, c.row0 - kMargin, c.col0 - kMargin, c.row1 + kMargin, c.col1 + kMargin);
     out.push_back(std::move(d));
   }

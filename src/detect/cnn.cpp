@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "detect/cv_view.hpp"
+#include "detect/measure.hpp"
 #include "nn/param_file.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -136,6 +137,8 @@ std::vector<Detection> CnnDetector::detect(const deck::Image& frame, const core:
     d.axis = {centre - u * (0.5 * along), centre + u * (0.5 * along)};
     d.confidence = best;
     d.area_px = tiles * t * t;
+    const CrackSize size = measureCrack(frame, occlusion, where, d.region);
+    d.length_m = size.length_m, d.width_m = size.width_m;
     d.crop = cropImage(frame, r0, c0, r1, c1);
     out.push_back(std::move(d));
   }

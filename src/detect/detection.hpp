@@ -28,6 +28,8 @@ struct Detection {
   core::Polyline axis;          ///< main axis end to end through the region, deck coordinates, m
   double confidence = 0.0;      ///< detector score in [0, 1]
   int area_px = 0;              ///< frame pixels the region covers
+  double length_m = 0.0;        ///< the crack's length measured from the frame, m (measure.hpp)
+  double width_m = 0.0;         ///< the crack's width measured from the frame, m (measure.hpp)
   deck::Image crop;             ///< the frame around the region (a few pixels of margin)
 };
 

@@ -27,7 +27,8 @@ std::vector<deck::Detection> crackMapDetections(const std::vector<LoggedDetectio
   for (const LoggedDetection& l : detections) {
     const auto c = l.detection.region.corners();
     out.push_back({l.detection.region.center, core::Polygon(c.begin(), c.end()), l.detection.confidence,
-                   detect::toString(l.match.kind)});
+                   detect::toString(l.match.kind), l.detection.length_m, l.detection.width_m,
+                   l.detection.region.heading});
   }
   return out;
 }

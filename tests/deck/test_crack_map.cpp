@@ -61,7 +61,7 @@ std::string slurp(const std::filesystem::path& p) {
 
 TEST_CASE("detections are listed in deck and net coordinates", "[deck]") {
   const World w = world();
-  const std::vector<Detection> d{{core::Vec2(45, 22.5), {core::Vec2(40, 20), core::Vec2(50, 20), core::Vec2(50, 25), core::Vec2(40, 25)}, 0.9, "crack"},
+  const std::vector<Detection> d{{core::Vec2(45, 22.5), {core::Vec2(40, 20), core::Vec2(50, 20), core::Vec2(50, 25), core::Vec2(40, 25)}, 0.9, "crack", 9.5, 0.42, M_PI / 4},
                                  {core::Vec2(10, 10), {}, 0.4, "odd, \"label\""}};
   const core::Vec2 net = w.model.geometry.frame.toParent(core::Vec2(45, 22.5));
   const std::string csv = detectionsCsv(d, w.model.geometry.frame);
@@ -70,9 +70,10 @@ TEST_CASE("detections are listed in deck and net coordinates", "[deck]") {
   std::getline(lines, header);
   std::getline(lines, first);
   std::getline(lines, second);
-  CHECK(header == "id,label,confidence,deck_x,deck_y,net_x,net_y,min_x,min_y,max_x,max_y,crop");
+  CHECK(header == "id,label,confidence,deck_x,deck_y,net_x,net_y,min_x,min_y,max_x,max_y,crop,length_m,width_m,heading_deg");
   char buf[128];
-  std::snprintf(buf, sizeof buf, "0,crack,0.9000,45.000,22.500,%.3f,%.3f,40.000,20.000,50.000,25.000,crops/detection_0000.png",
+  std::snprintf(buf, sizeof buf, "0,crack,0.9000,45.000,22.500,%.3f,%.3f,40.000,20.000,50.000,25.000,crops/detection_0000.png,9.500,"
+                "0.420,45.00",
                 net.x(), net.y());
   CHECK(first == buf);
   CHECK(second.rfind("1,\"odd, \"\"label\"\"\",0.4000,10.000,10.000,", 0) == 0);
@@ -85,6 +86,7 @@ TEST_CASE("detections are listed in deck and net coordinates", "[deck]") {
   std::snprintf(buf, sizeof buf, "\"deck_x\":45.000,\"deck_y\":22.500,\"net_x\":%.3f,\"net_y\":%.3f", net.x(), net.y());
   CHECK(geo.find(buf) != std::string::npos);
   CHECK(geo.find("\"label\":\"odd, \\\"label\\\"\"") != std::string::npos);
+  CHECK(geo.find("\"length_m\":9.500,\"width_m\":0.420,\"heading_deg\":45.00") != std::string::npos);
   // Coordinates are longitude, latitude: the point detection where the geo-reference puts it.
   const core::Vec2 ll = ref.lonLat(w.model.geometry.frame.toParent(core::Vec2(10, 10)));
   std::snprintf(buf, sizeof buf, "\"coordinates\":[%.7f,%.7f]", ll.x(), ll.y());
@@ -130,7 +132,7 @@ TEST_CASE("cells: skipped then completed on a revisit, and given up for traffic"
 
 TEST_CASE("GDAL reads the GeoJSON as WGS84 features at the geo-reference", "[deck]") {
   const World w = world();
-  const std::vector<Detection> d{{core::Vec2(45, 22.5), {core::Vec2(40, 20), core::Vec2(50, 20), core::Vec2(50, 25), core::Vec2(40, 25)}, 0.9, "crack"},
+  const std::vector<Detection> d{{core::Vec2(45, 22.5), {core::Vec2(40, 20), core::Vec2(50, 20), core::Vec2(50, 25), core::Vec2(40, 25)}, 0.9, "crack", 9.5, 0.42, M_PI / 4},
                                  {core::Vec2(10, 10), {}, 0.4, "vehicle"}};
   std::vector<char> complete(8, 1), queued(8, 0);
   queued[7] = 1, complete[7] = 0;
