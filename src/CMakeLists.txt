@@ -1,7 +1,7 @@
 # Modules in dependency order (../shared/DESIGN.md): each may use only those above it. dist (the MPI
 # wrapper) implements rl::Collective; experiment (sweeps over ranks) and the apps use it.
 # experiment runs live traffic, so it needs SUMO (SHM_WITH_SUMO).
-foreach(module core config geo traffic deck nn detect rl dist env experiment)
+foreach(module core config geo traffic deck nn detect rl dist env twin experiment)
   if(module STREQUAL "experiment" AND NOT SHM_WITH_SUMO)
     continue()
   endif()

@@ -1,0 +1,80 @@
+#pragma once
+// Tracking: each survey's detections associated with the twin's cracks, so that a crack keeps one
+// identity from survey to survey, and its growth estimated from the sizes the detector measured.
+// Works in deck metres (the deck frame is the bridge's, the same in every survey of it).
+//
+// Association (greedy, nearest first): a detection and a tracked crack are candidates when the
+// gap between their main axes (segments: centre +- half the length along the heading) is at most
+// gate_m and, when both are longer than short_m, their headings differ by at most max_angle_deg
+// (mod 180). Candidate pairs are taken in order of increasing gap, each crack and each detection at
+// most once. A detection left over that is still within the gate of a crack taken in this survey is
+// another piece of that crack (a crack across two frames) and joins it; its longer piece is the
+// crack's size for the survey. Any other detection starts a new crack. Greedy equals the optimal
+// (Hungarian) assignment whenever the gates do not overlap, which holds for cracks kept apart by
+// more than the gate (the simulator's min_separation_m is 5 m, the gate 3 m).
+//
+// Growth: width and length rates are least-squares slopes of ln(size) over years through a crack's
+// surveys (the exponential law of growth.hpp; a constant bias of the measurement cancels in the
+// log). State per survey: new (first seen now), not_seen (not in this survey's detections),
+// growing (seen, width rate at least growing_rate_per_year over 3 or more surveys, or width up by
+// growing_step since its last survey), else stable.
+
+#include "core/geometry.hpp"
+
+#include <string>
+#include <vector>
+
+namespace shm::twin {
+
+struct TrackerConfig {
+  double gate_m = 3.0;                  ///< largest axis gap of a match, m
+  double max_angle_deg = 30.0;          ///< largest heading difference of a match, deg
+  double short_m = 3.0;                 ///< a crack this short has no reliable heading, m
+  double growing_rate_per_year = 0.1;   ///< width rate that makes a crack "growing", 1/year
+  double growing_step = 0.15;           ///< relative width increase since the last sighting that does, -
+};
+
+/// What a survey saw of one crack.
+struct Sighting {
+  int survey = 0;           ///< survey index in the twin, from 0
+  double day = 0.0;         ///< days since the twin's first survey
+  core::Vec2 centre = core::Vec2::Zero();  ///< deck m
+  double heading_rad = 0.0; ///< main axis, rad
+  double length_m = 0.0;
+  double width_m = 0.0;
+};
+
+enum class TrackState { New, Growing, Stable, NotSeen };
+const char* toString(TrackState s);  ///< "new", "growing", "stable", "not_seen"
+TrackState parseTrackState(const std::string& s);
+
+struct Track {
+  int id = 0;                       ///< the twin's crack id
+  std::vector<Sighting> history;    ///< one per survey it was seen in, in survey order
+  TrackState state = TrackState::New;
+  double width_rate_per_year = 0.0; ///< ln-slope of width, 1/year (0 with fewer than 2 sightings)
+  double length_rate_per_year = 0.0;
+};
+
+/// One detection of the survey being tracked.
+struct SurveyDetection {
+  core::Vec2 centre = core::Vec2::Zero();  ///< deck m
+  double heading_rad = 0.0;
+  double length_m = 0.0;
+  double width_m = 0.0;
+};
+
+/// Gap between the main axes of two sightings (segments), m.
+double axisGap(const core::Vec2& a, double heading_a, double length_a, const core::Vec2& b, double heading_b,
+               double length_b);
+
+/// Least-squares slope of ln(y) over x, 0 with fewer than 2 points or no spread in x; y <= 0 is skipped.
+double logSlope(const std::vector<double>& x, const std::vector<double>& y);
+
+/// Associates survey `survey` (day `day`) with `tracks` (updated in place: sightings appended,
+/// rates and states refreshed, new tracks appended with ids from `next_id`, which advances).
+/// Returns the track id of each detection, in order.
+std::vector<int> trackSurvey(std::vector<Track>& tracks, const std::vector<SurveyDetection>& detections, int survey,
+                             double day, int& next_id, const TrackerConfig& cfg = {});
+
+}  // namespace shm::twin
