@@ -11,6 +11,14 @@ target_link_libraries(shm_cosim PRIVATE shm_apps_cli shm::experiment shm::dist)
 target_compile_definitions(shm_cosim PRIVATE SHM_VERSION="${PROJECT_VERSION}" SHM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shm_set_warnings(shm_cosim)
 
+# The bridge's digital twin: survey campaigns, ingest and change reports in one GeoPackage. The
+# library target shm_twin is taken, hence OUTPUT_NAME.
+add_executable(app_shm_twin shm_twin.cpp)
+set_target_properties(app_shm_twin PROPERTIES OUTPUT_NAME shm_twin)
+target_link_libraries(app_shm_twin PRIVATE shm_apps_cli shm::experiment shm::twin shm::dist)
+target_compile_definitions(app_shm_twin PRIVATE SHM_VERSION="${PROJECT_VERSION}")
+shm_set_warnings(app_shm_twin)
+
 # The results tables and claims from the sweeps' summaries (scripts/make_results.sh).
 add_executable(shm_report shm_report.cpp)
 target_link_libraries(shm_report PRIVATE shm_apps_cli shm::experiment)

@@ -88,7 +88,7 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   core::Rng rng(seed);
   core::Rng features = rng.split();
   model_.seed = seed;
-  model_.truth = deck::placeFeatures(deck_, spec_.cracks, features);
+  model_.truth = fixed_ ? *fixed_ : deck::placeFeatures(deck_, spec_.cracks, features);
   model_.texture.begin(model_.truth, rng.next());
   traffic_.reset();  // libsumo runs one simulation per process: end the old one first
   traffic_ = factory_(rng.next());

@@ -21,6 +21,7 @@
 #include "traffic/occupancy.hpp"
 
 #include <memory>
+#include <optional>
 
 namespace shm::env {
 
@@ -79,6 +80,10 @@ public:
   /// New features and texture from `seed`, a new traffic source, the UAV at the base having
   /// taken its first frame there.
   rl::Observation reset(std::uint64_t seed) override;
+  /// Every later reset() flies `truth` (deck coordinates) instead of drawing the features from its
+  /// seed: a survey campaign's deck as it has grown (twin/growth.hpp). Texture, traffic and sensor
+  /// noise still come from the seed.
+  void fixFeatures(deck::GroundTruth truth) { fixed_ = std::move(truth); }
   /// One control step; throws core::Error("env", ...) for an invalid action or a finished episode.
   rl::StepResult step(int action) override;
   /// A move onto a flyable cell of the grid; a pause only when Alg. 1 calls for one (mustPause).
@@ -133,6 +138,7 @@ private:
   std::shared_ptr<const detect::Detector> detector_;
   traffic::Occupancy occupancy_;
 
+  std::optional<deck::GroundTruth> fixed_;  ///< fixFeatures: the features of every reset
   EpisodeModel model_;
   std::unique_ptr<deck::FrameRenderer> renderer_;
   std::unique_ptr<traffic::TrafficSource> traffic_;

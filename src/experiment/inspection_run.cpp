@@ -93,6 +93,7 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const
   const config::Settings& s = spec.settings;
   EnvBundle bundle = makeEnv(s, spec.net);
   env::InspectionEnv& env = *bundle.env;
+  if (spec.features) env.fixFeatures(*spec.features);
   std::unique_ptr<rl::Policy> policy = makePolicy(spec, env);
 
   CellResult result{spec, {}};

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct CellSpec {
   PolicyKind policy = PolicyKind::Lawnmower;
   std::string model;           ///< PPO policy file; empty = the shipped one
   int episodes = 1;
+  std::shared_ptr<const deck::GroundTruth> features;  ///< flown in every episode instead of drawn ones; null = drawn
 };
 
 struct CellResult {

@@ -81,6 +81,56 @@ deck::Image barChart(const std::string& title, const std::string& axis_label, co
   return out;
 }
 
+deck::Image lineChart(const std::string& title, const std::string& x_label, const std::string& y_label,
+                      const std::vector<Series>& series, size_t legend_max) {
+  constexpr double kTitle = 0.55, kSmall = 0.4;
+  const int left = 70, right = 170, top = 40, plotW = 560, plotH = 320, bottom = 50;
+  const int width = left + plotW + right, height = top + plotH + bottom;
+  cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  double x0 = 1e300, x1 = -1e300, y0 = 0.0, y1 = -1e300;
+  for (const Series& s : series)
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+      x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]), y1 = std::max(y1, s.y[i]);
+  if (x1 < x0) x0 = 0, x1 = 1;
+  if (x1 - x0 <= 0) x1 = x0 + 1;
+  if (y1 <= y0) y1 = y0 + 1;
+  y1 += 0.05 * (y1 - y0);
+  const auto px = [&](double x, double y) {
+    return cv::Point(left + int(std::lround((x - x0) / (x1 - x0) * plotW)), top + int(std::lround((y1 - y) / (y1 - y0) * plotH)));
+  };
+  for (int k = 0; k <= 4; ++k) {
+    const double v = y0 + (y1 - y0) * k / 4.0, u = x0 + (x1 - x0) * k / 4.0;
+    cv::line(img, px(x0, v), px(x1, v), kGrid, 1);
+    cv::putText(img, number(v), {20, px(x0, v).y + 4}, kFont, 0.38, kInk, 1, cv::LINE_AA);
+    cv::putText(img, number(u), {px(u, y0).x - 10, top + plotH + 16}, kFont, 0.38, kInk, 1, cv::LINE_AA);
+  }
+  cv::rectangle(img, px(x0, y1), px(x1, y0), kInk, 1);
+  cv::putText(img, title, {left, 22}, kFont, kTitle, kInk, 1, cv::LINE_AA);
+  cv::putText(img, x_label, {left + plotW / 2 - textWidth(x_label, kSmall) / 2, top + plotH + 38}, kFont, kSmall, kInk, 1,
+              cv::LINE_AA);
+  upwardText(img, y_label, 8, top + plotH / 2 - textWidth(y_label, kSmall) / 2, kSmall);
+  for (size_t k = 0; k < series.size(); ++k) {
+    // Evenly spread hues, dark enough to read on white.
+    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(double((k * 37) % 180), 220, 190)), rgb;
+    cv::cvtColor(hsv, rgb, cv::COLOR_HSV2RGB);
+    const cv::Vec3b c = rgb.at<cv::Vec3b>(0, 0);
+    const cv::Scalar colour(c[0], c[1], c[2]);
+    const Series& s = series[k];
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      cv::circle(img, px(s.x[i], s.y[i]), 3, colour, cv::FILLED, cv::LINE_AA);
+      if (i > 0) cv::line(img, px(s.x[i - 1], s.y[i - 1]), px(s.x[i], s.y[i]), colour, 2, cv::LINE_AA);
+    }
+    if (k < legend_max) {
+      const int ly = top + 10 + int(k) * 18;
+      cv::line(img, {left + plotW + 12, ly - 4}, {left + plotW + 32, ly - 4}, colour, 2, cv::LINE_AA);
+      cv::putText(img, s.label, {left + plotW + 38, ly}, kFont, kSmall, kInk, 1, cv::LINE_AA);
+    }
+  }
+  deck::Image out(width, height, 3);
+  std::copy(img.data, img.data + out.data.size(), out.data.begin());
+  return out;
+}
+
 std::string cellLabel(const nlohmann::json& run) {
   const int cars = run.at("cars").get<int>();
   const std::string traffic = cars >= 0 ? std::to_string(cars) + " cars" : run.at("density").get<std::string>();

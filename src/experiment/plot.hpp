@@ -1,6 +1,7 @@
 #pragma once
 // The plots of a sweep in --out/plots/: one bar chart per headline figure, a bar per sweep cell
-// with its 95 % interval, drawn with OpenCV so the main job needs no plotting package.
+// with its 95 % interval, and line charts (the twin's crack widths over time), drawn with OpenCV so
+// the tools need no plotting package.
 
 #include "deck/image.hpp"
 #include "core/output_dir.hpp"
@@ -21,6 +22,16 @@ struct Bar {
 /// Renders a bar chart (RGB) with a zero line, whiskers, the bars' values and their labels
 /// written upwards under each bar. Negative values hang below the zero line.
 deck::Image barChart(const std::string& title, const std::string& axis_label, const std::vector<Bar>& bars);
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;  ///< points in order of x
+};
+
+/// Renders a line chart (RGB): each series as a coloured polyline with point markers, axes with
+/// their ranges, and a legend of the first `legend_max` series' labels.
+deck::Image lineChart(const std::string& title, const std::string& x_label, const std::string& y_label,
+                      const std::vector<Series>& series, size_t legend_max = 12);
 
 /// A short label of a sweep cell from its summary (summaryJson): traffic (density or fixed
 /// cars), cracks, false cracks, detector and policy, e.g. "high c10 f0 canny ppo".

@@ -57,7 +57,7 @@ nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, co
   }
   std::vector<CellSpec> specs;
   for (const auto& s : plan.settings)
-    for (auto p : plan.policies) specs.push_back({s, plan.net, p, plan.model, plan.episodes});
+    for (auto p : plan.policies) specs.push_back({s, plan.net, p, plan.model, plan.episodes, plan.features});
   cells = specs.size();
   size_t localCells = 0;
   for (size_t i = 0; i < specs.size(); ++i) localCells += mine(i);

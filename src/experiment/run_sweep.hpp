@@ -10,6 +10,7 @@
 #include "experiment/inspection_run.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct SweepPlan {
   double duration_s = 0.0;                 ///< > 0: traffic only, this many simulated s after warm-up
   std::string record;                      ///< .mp4 of the first cell's first episode; empty = none
   bool progress = true;                    ///< progress lines on stderr (rank 0 only)
+  std::shared_ptr<const deck::GroundTruth> features;  ///< every cell flies these features; null = each episode draws its own
 };
 
 /// Folder of a sweep cell inside --out: "density-high_cars-2_cracks-5_false-0_canny_lawnmower".

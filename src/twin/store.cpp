@@ -439,7 +439,10 @@ TwinSnapshot readTwin(const std::string& path) {
     const size_t s = size_t(cs.integer(0));
     if (it != index.end() && s < t.surveys.size()) t.cells[it->second].states[s] = cs.text(3);
   }
-  t.cracks = readCracks(db, nullptr);
+  std::map<int, std::string> geometry;
+  t.cracks = readCracks(db, &geometry);
+  for (const Track& c : t.cracks)
+    t.crack_rings.push_back(geometry[c.id].empty() ? core::Polygon{} : openRing(blobPoints(geometry[c.id])));
   db.exec("COMMIT");
   return t;
 }

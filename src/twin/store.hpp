@@ -54,6 +54,7 @@ struct TwinSnapshot {
   std::vector<SurveyRow> surveys;
   std::vector<CellHistory> cells;
   std::vector<Track> cracks;
+  std::vector<core::Polygon> crack_rings;  ///< per crack: its latest outline, lon, lat
 };
 
 /// What an ingest did.
