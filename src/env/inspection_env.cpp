@@ -88,8 +88,9 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   core::Rng rng(seed);
   core::Rng features = rng.split();
   model_.seed = seed;
-  model_.truth = fixed_ ? *fixed_ : deck::placeFeatures(deck_, spec_.cracks, features);
-  model_.texture.begin(model_.truth, rng.next());
+  model_.truth = fixed_ ? fixed_->truth : deck::placeFeatures(deck_, spec_.cracks, features);
+  const std::uint64_t surface = rng.next();
+  model_.texture.begin(model_.truth, fixed_ ? fixed_->surface_seed : surface);
   traffic_.reset();  // libsumo runs one simulation per process: end the old one first
   traffic_ = factory_(rng.next());
   if (!traffic_) throw core::Error("env", "the traffic factory returned no source");

@@ -45,6 +45,12 @@ struct PhaseTimes {
   long steps = 0;
 };
 
+/// A deck's features and surface kept from one episode to the next (InspectionEnv::fixFeatures).
+struct FixedDeck {
+  deck::GroundTruth truth;          ///< real and false cracks, deck coordinates
+  std::uint64_t surface_seed = 0;   ///< seed of the concrete texture they are painted into
+};
+
 /// What the env needs of a run's settings (EnvPool style: an env is made from its spec alone),
 /// checked once by the constructor against the config rules (config::validate).
 struct EnvSpec {
@@ -80,10 +86,10 @@ public:
   /// New features and texture from `seed`, a new traffic source, the UAV at the base having
   /// taken its first frame there.
   rl::Observation reset(std::uint64_t seed) override;
-  /// Every later reset() flies `truth` (deck coordinates) instead of drawing the features from its
-  /// seed: a survey campaign's deck as it has grown (twin/growth.hpp). Texture, traffic and sensor
-  /// noise still come from the seed.
-  void fixFeatures(deck::GroundTruth truth) { fixed_ = std::move(truth); }
+  /// Every later reset() flies `deck`'s features on its surface instead of drawing both from the
+  /// reset's seed: one deck surveyed again and again, its cracks as they have grown
+  /// (twin/growth.hpp). Traffic and sensor noise still come from the seed.
+  void fixFeatures(FixedDeck deck) { fixed_ = std::move(deck); }
   /// One control step; throws core::Error("env", ...) for an invalid action or a finished episode.
   rl::StepResult step(int action) override;
   /// A move onto a flyable cell of the grid; a pause only when Alg. 1 calls for one (mustPause).
@@ -138,7 +144,7 @@ private:
   std::shared_ptr<const detect::Detector> detector_;
   traffic::Occupancy occupancy_;
 
-  std::optional<deck::GroundTruth> fixed_;  ///< fixFeatures: the features of every reset
+  std::optional<FixedDeck> fixed_;  ///< fixFeatures: the features and surface of every reset
   EpisodeModel model_;
   std::unique_ptr<deck::FrameRenderer> renderer_;
   std::unique_ptr<traffic::TrafficSource> traffic_;

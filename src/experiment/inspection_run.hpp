@@ -30,7 +30,7 @@ struct CellSpec {
   PolicyKind policy = PolicyKind::Lawnmower;
   std::string model;           ///< PPO policy file; empty = the shipped one
   int episodes = 1;
-  std::shared_ptr<const deck::GroundTruth> features;  ///< flown in every episode instead of drawn ones; null = drawn
+  std::shared_ptr<const env::FixedDeck> features;  ///< every episode flies this deck's features and surface; null = drawn per episode
 };
 
 struct CellResult {

@@ -26,7 +26,7 @@ struct SweepPlan {
   double duration_s = 0.0;                 ///< > 0: traffic only, this many simulated s after warm-up
   std::string record;                      ///< .mp4 of the first cell's first episode; empty = none
   bool progress = true;                    ///< progress lines on stderr (rank 0 only)
-  std::shared_ptr<const deck::GroundTruth> features;  ///< every cell flies these features; null = each episode draws its own
+  std::shared_ptr<const env::FixedDeck> features;  ///< every episode flies this deck's features and surface; null = drawn per episode
 };
 
 /// Folder of a sweep cell inside --out: "density-high_cars-2_cracks-5_false-0_canny_lawnmower".

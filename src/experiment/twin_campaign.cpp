@@ -98,7 +98,7 @@ nlohmann::json trackingScore(const std::vector<ScoredSurvey>& surveys, const std
       if (c.born_day > 0) bornIds.insert(c.id);
   bornTotal = int(bornIds.size());
   nlohmann::json growth = nlohmann::json::array();
-  std::vector<double> errors;
+  std::vector<double> errors, errorsAll;
   for (const auto& [crack, found] : surveysOf) {
     const std::set<int>& ids = idsOf[crack];
     const bool one = ids.size() == 1 && realOf[*ids.begin()].size() == 1;
@@ -118,10 +118,14 @@ nlohmann::json trackingScore(const std::vector<ScoredSurvey>& surveys, const std
       const twin::Track& t = *std::find_if(tracks.begin(), tracks.end(), [&](const twin::Track& x) { return x.id == *ids.begin(); });
       const double truth = real[crack]->width_rate_per_year;
       const double err = truth > 0 ? std::abs(t.width_rate_per_year - truth) / truth : std::nan("");
-      if (std::isfinite(err)) errors.push_back(err);
+      if (std::isfinite(err)) {
+        errorsAll.push_back(err);
+        if (t.width_sightings >= 3) errors.push_back(err);
+      }
       growth.push_back({{"crack", crack},
                         {"twin_crack", t.id},
                         {"surveys", found.size()},
+                        {"width_sightings", t.width_sightings},
                         {"true_width_rate_per_year", truth},
                         {"estimated_width_rate_per_year", t.width_rate_per_year},
                         {"relative_error", err}});
@@ -144,6 +148,8 @@ nlohmann::json trackingScore(const std::vector<ScoredSurvey>& surveys, const std
                       {"false_new_cracks_per_survey", surveys.size() > 1 ? double(falseNew) / later : 0.0},
                       {"growth_cracks", errors.size()},
                       {"growth_rate_error", median(errors)},
+                      {"growth_cracks_all_widths", errorsAll.size()},
+                      {"growth_rate_error_all_widths", median(errorsAll)},
                       {"growth", growth}};
   // JSON has no NaN: an undefined figure (nothing to count) is null.
   for (auto& [key, value] : j.items())
@@ -165,6 +171,7 @@ void runCampaign(const CampaignPlan& plan, const dist::Communicator& comm, const
   core::Rng growth(core::mixSeed(plan.settings.seed, kGrowthStream, 0));
   twin::DeckState state = twin::initialState(deck::placeFeatures(model, plan.settings.cracks, growth), plan.growth, growth);
 
+  const std::uint64_t surfaceSeed = core::mixSeed(plan.settings.seed, kGrowthStream, 1);
   std::vector<ScoredSurvey> scored;
   nlohmann::json truth = nlohmann::json::array();
   for (int k = 0; k < plan.surveys; ++k) {
@@ -180,7 +187,8 @@ void runCampaign(const CampaignPlan& plan, const dist::Communicator& comm, const
     survey.model = plan.model;
     survey.episodes = 1;
     survey.progress = plan.progress;
-    survey.features = std::make_shared<const deck::GroundTruth>(twin::truthOf(state));
+    // The same concrete every survey: its stains and marks are where they were.
+    survey.features = std::make_shared<const env::FixedDeck>(env::FixedDeck{twin::truthOf(state), surfaceSeed});
     const fs::path staged = dir.stage(name);
     runSweep(survey, comm, staged);
     if (comm.rank() != 0) continue;

@@ -48,7 +48,9 @@ struct ScoredSurvey {
 /// found: share whose first detection started a new twin crack), false_new_cracks_per_survey (new
 /// twin cracks in surveys 2.. that are no crack born since the survey before, per such survey),
 /// growth_rate_error (median |estimated - true| / true width growth rate over real cracks found in
-/// 3+ surveys under one identity), with their counts and the per-crack growth figures.
+/// 3+ surveys under one identity whose width rate was fitted through 3+ full, resolvable sightings;
+/// growth_rate_error_all_widths: the same over all of them, narrow ones included), with their
+/// counts and the per-crack growth figures.
 nlohmann::json trackingScore(const std::vector<ScoredSurvey>& surveys, const std::vector<twin::Track>& tracks,
                              double tolerance_m);
 

@@ -119,7 +119,7 @@ CREATE TABLE cell_surveys (fid INTEGER PRIMARY KEY AUTOINCREMENT NOT NULL, surve
 CREATE TABLE detections (fid INTEGER PRIMARY KEY AUTOINCREMENT NOT NULL, geom POLYGON, survey_id INTEGER NOT NULL,
   crack_id INTEGER NOT NULL, confidence REAL, deck_x REAL, deck_y REAL, heading_deg REAL, length_m REAL, width_m REAL);
 CREATE TABLE cracks (fid INTEGER PRIMARY KEY NOT NULL, geom POLYGON, first_seen TEXT, last_seen TEXT, surveys_seen INTEGER,
-  state TEXT, length_m REAL, width_m REAL, width_rate_per_year REAL, length_rate_per_year REAL, deck_x REAL, deck_y REAL,
+  state TEXT, length_m REAL, width_m REAL, width_rate_per_year REAL, width_sightings INTEGER, length_rate_per_year REAL, deck_x REAL, deck_y REAL,
   heading_deg REAL, history TEXT);
 )sql";
 
@@ -231,7 +231,7 @@ std::vector<SurveyRow> readSurveys(Db& db) {
 // The tracked cracks with their geometry blobs, by id.
 std::vector<Track> readCracks(Db& db, std::map<int, std::string>* geometry) {
   std::vector<Track> out;
-  Stmt s = db.prepare("SELECT fid, state, width_rate_per_year, length_rate_per_year, history, geom FROM cracks ORDER BY fid");
+  Stmt s = db.prepare("SELECT fid, state, width_rate_per_year, length_rate_per_year, history, geom, width_sightings FROM cracks ORDER BY fid");
   while (s.step()) {
     Track t;
     t.id = int(s.integer(0));
@@ -244,6 +244,7 @@ std::vector<Track> readCracks(Db& db, std::map<int, std::string>* geometry) {
                            h.at("heading_deg").get<double>() * M_PI / 180.0, h.at("length_m").get<double>(),
                            h.at("width_m").get<double>()});
     if (geometry) (*geometry)[t.id] = s.bytes(5);
+    t.width_sightings = int(s.integer(6));
     out.push_back(std::move(t));
   }
   return out;
@@ -385,14 +386,15 @@ IngestResult ingest(const std::string& path, const RunFolder& run, const std::st
     db.exec("DELETE FROM cracks");
     Stmt cr = db.prepare(
         "INSERT INTO cracks (fid, geom, first_seen, last_seen, surveys_seen, state, length_m, width_m, width_rate_per_year, "
-        "length_rate_per_year, deck_x, deck_y, heading_deg, history) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "length_rate_per_year, deck_x, deck_y, heading_deg, history, width_sightings) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     for (const Track& t : tracks) {
       const Sighting& last = t.history.back();
       cr.bind(1, t.id).blob(2, geometry[t.id]).bind(3, dates[size_t(t.history.front().survey)]);
       cr.bind(4, dates[size_t(last.survey)]).bind(5, int(t.history.size())).bind(6, std::string(toString(t.state)));
       cr.bind(7, last.length_m).bind(8, last.width_m).bind(9, t.width_rate_per_year).bind(10, t.length_rate_per_year);
       cr.bind(11, last.centre.x()).bind(12, last.centre.y()).bind(13, last.heading_rad * 180.0 / M_PI);
-      cr.bind(14, historyJson(t, dates).dump()).run();
+      cr.bind(14, historyJson(t, dates).dump()).bind(15, t.width_sightings).run();
     }
     db.exec("UPDATE gpkg_contents SET last_change = strftime('%Y-%m-%dT%H:%M:%fZ','now')");
     db.exec("COMMIT");

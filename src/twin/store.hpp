@@ -6,7 +6,8 @@
 //   detections  every detection of every survey: survey_id, crack_id, confidence, deck_x, deck_y,
 //               heading_deg, length_m, width_m
 //   cracks      one row per tracked crack: first_seen, last_seen, surveys_seen, state, the latest
-//               length_m and width_m, width_rate_per_year, length_rate_per_year, the last sighting's
+//               length_m and width_m, width_rate_per_year (and width_sightings, the sightings it
+//               was fitted through), length_rate_per_year, the last sighting's
 //               deck_x, deck_y, heading_deg, and history (JSON: survey, date, length_m, width_m)
 // and attribute tables: surveys (date, traffic setting, policy, detector, seed, coverage, cells not
 // inspected because of traffic, the run's identity and folder), cell_surveys (each cell's state

@@ -23,13 +23,19 @@ double pointSegment(const core::Vec2& p, const core::Vec2& a, const core::Vec2& 
 double headingGap(double a, double b) { return std::abs(std::remainder(a - b, M_PI)); }
 
 void refresh(Track& t, int survey, const TrackerConfig& cfg) {
-  std::vector<double> years, widths, lengths;
+  double longest = 0.0;
+  for (const Sighting& s : t.history) longest = std::max(longest, s.length_m);
+  std::vector<double> years, lengths, widthYears, widths;
   for (const Sighting& s : t.history) {
+    if (s.length_m < cfg.partial_share * longest) continue;
     years.push_back(s.day / kDaysPerYear);
-    widths.push_back(s.width_m);
     lengths.push_back(s.length_m);
+    if (s.width_m < cfg.resolvable_width_m) continue;
+    widthYears.push_back(s.day / kDaysPerYear);
+    widths.push_back(s.width_m);
   }
-  t.width_rate_per_year = logSlope(years, widths);
+  t.width_rate_per_year = logSlope(widthYears, widths);
+  t.width_sightings = int(widths.size());
   t.length_rate_per_year = logSlope(years, lengths);
   const Sighting& last = t.history.back();
   if (last.survey != survey) t.state = TrackState::NotSeen;
