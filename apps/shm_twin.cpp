@@ -38,12 +38,13 @@ int main(int argc, char** argv) {
     CLI::App app{"shm_twin: the bridge's digital twin (crack tracking over surveys) in one GeoPackage"};
     app.set_version_flag("--version", "shm_twin " SHM_VERSION);
     app.require_subcommand(1);
+    bool quiet = false;
+    app.add_flag("--quiet", quiet, "no progress lines");
 
     CLI::App* campaign = app.add_subcommand("campaign", "fly K surveys of one deck over its life, ingest and score them");
     std::string twinPath, out, net, policy = "lawnmower", model, configPath, bridgeEdges, start = "2026-01-05";
     std::map<std::string, std::string> values;
     std::uint64_t seed = 0;
-    bool quiet = false;
     experiment::CampaignPlan plan;
     campaign->add_option("twin", twinPath, "twin file (.gpkg); created if missing")->required();
     campaign->add_option("--surveys", plan.surveys, "surveys in the campaign")->required()->check(CLI::Range(1, 1000));
@@ -63,7 +64,6 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 100.0));
     campaign->add_option("--new-cracks-per-year", plan.growth.new_cracks_per_year, "new cracks on the deck per year (default 2)")
         ->check(CLI::Range(0.0, 100.0));
-    campaign->add_flag("--quiet", quiet, "no progress lines");
 
     CLI::App* ingest = app.add_subcommand("ingest", "add a finished survey run (a one-cell shm_cosim --out folder)");
     std::string runDir, date;
@@ -98,8 +98,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*ingest) {
-      const twin::RunFolder run = twin::readRunFolder(runDir);
       const std::string when = date.empty() ? today() : date;
+      twin::dayNumber(when, "--date");
+      const twin::RunFolder run = twin::readRunFolder(runDir);
       const twin::IngestResult r = twin::ingest(twinPath, run, when);
       if (r.added)
         std::printf("ingested %s into %s as survey %d on %s: %zu detections, %d new cracks\n", runDir.c_str(),
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     experiment::writeTwinReport(twinPath, out);
-    std::fprintf(stderr, "wrote %s\n", out.c_str());
+    if (!quiet) std::fprintf(stderr, "wrote %s\n", out.c_str());
     return 0;
   }, comm.rank() == 0);
 }

@@ -50,12 +50,19 @@ CrackSize measureCrack(const deck::Image& frame, const core::Mask* occlusion, co
   if (surface - core < kMinContrast) return fallback;
   const double threshold = 0.5 * (surface + core);
 
-  // Dark pixels and their principal axis.
+  // Dark pixels inside the region (a pixel of slack), and their principal axis: the margin is for
+  // the surface only, so that a shadow or the deck's edge beside the crack is not measured.
+  const core::Vec2 u = core::direction(region.heading);
+  const double halfL = 0.5 * region.length / px + 1.0, halfW = 0.5 * region.width / px + 1.0;
+  const core::Vec2 centre((region.center.x() - where.origin.x()) / px - 0.5, (region.center.y() - where.origin.y()) / px - 0.5);
   std::vector<std::pair<double, double>> dark;  // (col, row)
   double sx = 0, sy = 0;
   for (int r = r0; r <= r1; ++r)
-    for (int c = c0; c <= c1; ++c)
+    for (int c = c0; c <= c1; ++c) {
+      const core::Vec2 d = core::Vec2(c, r) - centre;
+      if (std::abs(d.dot(u)) > halfL || std::abs(d.x() * u.y() - d.y() * u.x()) > halfW) continue;
       if (!hidden(r, c) && grey.at<std::uint8_t>(r, c) < threshold) dark.emplace_back(c, r), sx += c, sy += r;
+    }
   if (dark.size() < 3) return fallback;
   const double n = double(dark.size()), mx = sx / n, my = sy / n;
   double vxx = 0, vyy = 0, vxy = 0;

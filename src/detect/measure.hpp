@@ -2,9 +2,10 @@
 // A detection's size on the deck, measured from the frame it was found in (metres), so that a
 // crack's growth can be followed from one survey to the next (twin/). Both detectors report it.
 //
-// The crack's pixels are those darker than half way between the surface and the crack's core
-// (full width at half maximum, the usual way to measure a line's width in an image): surface =
-// the median grey of the detection's box grown by a margin, core = its 2nd percentile. Then
+// The crack's pixels are those inside the detection's region (a pixel of slack) darker than half
+// way between the surface and the crack's core (full width at half maximum, the usual way to
+// measure a line's width in an image): surface = the median grey of the region's bounds grown by a
+// margin, core = their 2nd percentile. Then
 // - length: the dark pixels' extent along their principal axis (a chord: a curved crack measures
 //   shorter than its arc);
 // - width: the dark pixels are cut into slices 4 px long along that axis; a slice's width is its

@@ -95,10 +95,13 @@ std::vector<int> trackSurvey(std::vector<Track>& tracks, const std::vector<Surve
                              double day, int& next_id, const TrackerConfig& cfg) {
   const double maxAngle = cfg.max_angle_deg * M_PI / 180.0;
   const auto gapOf = [&](const Track& t, const SurveyDetection& d) {
-    const Sighting& s = t.history.back();
-    if (s.length_m > cfg.short_m && d.length_m > cfg.short_m && headingGap(s.heading_rad, d.heading_rad) > maxAngle)
-      return std::numeric_limits<double>::infinity();
-    return axisGap(s.centre, s.heading_rad, s.length_m, d.centre, d.heading_rad, d.length_m);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Sighting& s : t.history) {
+      if (s.length_m > cfg.short_m && d.length_m > cfg.short_m && headingGap(s.heading_rad, d.heading_rad) > maxAngle)
+        continue;
+      best = std::min(best, axisGap(s.centre, s.heading_rad, s.length_m, d.centre, d.heading_rad, d.length_m));
+    }
+    return best;
   };
   std::vector<std::tuple<double, size_t, size_t>> pairs;  // (gap, track, detection)
   for (size_t t = 0; t < tracks.size(); ++t)

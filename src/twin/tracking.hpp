@@ -4,9 +4,11 @@
 // Works in deck metres (the deck frame is the bridge's, the same in every survey of it).
 //
 // Association (greedy, nearest first): a detection and a tracked crack are candidates when the
-// gap between their main axes (segments: centre +- half the length along the heading) is at most
-// gate_m and, when both are longer than short_m, their headings differ by at most max_angle_deg
-// (mod 180). Candidate pairs are taken in order of increasing gap, each crack and each detection at
+// gap between the detection's main axis and that of one of the crack's sightings (segments:
+// centre +- half the length along the heading; every sighting counts, since each may be another
+// piece of the crack) is at most gate_m, for a sighting whose heading differs from the
+// detection's by at most max_angle_deg (mod 180) when both are longer than short_m (the pieces of
+// a curved crack differ by tens of degrees, crossing cracks by more). Candidate pairs are taken in order of increasing gap, each crack and each detection at
 // most once. A detection left over that is still within the gate of a crack taken in this survey is
 // another piece of that crack (a crack across two frames) and joins it; its longer piece is the
 // crack's size for the survey. Any other detection starts a new crack. Greedy equals the optimal
@@ -31,7 +33,7 @@ namespace shm::twin {
 
 struct TrackerConfig {
   double gate_m = 3.0;                  ///< largest axis gap of a match, m
-  double max_angle_deg = 30.0;          ///< largest heading difference of a match, deg
+  double max_angle_deg = 50.0;          ///< largest heading difference of a match, deg
   double short_m = 3.0;                 ///< a crack this short has no reliable heading, m
   double growing_rate_per_year = 0.1;   ///< width rate that makes a crack "growing", 1/year
   double growing_step = 0.15;           ///< relative width increase since the last sighting that does, -

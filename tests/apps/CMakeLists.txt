@@ -24,3 +24,7 @@ if(NOT SHM_SANITIZE)
     SHM_TRAIN_CNN="$<TARGET_FILE:app_shm_train_cnn>" SHM_DETECT="$<TARGET_FILE:app_shm_detect>")
   add_dependencies(test_write_faults shm_write_fault shm_cosim shm_report shm_train app_shm_train_cnn app_shm_detect)
 endif()
+
+shm_add_test(test_shm_twin SOURCES test_shm_twin.cpp DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_shm_twin PRIVATE SHM_TWIN="$<TARGET_FILE:app_shm_twin>")
+add_dependencies(test_shm_twin app_shm_twin)
