@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     CLI::App app{"shm_twin: the bridge's digital twin (crack tracking over surveys) in one GeoPackage"};
     app.set_version_flag("--version", "shm_twin " SHM_VERSION);
     app.require_subcommand(1);
+    app.fallthrough();  // --quiet after the subcommand too
     bool quiet = false;
     app.add_flag("--quiet", quiet, "no progress lines");
 

@@ -75,14 +75,24 @@ CrackSize measureCrack(const deck::Image& frame, const core::Mask* occlusion, co
     tmin = std::min(tmin, t), tmax = std::max(tmax, t);
   }
   const double length_px = tmax - tmin + 1.0;
-  std::vector<double> slices(size_t(std::ceil(length_px / kSlicePx)), 0.0);
+  // Per slice the positions across the axis; a slice's width is its widest cluster of dark pixels
+  // (gaps over 1.5 px split clusters), so a fork's branch running beside the stem is not added to it.
+  std::vector<std::vector<double>> across(size_t(std::ceil(length_px / kSlicePx)));
   for (const auto& [x, y] : dark) {
-    const double t = (x - mx) * ux + (y - my) * uy;
-    slices[std::min(slices.size() - 1, size_t((t - tmin) / kSlicePx))] += 1.0;
+    const double t = (x - mx) * ux + (y - my) * uy, q = -(x - mx) * uy + (y - my) * ux;
+    across[std::min(across.size() - 1, size_t((t - tmin) / kSlicePx))].push_back(q);
   }
   std::vector<double> widths;
-  for (double count : slices)
-    if (count > 0) widths.push_back(count / kSlicePx);
+  for (std::vector<double>& qs : across) {
+    if (qs.empty()) continue;
+    std::sort(qs.begin(), qs.end());
+    size_t best = 1, run = 1;
+    for (size_t i = 1; i < qs.size(); ++i) {
+      run = qs[i] - qs[i - 1] > 1.5 ? 1 : run + 1;
+      best = std::max(best, run);
+    }
+    widths.push_back(double(best) / kSlicePx);
+  }
   std::sort(widths.begin(), widths.end(), std::greater<>());
   const size_t k = std::max<size_t>(1, size_t(std::ceil(kWidestShare * double(widths.size()))));
   double sum = 0;

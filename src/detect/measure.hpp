@@ -8,8 +8,10 @@
 // margin, core = their 2nd percentile. Then
 // - length: the dark pixels' extent along their principal axis (a chord: a curved crack measures
 //   shorter than its arc);
-// - width: the dark pixels are cut into slices 4 px long along that axis; a slice's width is its
-//   pixel count over its length (area per unit length, so a diagonal crack is not widened); the
+// - width: the dark pixels are cut into slices 4 px long along that axis; a slice's width is the
+//   pixel count of its widest cluster across the axis over the slice's length (area per unit
+//   length, so a diagonal crack is not widened; clusters, so a fork's branch beside the stem is
+//   not added to it); the
 //   crack's width is the mean of its widest fifth of slices, as the truth's width is its widest
 //   point.
 // The resolution is the frame's pixel: a crack under ~2 px wide has no dark core to measure and

@@ -19,8 +19,9 @@
 // surveys (the exponential law of growth.hpp; a constant bias of the measurement cancels in the
 // log). Only full views count: a sighting shorter than partial_share of the crack's longest is a
 // piece of it (a crack cut by a frame's border, its other piece deduplicated away) and is left out
-// of both fits; a sighting narrower than resolvable_width_m (2 px at the paper's GSD of 100 m /
-// 512 px) is left out of the width fit, since the detector cannot measure a width below ~2 px. State per survey: new (first seen now), not_seen (not in this survey's detections),
+// of both fits; a sighting narrower than resolvable_width_m is left out of the width fit, since the
+// detector cannot measure a width below ~2 px (detect/measure.hpp): a crack under 2 px wide reads
+// as 2-2.5 px whatever its width, so 2.5 px at the paper's GSD (100 m / 512 px) is the bound. State per survey: new (first seen now), not_seen (not in this survey's detections),
 // growing (seen, width rate at least growing_rate_per_year over 3 or more surveys, or width up by
 // growing_step since its last survey), else stable.
 
@@ -38,7 +39,7 @@ struct TrackerConfig {
   double growing_rate_per_year = 0.1;   ///< width rate that makes a crack "growing", 1/year
   double growing_step = 0.15;           ///< relative width increase since the last sighting that does, -
   double partial_share = 0.6;           ///< a sighting shorter than this share of the longest is a piece, -
-  double resolvable_width_m = 0.39;     ///< narrowest width the detector measures (2 px at 0.195 m/px), m
+  double resolvable_width_m = 0.49;     ///< narrowest width the detector measures (2.5 px at 0.195 m/px), m
 };
 
 /// What a survey saw of one crack.

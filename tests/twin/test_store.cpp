@@ -44,8 +44,8 @@ std::string sqlOne(const fs::path& db, const std::string& sql) {
 TEST_CASE("two ingested surveys round-trip: surveys, cells, tracked cracks with history", "[twin]") {
   TempDir t;
   const fs::path gpkg = t.path / "bridge.gpkg";
-  writeRun(t.path / "s0", {{50, 50, 10, 8, 0.4}, {150, 30, 80, 5, 0.3}}, 1);
-  writeRun(t.path / "s1", {{50.5, 50, 11, 8.5, 0.5}}, 2, 0.0, true);
+  writeRun(t.path / "s0", {{50, 50, 10, 8, 0.6}, {150, 30, 80, 5, 0.3}}, 1);
+  writeRun(t.path / "s1", {{50.5, 50, 11, 8.5, 0.75}}, 2, 0.0, true);
   const twin::IngestResult a = twin::ingest(gpkg.string(), twin::readRunFolder((t.path / "s0").string()), "2026-01-01");
   CHECK(a.added);
   CHECK(a.new_cracks == 2);
@@ -64,8 +64,8 @@ TEST_CASE("two ingested surveys round-trip: surveys, cells, tracked cracks with 
   CHECK(s.cells[1].states == std::vector<std::string>{"complete", "given_up"});
   REQUIRE(s.cracks.size() == 2);
   CHECK(s.cracks[0].history.size() == 2);
-  CHECK(s.cracks[0].history[1].width_m == 0.5);
-  CHECK(s.cracks[0].width_rate_per_year == Approx(std::log(0.5 / 0.4) / (90 / 365.25)));
+  CHECK(s.cracks[0].history[1].width_m == 0.75);
+  CHECK(s.cracks[0].width_rate_per_year == Approx(std::log(0.75 / 0.6) / (90 / 365.25)));
   CHECK(s.cracks[1].state == twin::TrackState::NotSeen);
 
   // A GeoPackage: header, contents, geometry columns, and an intact file.

@@ -21,7 +21,7 @@ TEST_CASE("scripted detections over five surveys keep their identities and growt
     for (int c = 0; c < 3; ++c) {
       const double jitter = (s % 2 ? 0.8 : -0.6);
       d.push_back({at[c] + core::Vec2(jitter, -jitter), 0.3 + 0.05 * jitter, 8.0 * std::exp(0.1 * years),
-                   0.4 * std::exp(rates[c] * years)});
+                   0.6 * std::exp(rates[c] * years)});
     }
     std::swap(d[0], d[2]);  // order in the survey says nothing
     const std::vector<int> ids = twin::trackSurvey(tracks, d, s, day, next);
@@ -36,6 +36,26 @@ TEST_CASE("scripted detections over five surveys keep their identities and growt
     CHECK(t.length_rate_per_year == Approx(0.1).epsilon(1e-6));
     CHECK(t.state == twin::TrackState::Growing);
   }
+}
+
+TEST_CASE("pieces and unresolvable widths stay out of the growth fit", "[twin]") {
+  std::vector<twin::Track> tracks;
+  int next = 0;
+  // Full views growing at 0.5 per year, then a 3 m piece of the crack (narrower at its tip).
+  for (int s = 0; s < 3; ++s) {
+    const double day = 90.0 * s;
+    twin::trackSurvey(tracks, {{core::Vec2(50, 50), 0.0, 10.0, 0.6 * std::exp(0.5 * day / 365.25)}}, s, day, next);
+  }
+  twin::trackSurvey(tracks, {{core::Vec2(53, 50), 0.0, 3.0, 0.5}}, 3, 270, next);
+  REQUIRE(tracks.size() == 1);
+  CHECK(tracks[0].width_sightings == 3);
+  CHECK(tracks[0].width_rate_per_year == Approx(0.5));
+  // A crack under the detector's resolution gets no width rate.
+  std::vector<twin::Track> narrow;
+  next = 0;
+  for (int s = 0; s < 3; ++s) twin::trackSurvey(narrow, {{core::Vec2(50, 50), 0.0, 10.0, 0.3 + 0.05 * s}}, s, 90.0 * s, next);
+  CHECK(narrow[0].width_sightings == 0);
+  CHECK(narrow[0].width_rate_per_year == 0.0);
 }
 
 TEST_CASE("a crack appearing later is new; one not seen keeps its identity for the next survey", "[twin]") {
