@@ -207,7 +207,13 @@ void runCampaign(const CampaignPlan& plan, const dist::Communicator& comm, const
     truth.push_back(truthJson(state, k, date));
   }
   if (comm.rank() != 0) return;
-  nlohmann::json score = trackingScore(scored, twin::readTwin(twin_path).cracks, plan.settings.detect.match_tolerance_m);
+  // Scored by the twin's final ids: a later survey may have merged two pieces into one crack.
+  const twin::TwinSnapshot final = twin::readTwin(twin_path);
+  for (size_t k = 0; k < scored.size(); ++k) {
+    const size_t id = final.surveys.size() - scored.size() + k;
+    if (final.detection_cracks[id].size() == scored[k].crack_ids.size()) scored[k].crack_ids = final.detection_cracks[id];
+  }
+  nlohmann::json score = trackingScore(scored, final.cracks, plan.settings.detect.match_tolerance_m);
   score["twin"] = twin_path;
   score["interval_days"] = plan.interval_days;
   score["seed"] = plan.settings.seed;

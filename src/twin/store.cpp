@@ -352,7 +352,12 @@ IngestResult ingest(const std::string& path, const RunFolder& run, const std::st
     const int before = nextId;
     std::vector<SurveyDetection> dets;
     for (const RunDetection& d : run.detections) dets.push_back({d.centre_deck, d.heading_rad, d.length_m, d.width_m});
-    result.crack_of_detection = trackSurvey(tracks, dets, surveyId, day, nextId, tracker);
+    std::vector<Merge> merges;
+    result.crack_of_detection = trackSurvey(tracks, dets, surveyId, day, nextId, tracker, &merges);
+    for (const Merge& m : merges) {
+      Stmt u = db.prepare("UPDATE detections SET crack_id = ? WHERE crack_id = ?");
+      u.bind(1, m.into).bind(2, m.from).run();
+    }
     result.new_cracks = nextId - before;
     result.survey_id = surveyId;
     result.added = true;
@@ -440,6 +445,12 @@ TwinSnapshot readTwin(const std::string& path) {
     const auto it = index.find({int(cs.integer(1)), int(cs.integer(2))});
     const size_t s = size_t(cs.integer(0));
     if (it != index.end() && s < t.surveys.size()) t.cells[it->second].states[s] = cs.text(3);
+  }
+  {
+    Stmt d = db.prepare("SELECT survey_id, crack_id FROM detections ORDER BY fid");
+    t.detection_cracks.assign(t.surveys.size(), {});
+    while (d.step())
+      if (size_t(d.integer(0)) < t.surveys.size()) t.detection_cracks[size_t(d.integer(0))].push_back(int(d.integer(1)));
   }
   std::map<int, std::string> geometry;
   t.cracks = readCracks(db, &geometry);

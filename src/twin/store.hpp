@@ -56,13 +56,15 @@ struct TwinSnapshot {
   std::vector<CellHistory> cells;
   std::vector<Track> cracks;
   std::vector<core::Polygon> crack_rings;  ///< per crack: its latest outline, lon, lat
+  std::vector<std::vector<int>> detection_cracks;  ///< per survey: the crack id of each detection, in the run's order
 };
 
 /// What an ingest did.
 struct IngestResult {
   bool added = false;              ///< false: the run was in the twin already (a no-op)
   int survey_id = -1;
-  std::vector<int> crack_of_detection;  ///< crack id per detection of the run, in its order
+  std::vector<int> crack_of_detection;  ///< crack id per detection of the run, in its order (a later
+                                        ///< survey may merge a crack into another: TwinSnapshot has the final ids)
   int new_cracks = 0;
 };
 

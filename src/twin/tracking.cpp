@@ -92,7 +92,7 @@ double logSlope(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 std::vector<int> trackSurvey(std::vector<Track>& tracks, const std::vector<SurveyDetection>& detections, int survey,
-                             double day, int& next_id, const TrackerConfig& cfg) {
+                             double day, int& next_id, const TrackerConfig& cfg, std::vector<Merge>* merges) {
   const double maxAngle = cfg.max_angle_deg * M_PI / 180.0;
   const auto gapOf = [&](const Track& t, const SurveyDetection& d) {
     double best = std::numeric_limits<double>::infinity();
@@ -151,6 +151,28 @@ std::vector<int> trackSurvey(std::vector<Track>& tracks, const std::vector<Surve
     }
     ids[d] = tracks[size_t(trackOf[d])].id;
   }
+  // Cracks not seen now but within the gate of a detection another crack took: pieces of it.
+  std::vector<int> into(existing, -1);
+  for (const auto& [g, t, d] : pairs)
+    if (!taken[t] && into[t] < 0 && trackOf[d] >= 0 && size_t(trackOf[d]) < existing && size_t(trackOf[d]) != t)
+      into[t] = trackOf[d];
+  for (size_t t = 0; t < existing; ++t) {
+    if (into[t] < 0) continue;
+    Track& keep = tracks[size_t(into[t])];
+    for (const Sighting& s : tracks[t].history) {
+      auto at = std::find_if(keep.history.begin(), keep.history.end(), [&](const Sighting& k) { return k.survey >= s.survey; });
+      if (at != keep.history.end() && at->survey == s.survey) {
+        if (s.length_m > at->length_m) *at = s;
+      } else {
+        keep.history.insert(at, s);
+      }
+    }
+    if (merges) merges->push_back({tracks[t].id, keep.id});
+  }
+  std::vector<Track> kept;
+  for (size_t t = 0; t < tracks.size(); ++t)
+    if (t >= existing || into[t] < 0) kept.push_back(std::move(tracks[t]));
+  tracks = std::move(kept);
   for (Track& t : tracks) refresh(t, survey, cfg);
   return ids;
 }

@@ -11,7 +11,10 @@
 // a curved crack differ by tens of degrees, crossing cracks by more). Candidate pairs are taken in order of increasing gap, each crack and each detection at
 // most once. A detection left over that is still within the gate of a crack taken in this survey is
 // another piece of that crack (a crack across two frames) and joins it; its longer piece is the
-// crack's size for the survey. Any other detection starts a new crack. Greedy equals the optimal
+// crack's size for the survey. Any other detection starts a new crack. A crack not seen in this
+// survey that is within the gate of a detection taken by another crack was a piece of that crack
+// all along (two pieces first seen apart, an occluded middle between them): it is merged into it,
+// its sightings with it, and its id is reported so that its detections can be relabelled. Greedy equals the optimal
 // (Hungarian) assignment whenever the gates do not overlap, which holds for cracks kept apart by
 // more than the gate (the simulator's min_separation_m is 5 m, the gate 3 m).
 //
@@ -80,10 +83,17 @@ double axisGap(const core::Vec2& a, double heading_a, double length_a, const cor
 /// Least-squares slope of ln(y) over x, 0 with fewer than 2 points or no spread in x; y <= 0 is skipped.
 double logSlope(const std::vector<double>& x, const std::vector<double>& y);
 
+/// A crack merged into another by trackSurvey.
+struct Merge {
+  int from = 0;  ///< id that is gone
+  int into = 0;  ///< id that holds its sightings now
+};
+
 /// Associates survey `survey` (day `day`) with `tracks` (updated in place: sightings appended,
-/// rates and states refreshed, new tracks appended with ids from `next_id`, which advances).
-/// Returns the track id of each detection, in order.
+/// merged tracks removed, rates and states refreshed, new tracks appended with ids from `next_id`,
+/// which advances). Returns the track id of each detection, in order; `merges` (optional) gets
+/// the merges made.
 std::vector<int> trackSurvey(std::vector<Track>& tracks, const std::vector<SurveyDetection>& detections, int survey,
-                             double day, int& next_id, const TrackerConfig& cfg = {});
+                             double day, int& next_id, const TrackerConfig& cfg = {}, std::vector<Merge>* merges = nullptr);
 
 }  // namespace shm::twin

@@ -98,3 +98,19 @@ TEST_CASE("the axis gap is 0 for crossing segments and the end distance otherwis
   CHECK(twin::logSlope({0, 1, 2}, {1, std::exp(0.5), std::exp(1.0)}) == Approx(0.5));
   CHECK(twin::logSlope({0}, {1}) == 0.0);
 }
+
+TEST_CASE("two pieces first seen apart are merged when a later view spans both", "[twin]") {
+  std::vector<twin::Track> tracks;
+  int next = 0;
+  // A 16 m crack along x from 42 to 58, its middle hidden: pieces 42-46 and 54-58, 8 m apart.
+  twin::trackSurvey(tracks, {{core::Vec2(44, 50), 0.0, 4.0, 0.5}, {core::Vec2(56, 50), 0.0, 4.0, 0.5}}, 0, 0, next);
+  REQUIRE(tracks.size() == 2);
+  std::vector<twin::Merge> merges;
+  const auto ids = twin::trackSurvey(tracks, {{core::Vec2(50, 50), 0.0, 16.0, 0.55}}, 1, 90, next, {}, &merges);
+  REQUIRE(tracks.size() == 1);
+  REQUIRE(merges.size() == 1);
+  CHECK(merges[0].into == ids[0]);
+  CHECK(merges[0].from != ids[0]);
+  CHECK(tracks[0].history.size() == 2);
+  CHECK(tracks[0].history[0].survey == 0);
+}
