@@ -111,7 +111,7 @@ deck::Image lineChart(const std::string& title, const std::string& x_label, cons
   upwardText(img, y_label, 8, top + plotH / 2 - textWidth(y_label, kSmall) / 2, kSmall);
   for (size_t k = 0; k < series.size(); ++k) {
     // Evenly spread hues, dark enough to read on white.
-    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(double((k * 37) % 180), 220, 190)), rgb;
+    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(double(k) * 180.0 / double(series.size()), 220, k % 2 ? 150 : 210)), rgb;
     cv::cvtColor(hsv, rgb, cv::COLOR_HSV2RGB);
     const cv::Vec3b c = rgb.at<cv::Vec3b>(0, 0);
     const cv::Scalar colour(c[0], c[1], c[2]);
