@@ -354,3 +354,24 @@ TEST_CASE("every real crack not found has one miss reason, and they add up to th
     for (const deck::MissRow& r : misses) CHECK(r.width_px == Approx(r.width_m / env.camera().gsd_m));
   }
 }
+
+TEST_CASE("a fixed deck's features and surface are flown by every reset, traffic still from the seed", "[env]") {
+  const core::BridgeGeometry deck = test::rectangleDeck(500, 300);
+  InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
+  env.reset(1);
+  const deck::GroundTruth drawn = env.episode().truth;
+  REQUIRE(!drawn.cracks.empty());
+  deck::GroundTruth one;
+  one.cracks = {drawn.cracks.front()};
+  env.fixFeatures({one, 77});
+  env.reset(2);
+  REQUIRE(env.episode().truth.cracks.size() == 1);
+  CHECK(env.episode().truth.cracks.front().spine == drawn.cracks.front().spine);
+  const std::vector<std::uint8_t> surface = env.episode().texture.grey().data;
+  env.reset(3);
+  CHECK(env.episode().truth.cracks.size() == 1);
+  CHECK(env.episode().texture.grey().data == surface);
+  InspectionEnv drawnEnv(test::smallSettings(), deck, test::noTraffic(), test::canny());
+  drawnEnv.reset(3);
+  CHECK(drawnEnv.episode().texture.grey().data != surface);
+}
