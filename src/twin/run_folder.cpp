@@ -154,6 +154,10 @@ RunFolder readRunFolder(const std::string& dirName) {
                                       ", which detections.csv does not");
     r.detections[id].ring = ringOf(feature.at("geometry"), map / "detections.geojson");
   }
+  for (size_t i = 0; i < r.detections.size(); ++i)
+    if (r.detections[i].ring.empty())
+      throw core::Error("ingest", (map / "detections.geojson").string() + " has no feature for detection " + std::to_string(i) +
+                                      " of detections.csv");
 
   nlohmann::json survey;
   try {

@@ -124,3 +124,11 @@ TEST_CASE("a run folder with two cells or no crack map is refused naming it", "[
   CHECK_THROWS_WITH(twin::readRunFolder((t.path / "s0").string()), Catch::Contains("holds 2 crack maps"));
   CHECK_THROWS_WITH(twin::readRunFolder((t.path / "none").string()), Catch::Contains("does not exist"));
 }
+
+TEST_CASE("a run folder whose GeoJSON misses a detection of its CSV is refused", "[twin]") {
+  TempDir t;
+  writeRun(t.path / "s0", {{50, 50, 10, 8, 0.6}}, 1);
+  std::ofstream(t.path / "s0" / "density-none_cracks-5_false-0_canny_lawnmower" / "crack_map" / "detections.geojson")
+      << R"({"type":"FeatureCollection","features":[]})";
+  CHECK_THROWS_WITH(twin::readRunFolder((t.path / "s0").string()), Catch::Contains("no feature for detection 0"));
+}
