@@ -9,6 +9,8 @@
 #include "detect/dataset.hpp"
 #include "detect/evaluate.hpp"
 #include "rl/ppo_config.hpp"
+#include "twin/growth.hpp"
+#include "twin/tracking.hpp"
 
 #include "cli.hpp"
 
@@ -49,9 +51,17 @@ int main(int argc, char** argv) {
   if (how.stride_px > 0 && how.tile_px == 0) return fail("--stride needs --tile N");
 
   return apps::guard("shm_detect", [&] {
-    rl::PpoConfig ppo;  // a run's file has a ppo section: checked here as anywhere, then unused
-    config::Settings settings =
-        config::loadSettings(configPath, {}, {{"ppo", [&ppo](config::SectionReader& r) { rl::visitFields(r, ppo); }}});
+    // A run's file has ppo and twin sections: checked here as anywhere, then unused.
+    rl::PpoConfig ppo;
+    twin::GrowthLaw growth;
+    twin::TrackerConfig tracker;
+    config::Settings settings = config::loadSettings(
+        configPath, {},
+        {{"ppo", [&ppo](config::SectionReader& r) { rl::visitFields(r, ppo); }},
+         {"twin", [&](config::SectionReader& r) {
+            twin::visitFields(r, growth);
+            twin::visitFields(r, tracker);
+          }}});
     settings.detect.kind = detector == "cnn" ? config::DetectorKind::Cnn : config::DetectorKind::Canny;
     if (!model.empty()) settings.detect.cnn.model = model;
     const std::unique_ptr<detect::Detector> made = detect::makeDetector(settings.detect);

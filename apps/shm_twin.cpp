@@ -17,6 +17,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -59,18 +60,21 @@ int main(int argc, char** argv) {
     campaign->add_option("--seed", seed, "master seed of the campaign (default: config seed)")->check(apps::kNonNegativeInteger);
     campaign->add_option("--config", configPath, "YAML config (default: built-in paper defaults)")->check(apps::kNotADirectory);
     campaign->add_option("--bridge-edges", bridgeEdges, "comma list of the net's bridge edge ids");
-    campaign->add_option("--width-rate", plan.growth.width_rate_per_year, "median width growth rate of a crack, 1/year (default 0.5)")
-        ->check(CLI::Range(0.0, 100.0));
-    campaign->add_option("--length-rate", plan.growth.length_rate_per_year, "median length growth rate, 1/year (default 0.15)")
-        ->check(CLI::Range(0.0, 100.0));
-    campaign->add_option("--new-cracks-per-year", plan.growth.new_cracks_per_year, "new cracks on the deck per year (default 2)")
-        ->check(CLI::Range(0.0, 100.0));
+    // Growth flags set config keys of the twin section (configs/default.yaml), checked by its rules.
+    const std::vector<std::array<const char*, 3>> growthFlags = {
+        {"--width-rate", "twin.width_rate_per_year", "median width growth rate of a crack, 1/year (default 0.5)"},
+        {"--length-rate", "twin.length_rate_per_year", "median length growth rate, 1/year (default 0.15)"},
+        {"--new-cracks-per-year", "twin.new_cracks_per_year", "new cracks on the deck per year (default 2)"}};
+    for (const auto& [flag, key, help] : growthFlags) campaign->add_option(flag, values[flag], help);
 
     CLI::App* ingest = app.add_subcommand("ingest", "add a finished survey run (a one-cell shm_cosim --out folder)");
     std::string runDir, date;
     ingest->add_option("twin", twinPath, "twin file (.gpkg); created if missing")->required();
     ingest->add_option("run", runDir, "the run's --out folder")->required();
     ingest->add_option("--date", date, "date the survey was flown, YYYY-MM-DD (default: today, UTC)");
+    std::string ingestConfig;
+    ingest->add_option("--config", ingestConfig, "YAML config whose twin section sets the tracking (default: built-in)")
+        ->check(apps::kNotADirectory);
 
     CLI::App* report = app.add_subcommand("report", "write the change report of the last survey");
     report->add_option("twin", twinPath, "twin file (.gpkg)")->required();
@@ -88,6 +92,8 @@ int main(int argc, char** argv) {
           throw core::Error(f.flag, "'" + values[f.flag] + "': a campaign flies one setting, not a list");
         o.push_back({f.key, values[f.flag], f.flag});
       }
+      for (const auto& [flag, key, help] : growthFlags)
+        if (campaign->count(flag)) o.push_back({key, values[flag], flag});
       plan.settings = experiment::loadSettings(configPath, o);
       plan.net = apps::resolveNet(net, plan.settings);
       plan.policy = experiment::parsePolicy(policy);
@@ -102,7 +108,7 @@ int main(int argc, char** argv) {
       const std::string when = date.empty() ? today() : date;
       twin::dayNumber(when, "--date");
       const twin::RunFolder run = twin::readRunFolder(runDir);
-      const twin::IngestResult r = twin::ingest(twinPath, run, when);
+      const twin::IngestResult r = twin::ingest(twinPath, run, when, experiment::loadSettings(ingestConfig).twin_tracker);
       if (r.added)
         std::printf("ingested %s into %s as survey %d on %s: %zu detections, %d new cracks\n", runDir.c_str(),
                     twinPath.c_str(), r.survey_id + 1, when.c_str(), run.detections.size(), r.new_cracks);

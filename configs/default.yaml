@@ -152,3 +152,20 @@ geo:                           # where a net without a projection lies, for the 
   origin_lon_deg: 0            # deg, longitude of net point (0, 0); the shipped bridges lie nowhere, and (0, 0)
   origin_lat_deg: 0            # deg, latitude;  is GIS's usual sign of "not geo-referenced"
   heading_deg: 0               # deg clockwise from north of the net's +y axis; 0 keeps x east, y north
+
+twin:                          # the bridge's digital twin (shm_twin, docs/twin.md)
+  # Crack growth between a campaign's surveys: Paris' law with exponent 2 (exponential growth) for
+  # length and width, per-crack rates log-normal about these medians (project choices, set so a
+  # year's growth is a few pixels at the survey's GSD)
+  width_rate_per_year: 0.5     # median width growth rate, 1/year
+  length_rate_per_year: 0.15   # median length growth rate, 1/year
+  rate_spread: 0.35            # sigma of ln(rate) over cracks
+  new_cracks_per_year: 2       # new cracks on the whole deck, 1/year (Poisson)
+  # Tracking across surveys
+  gate_m: 3                    # largest gap between a detection's axis and a crack's, m
+  max_angle_deg: 50            # largest heading difference of a match (pieces longer than short_m), deg
+  short_m: 3                   # a piece this short has no reliable heading, m
+  growing_rate_per_year: 0.1   # width rate that makes a crack "growing", 1/year
+  growing_step: 0.15           # width increase since the last sighting that does, share
+  partial_share: 0.6           # a sighting shorter than this share of the crack's longest is a piece
+  resolvable_width_m: 0.49     # narrowest width the growth fit uses: 2.5 px at the paper's GSD, m

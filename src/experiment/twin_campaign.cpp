@@ -161,7 +161,7 @@ void runCampaign(const CampaignPlan& plan, const dist::Communicator& comm, const
                  const fs::path& out) {
   if (plan.surveys < 1) throw core::Error("--surveys", std::to_string(plan.surveys) + " must be at least 1");
   if (plan.interval_days < 1) throw core::Error("--interval-days", std::to_string(plan.interval_days) + " must be at least 1");
-  twin::validate(plan.growth);
+  twin::validate(plan.settings.twin_growth);
   const int startDay = twin::dayNumber(plan.start_date, "--start");
   OutputDir dir(out, "tracking.json");
 
@@ -169,13 +169,13 @@ void runCampaign(const CampaignPlan& plan, const dist::Communicator& comm, const
   EnvBundle bundle = makeEnv(plan.settings, plan.net);
   const deck::DeckModel& model = bundle.env->deck();
   core::Rng growth(core::mixSeed(plan.settings.seed, kGrowthStream, 0));
-  twin::DeckState state = twin::initialState(deck::placeFeatures(model, plan.settings.cracks, growth), plan.growth, growth);
+  twin::DeckState state = twin::initialState(deck::placeFeatures(model, plan.settings.cracks, growth), plan.settings.twin_growth, growth);
 
   const std::uint64_t surfaceSeed = core::mixSeed(plan.settings.seed, kGrowthStream, 1);
   std::vector<ScoredSurvey> scored;
   nlohmann::json truth = nlohmann::json::array();
   for (int k = 0; k < plan.surveys; ++k) {
-    if (k > 0) state = twin::grown(state, plan.interval_days, model, plan.settings.cracks, plan.growth, growth);
+    if (k > 0) state = twin::grown(state, plan.interval_days, model, plan.settings.cracks, plan.settings.twin_growth, growth);
     const std::string date = twin::dateOf(startDay + k * plan.interval_days);
     char name[32];
     std::snprintf(name, sizeof name, "surveys/survey_%02d", k);
@@ -194,7 +194,7 @@ void runCampaign(const CampaignPlan& plan, const dist::Communicator& comm, const
     if (comm.rank() != 0) continue;
     twin::RunFolder run = twin::readRunFolder(staged.string());
     run.path = (out / name).string();  // where it will be once the campaign's --out is in place
-    const twin::IngestResult r = twin::ingest(twin_path, run, date, plan.tracker);
+    const twin::IngestResult r = twin::ingest(twin_path, run, date, plan.settings.twin_tracker);
     if (!r.added)
       throw core::Error("campaign", twin_path + " already holds survey " + std::to_string(k) +
                                         "'s run: start a campaign with a new twin file");

@@ -21,15 +21,13 @@
 namespace shm::experiment {
 
 struct CampaignPlan {
-  Settings settings;               ///< validated; settings.seed is the campaign's master seed
+  Settings settings;               ///< validated; seed: the campaign's master seed; twin_growth, twin_tracker
   std::string net;
   PolicyKind policy = PolicyKind::Lawnmower;
   std::string model;               ///< PPO policy file; empty = the shipped one
   int surveys = 6;
   int interval_days = 90;
   std::string start_date = "2026-01-05";  ///< date of the first survey, YYYY-MM-DD
-  twin::GrowthLaw growth;
-  twin::TrackerConfig tracker;
   bool progress = true;
 };
 

@@ -1,5 +1,6 @@
 #include "twin/growth.hpp"
 
+#include "core/checker.hpp"
 #include "core/error.hpp"
 
 #include <algorithm>
@@ -46,14 +47,10 @@ bool apart(const deck::Crack& c, const DeckState& s, double separation) {
 
 }  // namespace
 
-void validate(const GrowthLaw& law) {
-  const std::pair<const char*, double> fields[] = {{"width_rate_per_year", law.width_rate_per_year},
-                                                   {"length_rate_per_year", law.length_rate_per_year},
-                                                   {"rate_spread", law.rate_spread},
-                                                   {"new_cracks_per_year", law.new_cracks_per_year}};
-  for (const auto& [name, v] : fields)
-    if (!std::isfinite(v) || v < 0.0 || v > 100.0)
-      throw core::Error("twin", std::string("growth.") + name + " = " + std::to_string(v) + " must be in [0, 100]");
+void validate(const GrowthLaw& law, const std::string& origin) {
+  GrowthLaw copy = law;  // the rules take the reader's out-parameters; checking changes nothing
+  const core::Checker checker("twin", origin);
+  visitFields(checker, copy);
 }
 
 DeckState initialState(const deck::GroundTruth& placed, const GrowthLaw& law, core::Rng& rng) {

@@ -21,16 +21,28 @@
 #include "deck/deck_model.hpp"
 #include "deck/ground_truth.hpp"
 
+#include <string>
 #include <vector>
 
 namespace shm::twin {
 
+/// The law's parameters: config section `twin` (configs/default.yaml).
 struct GrowthLaw {
   double width_rate_per_year = 0.5;   ///< median relative width growth k_w, 1/year
   double length_rate_per_year = 0.15; ///< median relative length growth k_l, 1/year
   double rate_spread = 0.35;          ///< sigma of ln(k) over cracks (log-normal), -
   double new_cracks_per_year = 2.0;   ///< rate of new cracks on the whole deck, 1/year
 };
+
+/// Every field of `law` with its key and allowed range, through `r` (config's reader or
+/// core::Checker, as rl/ppo_config.hpp's rules are written).
+template <typename Reader>
+void visitFields(Reader& r, GrowthLaw& law) {
+  r.number("width_rate_per_year", law.width_rate_per_year, 0.0, 100.0);
+  r.number("length_rate_per_year", law.length_rate_per_year, 0.0, 100.0);
+  r.number("rate_spread", law.rate_spread, 0.0, 10.0);
+  r.number("new_cracks_per_year", law.new_cracks_per_year, 0.0, 1000.0);
+}
 
 /// One real crack over the deck's life.
 struct TrueCrack {
@@ -49,8 +61,8 @@ struct DeckState {
   int next_id = 0;                          ///< id of the next new crack
 };
 
-/// Throws core::Error("twin", ...) naming the field when a rate is negative or not finite.
-void validate(const GrowthLaw& law);
+/// visitFields' rules on a law built in code; throws core::Error naming `origin` and twin.<key>.
+void validate(const GrowthLaw& law, const std::string& origin = "settings");
 
 /// The deck at day 0: `placed`'s cracks with ids 0.. and rates drawn from `law`.
 DeckState initialState(const deck::GroundTruth& placed, const GrowthLaw& law, core::Rng& rng);

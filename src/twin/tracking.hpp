@@ -35,6 +35,7 @@
 
 namespace shm::twin {
 
+/// The tracker's parameters: config section `twin` (configs/default.yaml).
 struct TrackerConfig {
   double gate_m = 3.0;                  ///< largest axis gap of a match, m
   double max_angle_deg = 50.0;          ///< largest heading difference of a match, deg
@@ -44,6 +45,18 @@ struct TrackerConfig {
   double partial_share = 0.6;           ///< a sighting shorter than this share of the longest is a piece, -
   double resolvable_width_m = 0.49;     ///< narrowest width the detector measures (2.5 px at 0.195 m/px), m
 };
+
+/// Every field of `cfg` with its key and allowed range, through `r` (as GrowthLaw's).
+template <typename Reader>
+void visitFields(Reader& r, TrackerConfig& cfg) {
+  r.number("gate_m", cfg.gate_m, 0.0, 1000.0, true);
+  r.number("max_angle_deg", cfg.max_angle_deg, 0.0, 90.0);
+  r.number("short_m", cfg.short_m, 0.0, 1000.0);
+  r.number("growing_rate_per_year", cfg.growing_rate_per_year, 0.0, 100.0);
+  r.number("growing_step", cfg.growing_step, 0.0, 100.0);
+  r.number("partial_share", cfg.partial_share, 0.0, 1.0);
+  r.number("resolvable_width_m", cfg.resolvable_width_m, 0.0, 100.0);
+}
 
 /// What a survey saw of one crack.
 struct Sighting {

@@ -35,6 +35,26 @@ TEST_CASE("the shipped default config equals the built-in defaults", "[experimen
   CHECK(file.limits.max_raster_mb == builtin.limits.max_raster_mb);
   CHECK(file.limits.max_grid_cells == builtin.limits.max_grid_cells);
   CHECK(file.limits.max_image_mb == builtin.limits.max_image_mb);
+  CHECK(file.twin_growth.width_rate_per_year == builtin.twin_growth.width_rate_per_year);
+  CHECK(file.twin_growth.length_rate_per_year == builtin.twin_growth.length_rate_per_year);
+  CHECK(file.twin_growth.rate_spread == builtin.twin_growth.rate_spread);
+  CHECK(file.twin_growth.new_cracks_per_year == builtin.twin_growth.new_cracks_per_year);
+  CHECK(file.twin_tracker.gate_m == builtin.twin_tracker.gate_m);
+  CHECK(file.twin_tracker.max_angle_deg == builtin.twin_tracker.max_angle_deg);
+  CHECK(file.twin_tracker.short_m == builtin.twin_tracker.short_m);
+  CHECK(file.twin_tracker.growing_rate_per_year == builtin.twin_tracker.growing_rate_per_year);
+  CHECK(file.twin_tracker.growing_step == builtin.twin_tracker.growing_step);
+  CHECK(file.twin_tracker.partial_share == builtin.twin_tracker.partial_share);
+  CHECK(file.twin_tracker.resolvable_width_m == builtin.twin_tracker.resolvable_width_m);
+}
+
+TEST_CASE("the twin section is read by twin's rules, named by file line or flag", "[experiment]") {
+  const experiment::Settings s = experiment::parseSettings("twin:\n  width_rate_per_year: 0.8\n  gate_m: 4\n");
+  CHECK(s.twin_growth.width_rate_per_year == 0.8);
+  CHECK(s.twin_tracker.gate_m == 4.0);
+  CHECK(s.twin_growth.new_cracks_per_year == 2.0);
+  CHECK_THAT(errorOf("twin:\n  max_angle_deg: 120\n"), Contains("test.yaml:2: twin.max_angle_deg = 120 is out of range [0, 90]"));
+  CHECK_THAT(errorOf("", {{"twin.width_rate_per_year", "-1", "--width-rate"}}), Contains("--width-rate: twin.width_rate_per_year"));
 }
 
 TEST_CASE("every key of the shipped configs is known", "[experiment]") {

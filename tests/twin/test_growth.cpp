@@ -108,5 +108,5 @@ TEST_CASE("the same seed grows the same deck; a repaired crack is gone", "[twin]
 TEST_CASE("a negative growth rate is refused naming the field", "[twin]") {
   twin::GrowthLaw law;
   law.width_rate_per_year = -0.1;
-  CHECK_THROWS_WITH(twin::validate(law), Catch::Contains("growth.width_rate_per_year"));
+  CHECK_THROWS_WITH(twin::validate(law), Catch::Contains("twin.width_rate_per_year"));
 }
