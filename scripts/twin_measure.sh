@@ -32,7 +32,7 @@ done
 import json, statistics, sys
 out, seeds = sys.argv[1], sys.argv[2:]
 multi = switches = born_found = recalled = false_new = later = 0
-errors = []
+errors, all_widths = [], []
 for s in seeds:
     j = json.load(open(f"{out}/D{s}/tracking.json"))
     wall = float(open(f"{out}/time{s}").read()); rwall = float(open(f"{out}/rtime{s}").read())
@@ -45,8 +45,10 @@ for s in seeds:
     born_found += j["new_cracks_found"]; recalled += round((j["new_crack_recall"] or 0) * j["new_cracks_found"])
     false_new += j["false_new_cracks"]; later += j["surveys"] - 1
     errors += [g["relative_error"] for g in j["growth"] if g["width_sightings"] >= 3]
+    all_widths += [g["relative_error"] for g in j["growth"]]
 print(f"pooled over {len(seeds)} campaigns: identity switches {switches}/{multi} = {switches / multi:.3f}; "
       f"new-crack recall {recalled}/{born_found}; false new cracks {false_new}/{later} surveys = {false_new / later:.2f} "
       f"per survey; growth rate error median {statistics.median(errors):.3f} over {len(errors)} cracks, "
-      f"{sum(e <= 0.25 for e in errors)}/{len(errors)} within 25 %")
+      f"{sum(e <= 0.25 for e in errors)}/{len(errors)} within 25 %; all widths (narrow cracks score 1): median "
+      f"{statistics.median(all_widths):.3f} over {len(all_widths)} cracks, {sum(e <= 0.25 for e in all_widths)} within 25 %")
 PY
