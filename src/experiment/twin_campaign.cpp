@@ -1,9 +1,9 @@
 #include "experiment/twin_campaign.hpp"
 
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "core/seed_mix.hpp"
 #include "experiment/env_factory.hpp"
-#include "experiment/output_dir.hpp"
 #include "experiment/run_sweep.hpp"
 #include "twin/run_folder.hpp"
 #include "twin/store.hpp"
@@ -163,7 +163,7 @@ void runCampaign(const CampaignPlan& plan, const dist::Communicator& comm, const
   if (plan.interval_days < 1) throw core::Error("--interval-days", std::to_string(plan.interval_days) + " must be at least 1");
   twin::validate(plan.settings.twin_growth);
   const int startDay = twin::dayNumber(plan.start_date, "--start");
-  OutputDir dir(out, "tracking.json");
+  core::OutputDir dir(out, "shm_twin campaign");
 
   // The deck the surveys fly, for placing and growing its cracks.
   EnvBundle bundle = makeEnv(plan.settings, plan.net);

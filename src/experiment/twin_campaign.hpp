@@ -53,7 +53,7 @@ nlohmann::json trackingScore(const std::vector<ScoredSurvey>& surveys, const std
                              double tolerance_m);
 
 /// Flies the campaign, ingesting into `twin_path`, and writes `out` (staged, replaced whole at the
-/// end; the twin file is written survey by survey, each ingest one transaction).
+/// end, core/output_dir.hpp; the twin file is written survey by survey, each ingest one transaction).
 void runCampaign(const CampaignPlan& plan, const dist::Communicator& comm, const std::string& twin_path,
                  const std::filesystem::path& out);
 

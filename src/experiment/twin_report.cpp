@@ -2,7 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/number_text.hpp"
-#include "experiment/output_dir.hpp"
+#include "core/output_dir.hpp"
 #include "experiment/plot.hpp"
 #include "twin/run_folder.hpp"
 
@@ -130,7 +130,7 @@ nlohmann::json twinChanges(const twin::TwinSnapshot& twin, const twin::TrackerCo
 void writeTwinReport(const std::string& twin_path, const std::filesystem::path& out) {
   const twin::TwinSnapshot twin = twin::readTwin(twin_path);
   const nlohmann::json changes = twinChanges(twin);
-  OutputDir dir(out, "report.json");
+  core::OutputDir dir(out, "shm_twin report");
 
   std::ostringstream md;
   const nlohmann::json& last = changes.at("last_survey");

@@ -18,8 +18,7 @@ namespace shm::experiment {
 /// The report's figures as report.json holds them.
 nlohmann::json twinChanges(const twin::TwinSnapshot& twin, const twin::TrackerConfig& tracker = {});
 
-/// Writes the report of the twin file `twin_path` into `out` (staged, replaced whole; marker
-/// report.json). Throws core::Error("twin", ...) for a file that is not a twin.
+/// Writes the report of the twin file `twin_path` into `out` (staged, replaced whole, core/output_dir.hpp). Throws core::Error("twin", ...) for a file that is not a twin.
 void writeTwinReport(const std::string& twin_path, const std::filesystem::path& out);
 
 }  // namespace shm::experiment

@@ -1,13 +1,13 @@
 #include "twin/run_folder.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -17,13 +17,7 @@ namespace shm::twin {
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  if (!f) throw core::Error("ingest", "cannot read " + p.string());
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return core::readInputFile(p.string(), "ingest", core::kMaxResultBytes); }
 
 nlohmann::json parseJson(const fs::path& p) {
   try {
