@@ -10,11 +10,13 @@
 #include "experiment/inspection_run.hpp"
 #include "experiment/run_sweep.hpp"
 #include "experiment/sweep.hpp"
+#include "rl/seeds.hpp"
 
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -28,17 +30,24 @@ int main(int argc, char** argv) {
     CLI::App app{"shm_cosim: UAV bridge-deck inspection under live SUMO traffic (SHM-Traffic)"};
     app.set_version_flag("--version", "shm_cosim " SHM_VERSION);
     std::map<std::string, std::string> swept;  // flag -> its value list, for settingFlags()
-    std::string net, policy = "ppo", configPath, bridgeEdges, out = "out";
+    std::string net, policy = "ppo", configPath, bridgeEdges, out = "out", split, reference = "lawnmower";
     std::uint64_t seed = 0;
     experiment::SweepPlan plan;
     bool traci = false, gui = false, quiet = false;
     app.add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
     for (const apps::SettingFlag& f : apps::settingFlags())
       app.add_option(f.flag, swept[f.flag], std::string(f.help) + "; a comma list sweeps");
-    app.add_option("--policy", policy, "random|lawnmower|greedy|ppo, or a comma list (default ppo: the shipped policy)");
+    app.add_option("--policy", policy, "random|lawnmower|greedy|queue-aware|oracle|ppo, or a comma list (default ppo: the shipped policy)");
+    app.add_option("--reference", reference,
+                   "the policy the others are paired against, episode by episode (default lawnmower; it must be "
+                   "among --policy, or with the default, the paired figures are left out)");
     app.add_option("--model", plan.model, "PPO policy file for --policy ppo (default: the shipped policy)");
     app.add_option("--episodes", plan.episodes, "episodes per sweep cell")->check(CLI::Range(1, 1000000));
-    app.add_option("--seed", seed, "master seed (default: config seed)")->check(apps::kNonNegativeInteger);
+    app.add_option("--seed", seed, "master seed (default: config seed, or --split's first seed)")
+        ->check(apps::kNonNegativeInteger);
+    app.add_option("--split", split,
+                   "training|validation|test: the master seed range (src/rl/seeds.hpp, docs/evaluation.md); "
+                   "--seed must lie in it, and defaults to its first seed");
     app.add_option("--config", configPath, "YAML config (default: built-in paper defaults, see configs/default.yaml)")
         ->check(apps::kNotADirectory);
     app.add_option("--bridge-edges", bridgeEdges, "comma list of the net's bridge edge ids");
@@ -51,8 +60,16 @@ int main(int argc, char** argv) {
     app.add_flag("--quiet", quiet, "no progress lines");
     if (auto code = apps::parse(app, argc, argv, "shm_cosim")) return *code;
 
-    const std::vector<config::Override> base =
-        apps::runOverrides(app.count("--seed") ? std::to_string(seed) : "", bridgeEdges, traci, gui);
+    if (app.count("--split")) {
+      const rl::SeedRange* range = rl::seedRange(split);
+      if (!range) throw core::Error("--split", "'" + split + "' must be one of training, validation, test");
+      const std::string span = std::to_string(range->first) + "-" + std::to_string(range->last);
+      if (app.count("--seed") && !range->contains(seed))
+        throw core::Error("--seed", std::to_string(seed) + " lies outside the " + split + " seeds " + span);
+      if (!app.count("--seed")) seed = range->first;
+    }
+    const bool seeded = app.count("--seed") || app.count("--split");
+    const std::vector<config::Override> base = apps::runOverrides(seeded ? std::to_string(seed) : "", bridgeEdges, traci, gui);
     std::vector<experiment::Axis> axes;
     for (const apps::SettingFlag& f : apps::settingFlags()) {
       if (!app.count(f.flag)) continue;
@@ -61,6 +78,14 @@ int main(int argc, char** argv) {
     }
     for (const std::string& p : experiment::splitList(policy)) plan.policies.push_back(experiment::parsePolicy(p));
     if (plan.policies.empty()) throw core::Error("--policy", "needs at least one value");
+    try {
+      plan.reference = experiment::parsePolicy(reference);
+    } catch (const core::Error& e) {
+      throw core::Error("--reference", std::string(e.what()).substr(e.where().size() + 2));
+    }
+    if (app.count("--reference") &&
+        std::find(plan.policies.begin(), plan.policies.end(), plan.reference) == plan.policies.end())
+      throw core::Error("--reference", "'" + reference + "' is not among --policy " + policy + ": fly it too");
 
     // Validate every cell before anything runs, so bad input fails fast and writes nothing.
     for (const auto& cell : experiment::expand(axes)) {

@@ -85,6 +85,7 @@ env:
   max_unseen_patch_m2: 4       # and no connected unseen patch of it larger than this, m^2: a standing car (9 m^2) holds the cell
   standing_speed_mps: 1.0      # a vehicle slower than this stands (a queue or a stop), m/s: the way to work goes round it
   max_steps: 5000              # episode truncation, steps
+  oracle_horizon_s: 3600       # --policy oracle: traffic recorded ahead of the survey, s; past it the planner takes cells as free
   mask_vehicles: true          # drop detections on vehicles (body and shadow)
   vehicle_mask_margin_m: 0.5   # margin around a vehicle's drawn body and shadow when masking, m
   dedupe_radius_m: 2.0         # a detection this close to an earlier one is the same crack, m

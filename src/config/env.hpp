@@ -26,6 +26,9 @@ struct EnvConfig {
                                      ///< observation's way to work goes round cells where one does (project
                                      ///< choice: a queue creeping forward stays under it)
   int max_steps = 5000;              ///< truncation limit per episode, steps
+  double oracle_horizon_s = 3600.0;  ///< --policy oracle: the episode's traffic recorded ahead of the survey, s;
+                                     ///< past it the oracle's planner takes every cell as free (project
+                                     ///< choice: over 3x the longest jam survey of the shipped bridge)
   bool mask_vehicles = true;         ///< vehicles are not cracks: the detector is blind over each vehicle's
                                      ///< drawn extent (body, windows, shadow) grown by vehicle_mask_margin_m, and
                                      ///< detections lying on that extent are dropped; false = vehicles reach the detector

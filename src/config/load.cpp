@@ -127,6 +127,7 @@ void read(R r, EnvConfig& e) {
   r.number("max_unseen_patch_m2", e.max_unseen_patch_m2, 0.0, kInf);
   r.number("standing_speed_mps", e.standing_speed_mps, 0.0, 1000.0);
   r.integer("max_steps", e.max_steps, 1, kMaxInt);
+  r.number("oracle_horizon_s", e.oracle_horizon_s, 0.0, 86400.0, true);
   r.boolean("mask_vehicles", e.mask_vehicles);
   r.number("vehicle_mask_margin_m", e.vehicle_mask_margin_m, 0.0, 10.0);
   r.number("dedupe_radius_m", e.dedupe_radius_m, 0.0, 1000.0);

@@ -49,12 +49,18 @@ std::vector<deck::Cell> wayToWork(const deck::Grid& g, const std::vector<char>& 
   return nearestWork(g, flyable, surveyable, s, s.standing);
 }
 
-int GreedyPolicy::act(const rl::Observation&, const rl::ActionMask& mask, core::Rng&) {
-  const EpisodeState& s = env_.state();
-  const std::vector<deck::Cell> path = greedyPath(env_.deck().grid, env_.flyable(), env_.deck().surveyable, s);
-  if (path.size() >= 2) return int(moveBetween(s.uav, path[1]));
+int firstMove(const std::vector<deck::Cell>& path, const rl::ActionMask& mask) {
+  if (path.size() >= 2) return int(moveBetween(path[0], path[1]));
   if (mask[size_t(Action::Pause)]) return int(Action::Pause);
   return int(std::find(mask.begin(), mask.end(), true) - mask.begin());
+}
+
+int GreedyPolicy::act(const rl::Observation&, const rl::ActionMask& mask, core::Rng&) {
+  return firstMove(greedyPath(env_.deck().grid, env_.flyable(), env_.deck().surveyable, env_.state()), mask);
+}
+
+int QueueAwarePolicy::act(const rl::Observation&, const rl::ActionMask& mask, core::Rng&) {
+  return firstMove(wayToWork(env_.deck().grid, env_.flyable(), env_.deck().surveyable, env_.state()), mask);
 }
 
 }  // namespace shm::env

@@ -3,7 +3,9 @@
 // unfinished cell that has no traffic now, leaving occupied cells, and cells already queued for a
 // revisit, for last. Nearest is by the shortest flyable path (lawnmower.hpp's shortestPath), ties
 // broken by grid index. It obeys Alg. 1 like any policy (the env enforces the pause/skip rule), so
-// it waits only where it must: where it arrives and traffic has come since.
+// it waits only where it must: where it arrives and traffic has come since. The queue-aware rule
+// beside it is the observation's way to work: the same search, with standing vehicles in place of
+// traffic, so it flies past passing traffic and round queues.
 
 #include "env/inspection_env.hpp"
 #include "rl/policy.hpp"
@@ -39,5 +41,24 @@ public:
 private:
   const InspectionEnv& env_;
 };
+
+/// The rule the observation shows the policy as its way to work, flown as a policy of its own
+/// (--policy queue-aware): greedy that tells standing vehicles from passing ones.
+class QueueAwarePolicy final : public rl::Policy {
+public:
+  /// Flies the deck of `env`, reading its state (which must outlive the policy) on every call.
+  explicit QueueAwarePolicy(const InspectionEnv& env) : env_(env) {}
+
+  /// The first move of wayToWork(); a pause when the rule allows one and there is nowhere to go.
+  /// Ignores `obs` and `rng`.
+  int act(const rl::Observation& obs, const rl::ActionMask& mask, core::Rng& rng) override;
+
+private:
+  const InspectionEnv& env_;
+};
+
+/// The action of a rule policy: the first move of `path` (from the UAV's cell, both ends
+/// included); with no move in it, a pause when `mask` allows one, else the first allowed action.
+int firstMove(const std::vector<deck::Cell>& path, const rl::ActionMask& mask);
 
 }  // namespace shm::env

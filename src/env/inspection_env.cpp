@@ -37,6 +37,25 @@ const EnvSpec& validated(const EnvSpec& s) {
   return s;
 }
 
+// What an episode seed fixes, drawn in one order: the features, the texture, the traffic, the
+// sensor noise. reset() and forecastTraffic() take the traffic seed from here alike.
+struct EpisodeDraws {
+  core::Rng features{0};
+  std::uint64_t texture = 0;
+  std::uint64_t traffic = 0;
+  core::Rng noise{0};
+};
+
+EpisodeDraws episodeDraws(std::uint64_t seed) {
+  core::Rng rng(seed);
+  EpisodeDraws d;
+  d.features = rng.split();
+  d.texture = rng.next();
+  d.traffic = rng.next();
+  d.noise = rng.split();
+  return d;
+}
+
 }  // namespace
 
 std::vector<char> flyableCells(const deck::DeckModel& model) {
@@ -84,20 +103,42 @@ InspectionEnv::InspectionEnv(const EnvSpec& spec, const core::BridgeGeometry& ge
   renderer_ = std::make_unique<deck::FrameRenderer>(model_.texture, camera_, spec_.camera);
 }
 
-rl::Observation InspectionEnv::reset(std::uint64_t seed) {
-  core::Rng rng(seed);
-  core::Rng features = rng.split();
-  model_.seed = seed;
-  model_.truth = deck::placeFeatures(deck_, spec_.cracks, features);
-  model_.texture.begin(model_.truth, rng.next());
+TrafficForecast InspectionEnv::forecastTraffic(std::uint64_t seed, double horizon_s) {
   traffic_.reset();  // libsumo runs one simulation per process: end the old one first
-  traffic_ = factory_(rng.next());
+  std::unique_ptr<traffic::TrafficSource> source = factory_(episodeDraws(seed).traffic);
+  if (!source) throw core::Error("env", "the traffic factory returned no source");
+  const deck::Grid& g = deck_.grid;
+  TrafficForecast f;
+  f.step_s = source->stepLength();
+  const long steps = traffic::stepsFor(horizon_s, f.step_s);
+  f.cells.reserve(size_t(steps));
+  for (long k = 0; k < steps; ++k) {
+    if (k > 0) {
+      try {
+        source->advance(f.step_s);
+      } catch (const traffic::RecordingEnded&) {
+        break;  // a replayed recording ran out: the forecast ends with it
+      }
+    }
+    occupancy_.update(source->footprints());
+    f.cells.push_back(occupancy_.cells(g.cell_m, g.cols, g.rows));
+  }
+  return f;
+}
+
+rl::Observation InspectionEnv::reset(std::uint64_t seed) {
+  EpisodeDraws draws = episodeDraws(seed);
+  model_.seed = seed;
+  model_.truth = deck::placeFeatures(deck_, spec_.cracks, draws.features);
+  model_.texture.begin(model_.truth, draws.texture);
+  traffic_.reset();  // libsumo runs one simulation per process: end the old one first
+  traffic_ = factory_(draws.traffic);
   if (!traffic_) throw core::Error("env", "the traffic factory returned no source");
 
   const size_t n = size_t(deck_.grid.count());
   std::unique_ptr<deck::Coverage> coverage = std::move(state_.coverage);  // its rasters are reused
   state_ = EpisodeState{};
-  state_.noise = rng.split();
+  state_.noise = draws.noise;
   state_.uav = deck_.base;
   state_.start_time_s = traffic_->time();
   state_.visited.assign(n, 0);

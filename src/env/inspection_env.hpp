@@ -44,6 +44,18 @@ struct PhaseTimes {
   long steps = 0;
 };
 
+/// Every cell's traffic at every traffic step of an episode, recorded ahead of it by
+/// InspectionEnv::forecastTraffic (what the clairvoyant oracle knows).
+struct TrafficForecast {
+  double step_s = 0.0;                           ///< traffic step, s
+  std::vector<std::vector<std::uint8_t>> cells;  ///< per traffic step from the survey's start: s_t per grid index
+
+  /// s_t of grid index `cell` at traffic step `step`; false past the recording.
+  bool busy(long step, int cell) const {
+    return step >= 0 && step < long(cells.size()) && cells[size_t(step)][size_t(cell)] != 0;
+  }
+};
+
 /// What the env needs of a run's settings (EnvPool style: an env is made from its spec alone),
 /// checked once by the constructor against the config rules (config::validate).
 struct EnvSpec {
@@ -81,6 +93,11 @@ public:
   rl::Observation reset(std::uint64_t seed) override;
   /// One control step; throws core::Error("env", ...) for an invalid action or a finished episode.
   rl::StepResult step(int action) override;
+  /// The traffic reset(seed) will start, run alone for `horizon_s` simulated seconds (at least one
+  /// step; less when a replayed recording ends): s_t of every cell at every traffic step. The
+  /// traffic does not depend on the UAV, so the episode meets exactly this. Ends the current
+  /// episode's traffic first (libsumo runs one simulation per process): call reset(seed) next.
+  TrafficForecast forecastTraffic(std::uint64_t seed, double horizon_s);
   /// A move onto a flyable cell of the grid; a pause only when Alg. 1 calls for one (mustPause).
   rl::ActionMask actionMask() const override;
   int observationSize() const override { return layout_.size(); }

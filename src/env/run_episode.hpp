@@ -20,10 +20,19 @@ struct EpisodeResult {
   std::vector<deck::Cell> cells;           ///< cells flown over in order, the base first
   core::Polyline path;                     ///< the same as cell centres, deck coordinates, m
   std::vector<LoggedDetection> detections; ///< deduplicated, with their match against the truth
+  double lower_bound_s = 0.0;              ///< surveyLowerBound_s after the reset
 };
 
 /// Called after the reset and after every step, the env showing the new state.
 using FrameCallback = std::function<void(const InspectionEnv&)>;
+
+/// A lower bound on the survey's completion time from the env's state right after reset: every
+/// surveyable cell not yet complete, the UAV's own aside, has to be seen from above, and one
+/// position sees at most the cells its camera footprint overlaps (1 when the cell is the footprint,
+/// the default grid), each new position costs a move; so ceil(cells left / cells per frame) moves
+/// at the move's duration (cell / speed in whole traffic steps). Traffic is left out: a survey with
+/// no pause reaches it (a serpentine over a free rectangular deck does), and traffic only adds.
+double surveyLowerBound_s(const InspectionEnv& env);
 
 /// Runs an episode of `policy` from reset(seed); the policy draws from an Rng seeded from `seed`
 /// (its own stream, apart from the env's). Ends at completion or truncation (env.max_steps).

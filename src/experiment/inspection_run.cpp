@@ -4,9 +4,11 @@
 #include "core/seed_mix.hpp"
 #include "env/greedy.hpp"
 #include "env/lawnmower.hpp"
+#include "env/oracle.hpp"
 #include "experiment/env_factory.hpp"
 #include "experiment/gui_view.hpp"
 #include "rl/policy_file.hpp"
+#include "rl/seeds.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -14,9 +16,9 @@
 namespace shm::experiment {
 namespace {
 
-const std::vector<std::string> kPolicies = {"random", "lawnmower", "ppo", "greedy"};
+const std::vector<std::string> kPolicies = {"random", "lawnmower", "ppo", "greedy", "queue-aware", "oracle"};
 
-std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, const env::InspectionEnv& env) {
+std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, env::InspectionEnv& env) {
   switch (spec.policy) {
     case PolicyKind::Random:
       return std::make_unique<rl::RandomPolicy>();
@@ -24,6 +26,10 @@ std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, const env::Inspecti
       return std::make_unique<env::LawnmowerPolicy>(env);
     case PolicyKind::Greedy:
       return std::make_unique<env::GreedyPolicy>(env);
+    case PolicyKind::QueueAware:
+      return std::make_unique<env::QueueAwarePolicy>(env);
+    case PolicyKind::Oracle:
+      return std::make_unique<env::OraclePolicy>(env);
     case PolicyKind::Ppo: {
       if (!spec.model.empty())
         return std::make_unique<rl::PpoPolicy>(
@@ -59,12 +65,17 @@ std::vector<double> collect(const CellResult& r, Fn&& fn) {
 
 }  // namespace
 
+std::string seedRangeName(std::uint64_t seed) {
+  const rl::SeedRange* r = rl::rangeOf(seed);
+  return r ? std::string(r->name) : std::string("none");
+}
+
 std::string shippedPolicy() { return SHM_SOURCE_DIR "/models/ppo_bridge.shmnn"; }
 
 PolicyKind parsePolicy(const std::string& name) {
   for (size_t i = 0; i < kPolicies.size(); ++i)
     if (kPolicies[i] == name) return PolicyKind(i);
-  throw core::Error("policy", "'" + name + "' must be one of random, lawnmower, ppo, greedy");
+  throw core::Error("policy", "'" + name + "' must be one of random, lawnmower, ppo, greedy, queue-aware, oracle");
 }
 
 const char* toString(PolicyKind p) { return kPolicies[size_t(p)].c_str(); }
@@ -94,6 +105,8 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const
   EnvBundle bundle = makeEnv(s, spec.net);
   env::InspectionEnv& env = *bundle.env;
   std::unique_ptr<rl::Policy> policy = makePolicy(spec, env);
+  // The oracle records each episode's traffic before flying it.
+  auto* oracle = dynamic_cast<env::OraclePolicy*>(policy.get());
 
   CellResult result{spec, {}};
   for (int i = 0; i < spec.episodes; ++i) {
@@ -103,7 +116,9 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const
         if (inner) inner(e);
         onProgress(double(i) + e.surveyShare());
       };
-    result.episodes.push_back(env::runEpisode(env, *policy, episodeSeed(s.seed, i), frame));
+    const std::uint64_t seed = episodeSeed(s.seed, i);
+    if (oracle) oracle->prepare(seed);
+    result.episodes.push_back(env::runEpisode(env, *policy, seed, frame));
     if (onEnv) onEnv(env, result.episodes.back(), i);
     if (onEpisode) onEpisode(i + 1, result.episodes.back());
   }
@@ -143,12 +158,18 @@ nlohmann::json summaryJson(const CellResult& r) {
                       {"backend", config::toString(s.traffic.backend)},
                       {"net", r.spec.net},
                       {"seed", s.seed},
+                      {"seed_range", seedRangeName(s.seed)},
                       {"episodes", r.episodes.size()}};
   for (const auto& [key, metric] : kPerEpisode) {
     const MeanCi m = meanCi(collect(r, metric));
     j[key] = m.mean;
     j[std::string(key) + "_ci95"] = m.half;
   }
+  std::vector<double> bounds;
+  for (const env::EpisodeResult& e : r.episodes) bounds.push_back(e.lower_bound_s);
+  const MeanCi bound = meanCi(bounds);
+  j["mean_lower_bound_s"] = bound.mean;
+  j["mean_lower_bound_s_ci95"] = bound.half;
   nlohmann::json missReasons = nlohmann::json::object();
   for (int k = 0; k < deck::kMissReasonCount; ++k)
     missReasons[deck::toString(deck::MissReason(k))] =
@@ -167,7 +188,7 @@ nlohmann::json summaryJson(const CellResult& r) {
 std::string episodesCsvHeader() {
   return "density,cars,cracks,false_cracks,detector,policy,episode,seed,reward,completion_time_s,steps,moves,"
          "pauses,forced_pauses,skips,revisits,cracks_total,cracks_detected,detections,false_detections,coverage,"
-         "mean_vehicles_on_deck,mean_occupancy,completed,truncated\n";
+         "mean_vehicles_on_deck,mean_occupancy,completed,truncated,incidents,backend,master_seed,lower_bound_s\n";
 }
 
 std::string episodesCsvRows(const CellResult& r) {
@@ -182,7 +203,9 @@ std::string episodesCsvRows(const CellResult& r) {
       << ',' << e.seed << ',' << m.total_reward << ',' << m.completion_time_s << ',' << m.steps << ',' << m.moves
       << ',' << m.pauses << ',' << m.forced_pauses << ',' << m.skips << ',' << m.revisits << ',' << m.cracks_total
       << ',' << m.cracks_detected << ',' << m.detections << ',' << m.false_detections << ',' << m.coverage << ','
-      << m.mean_vehicles_on_deck << ',' << m.mean_occupancy << ',' << m.completed << ',' << m.truncated << '\n';
+      << m.mean_vehicles_on_deck << ',' << m.mean_occupancy << ',' << m.completed << ',' << m.truncated << ','
+      << s.traffic.incidents << ',' << config::toString(s.traffic.backend) << ',' << s.seed << ',' << e.lower_bound_s
+      << '\n';
   }
   return o.str();
 }

@@ -13,9 +13,9 @@
 
 namespace shm::experiment {
 
-enum class PolicyKind { Random, Lawnmower, Ppo, Greedy };
+enum class PolicyKind { Random, Lawnmower, Ppo, Greedy, QueueAware, Oracle };
 
-/// Parses "random", "lawnmower", "ppo" or "greedy"; core::Error("policy", ...) otherwise.
+/// Parses "random", "lawnmower", "ppo", "greedy", "queue-aware" or "oracle"; core::Error("policy", ...) otherwise.
 PolicyKind parsePolicy(const std::string& name);
 const char* toString(PolicyKind p);
 
@@ -35,6 +35,9 @@ struct CellResult {
   CellSpec spec;
   std::vector<env::EpisodeResult> episodes;
 };
+
+/// The seed range (rl/seeds.hpp) a master seed lies in: "training", "validation", "test", or "none".
+std::string seedRangeName(std::uint64_t seed);
 
 /// Seed of episode `i` of any cell: cells share episode seeds, so every scheme meets the same decks.
 std::uint64_t episodeSeed(std::uint64_t master, int i);

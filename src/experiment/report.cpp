@@ -56,6 +56,36 @@ const std::vector<std::string>& reportDetectors() {
   return d;
 }
 
+std::string pairedMarkdownHeader() {
+  return "| density | incidents | cars | false cracks | detector | policy | episodes | reference | time / reference "
+         "(95 % bootstrap CI) | IQM | share faster | verdict | time / oracle (95 % CI) | time / lower bound (95 % CI) |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+std::string pairedMarkdownRow(const json& j) {
+  if (!j.contains("paired") && !j.contains("over_oracle") && !j.contains("over_bound")) return "";
+  const auto ratio = [&](const char* key) {
+    if (!j.contains(key)) return std::string("-");
+    const json& p = j[key];
+    return fixed(figure(p, "mean_ratio"), 3) + " [" + fixed(figure(p, "ci95_low"), 3) + ", " +
+           fixed(figure(p, "ci95_high"), 3) + "]";
+  };
+  const bool paired = j.contains("paired");
+  const json p = paired ? j["paired"] : json::object();
+  const std::string verdict = !paired                     ? "-"
+                              : p.value("faster_holds", false) ? "faster"
+                              : p.value("slower_holds", false) ? "slower"
+                                                               : "no difference shown";
+  const int cars = whole(j, "cars");
+  return "| " + text(j, "density") + " | " + std::to_string(whole(j, "incidents")) + " | " +
+         (cars < 0 ? std::string("-") : std::to_string(cars)) + " | " + std::to_string(whole(j, "false_cracks")) + " | " +
+         text(j, "detector") + " | " + text(j, "policy") + " | " + std::to_string(whole(j, "episodes")) + " | " +
+         (paired ? text(p, "reference") : std::string("-")) + " | " + ratio("paired") + " | " +
+         (paired ? fixed(figure(p, "iqm_ratio"), 3) : std::string("-")) + " | " +
+         (paired ? fixed(figure(p, "share_faster"), 2) : std::string("-")) + " | " + verdict + " | " + ratio("over_oracle") +
+         " | " + ratio("over_bound") + " |\n";
+}
+
 double figure(const json& run, const std::string& key) {
   const auto it = run.find(key);
   return it != run.end() && it->is_number() ? it->get<double>() : std::numeric_limits<double>::quiet_NaN();
@@ -167,7 +197,7 @@ std::string detectorsTable(const std::vector<json>& evaluations, const std::vect
 }
 
 const std::vector<std::string>& congestionPolicies() {
-  static const std::vector<std::string> p = {"lawnmower", "greedy", "ppo"};
+  static const std::vector<std::string> p = {"lawnmower", "greedy", "queue-aware", "ppo", "oracle"};
   return p;
 }
 

@@ -88,6 +88,13 @@ std::string missReasonsTable(const ReportCells& cells);
 std::string tablesMarkdownHeader();
 std::string tablesMarkdownRow(const nlohmann::json& run);
 
+/// shm_cosim's paired table in tables.md (paired.hpp): its header, then one row per cell that holds
+/// paired figures ("" for one that holds none): time over the reference (mean ratio with its 95 %
+/// bootstrap interval, interquartile mean, share of episodes faster, whether the interval says
+/// faster or slower), over the oracle and over the lower bound.
+std::string pairedMarkdownHeader();
+std::string pairedMarkdownRow(const nlohmann::json& run);
+
 /// A number of a summary cell, NaN when the key is missing.
 double figure(const nlohmann::json& run, const std::string& key);
 

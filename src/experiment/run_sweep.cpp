@@ -4,6 +4,7 @@
 #include "core/progress.hpp"
 #include "experiment/failure.hpp"
 #include "experiment/output_dir.hpp"
+#include "experiment/paired.hpp"
 #include "experiment/plot.hpp"
 #include "experiment/recorder.hpp"
 #include "experiment/report.hpp"
@@ -11,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -78,14 +80,39 @@ nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, Ou
     // A survey of a large deck takes minutes: the line moves with its cells, not only per episode.
     auto onProgress = [&](double episodes) { progress.update(double(done * size_t(plan.episodes)) + episodes, name); };
     const CellResult r = runCell(specs[i], onEpisode, onEnv, onFrame, plan.progress && root ? onProgress : ProgressCallback{});
-    local.push_back({{"cell", i}, {"summary", summaryJson(r)}, {"csv", episodesCsvRows(r)}});
+    nlohmann::json times = nlohmann::json::array(), bounds = nlohmann::json::array();
+    for (const env::EpisodeResult& e : r.episodes) {
+      times.push_back(e.metrics.completion_time_s);
+      bounds.push_back(e.lower_bound_s);
+    }
+    local.push_back({{"cell", i}, {"summary", summaryJson(r)}, {"csv", episodesCsvRows(r)}, {"times", times}, {"bounds", bounds}});
     ++done;
   }
   progress.finish();
   return local;
 }
 
+std::vector<double> numbers(const nlohmann::json& a) { return a.get<std::vector<double>>(); }
+
 }  // namespace
+
+void addPairedFigures(std::vector<nlohmann::json*>& cells, const std::vector<PolicyKind>& policies, PolicyKind reference) {
+  const auto cellOf = [&](PolicyKind p) -> const nlohmann::json* {
+    for (size_t k = 0; k < policies.size(); ++k)
+      if (policies[k] == p) return cells[k];
+    return nullptr;
+  };
+  const nlohmann::json* ref = cellOf(reference);
+  const nlohmann::json* oracle = cellOf(PolicyKind::Oracle);
+  for (nlohmann::json* c : cells) {
+    const std::vector<double> times = numbers((*c)["times"]), bounds = numbers((*c)["bounds"]);
+    nlohmann::json& summary = (*c)["summary"];
+    if (ref) summary["paired"] = pairedJson(pairedRatios(times, numbers((*ref)["times"])), toString(reference));
+    if (oracle) summary["over_oracle"] = pairedJson(pairedRatios(times, numbers((*oracle)["times"])), "oracle");
+    if (!bounds.empty() && std::all_of(bounds.begin(), bounds.end(), [](double b) { return b > 0.0; }))
+      summary["over_bound"] = pairedJson(pairedRatios(times, bounds), "lower_bound");
+  }
+}
 
 std::string cellName(const CellSpec& c) {
   const config::Settings& s = c.settings;
@@ -131,15 +158,24 @@ void runSweep(const SweepPlan& plan, const dist::Communicator& comm, const fs::p
   if (!error.empty()) rethrowFailure(error);
   if (!root) return;  // its crack maps are in the staging folder, written before the gather
 
+  // Cells of a setting are flown by every policy in turn, over the same episode seeds.
+  if (plan.duration_s <= 0)
+    for (size_t first = 0; first < byCell.size(); first += plan.policies.size()) {
+      std::vector<nlohmann::json*> setting;
+      for (size_t k = 0; k < plan.policies.size(); ++k) setting.push_back(&byCell[first + k]);
+      addPairedFigures(setting, plan.policies, plan.reference);
+    }
   nlohmann::json runs = nlohmann::json::array();
-  std::string csv = episodesCsvHeader(), tables = tablesMarkdownHeader();
+  std::string csv = episodesCsvHeader(), tables = tablesMarkdownHeader(), paired;
   for (const nlohmann::json& c : byCell) {
     runs.push_back(c["summary"]);
     if (c.contains("csv")) {
       csv += c["csv"].get<std::string>();
       tables += tablesMarkdownRow(c["summary"]);
+      paired += pairedMarkdownRow(c["summary"]);
     }
   }
+  if (!paired.empty()) tables += "\n" + pairedMarkdownHeader() + paired;
   if (plan.duration_s <= 0) {
     dir.writeText("episodes.csv", csv);
     dir.writeText("tables.md", tables);

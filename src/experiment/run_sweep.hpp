@@ -9,6 +9,8 @@
 #include "dist/communicator.hpp"
 #include "experiment/inspection_run.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,6 +21,7 @@ namespace shm::experiment {
 struct SweepPlan {
   std::vector<Settings> settings;          ///< one per combination of the swept flags, validated
   std::vector<PolicyKind> policies;        ///< every setting is flown by every policy, in this order
+  PolicyKind reference = PolicyKind::Lawnmower;  ///< the paired comparisons' reference (when it is among `policies`)
   std::string net;                         ///< SUMO net of every cell
   std::string model;                       ///< PPO policy file; empty = the shipped one
   int episodes = 1;                        ///< inspection episodes per cell
@@ -29,6 +32,13 @@ struct SweepPlan {
 
 /// Folder of a sweep cell inside --out: "density-high_cars-2_cracks-5_false-0_canny_lawnmower".
 std::string cellName(const CellSpec& cell);
+
+/// Adds the paired figures (paired.hpp) to the inspection cells of one setting, flown by `policies`
+/// in that order over the same episodes: `cells[k]` is {"summary", "times", "bounds"} of policies[k]
+/// (per-episode completion times and lower bounds). Each summary gets "paired" against `reference`
+/// when it was flown, "over_oracle" against the oracle when it was flown, and "over_bound": its times
+/// over the episodes' lower bounds (when every bound is > 0).
+void addPairedFigures(std::vector<nlohmann::json*>& cells, const std::vector<PolicyKind>& policies, PolicyKind reference);
 
 /// Runs `plan` on the ranks of `comm` and writes its results into `out` on rank 0. Every rank calls it.
 /// Throws on every rank if any rank failed (std::runtime_error, std::bad_alloc or std::logic_error with

@@ -160,3 +160,35 @@ TEST_CASE("greedy's way: the nearest free cell round traffic, then occupied ones
   s.complete[at({3, 2})] = 1;
   CHECK(greedyPath(g, all, all, s).empty());
 }
+
+TEST_CASE("without traffic queue-aware completes a rectangle in n - 1 moves", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
+  QueueAwarePolicy rule(env);
+  const EpisodeResult r = runEpisode(env, rule, 4);
+  CHECK(r.metrics.completed);
+  CHECK(r.metrics.moves == env.deck().surveyableCount() - 1);
+  CHECK(r.metrics.pauses == 0);
+}
+
+TEST_CASE("behind a standing queue queue-aware flies round it to passing traffic, greedy into it", "[env]") {
+  const deck::Grid g{10.0, 4, 3};
+  const std::vector<char> all(size_t(g.count()), 1);
+  EpisodeState s = surveyState(g, {0, 1}, true);
+  const auto at = [&](deck::Cell c) { return size_t(g.index(c)); };
+  // Left to do: (1, 1) under a standing queue next to the UAV, (2, 1) with traffic passing.
+  s.complete[at({1, 1})] = s.complete[at({2, 1})] = 0;
+  s.traffic[at({1, 1})] = s.traffic[at({2, 1})] = s.standing[at({1, 1})] = 1;
+  const rl::ActionMask moves = {true, true, true, true, false};  // every move, no pause
+  const std::vector<deck::Cell> rule = wayToWork(g, all, all, s), greedy = greedyPath(g, all, all, s);
+  // Greedy sees traffic in both and takes the nearest: straight into the queue.
+  CHECK(greedy == std::vector<deck::Cell>{{0, 1}, {1, 1}});
+  CHECK(actionOf(firstMove(greedy, moves)) == Action::Right);
+  // Queue-aware takes the passing traffic's cell, round the queue.
+  CHECK(rule.back() == deck::Cell{2, 1});
+  CHECK(std::find(rule.begin(), rule.end(), deck::Cell{1, 1}) == rule.end());
+  CHECK(target({0, 1}, actionOf(firstMove(rule, moves))) != deck::Cell{1, 1});
+  // Nowhere to go: a pause where the rule allows one, else the first allowed move.
+  CHECK(actionOf(firstMove({{0, 1}}, {false, true, false, false, true})) == Action::Pause);
+  CHECK(firstMove({{0, 1}}, {false, true, false, false, false}) == 1);
+}
