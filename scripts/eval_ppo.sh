@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
 # Measures a PPO policy against the congestion and free-flow targets on the shipped bridge, with
-# Canny (unless named) and 5 real cracks, evaluation seeds the training never used, and writes the tables (one
-# row per cell, tables.md's layout) to OUT/evaluation.md:
-#   1. --density jam, and --density high --incidents 2: lawnmower, greedy and the policy, 5 episodes;
-#   2. free flow, densities none..high: lawnmower and the policy, 5 episodes;
-#   3. densities none, low, high x 0, 2 or 6 vehicles kept on the deck: the policy, 4 episodes (seed
-#      2002), none of which may be truncated at env.max_steps;
+# Canny (unless named) and 5 real cracks, on the test seeds (shm_cosim --split test: the range of
+# src/rl/seeds.hpp that no choice is made on, docs/evaluation.md), and writes the tables (tables.md's
+# layout: one row per cell, then the paired table against the lawnmower, the oracle and the lower
+# bound) to OUT/evaluation.md. Every policy of a setting flies the same EPISODES episodes (default 30),
+# so each comparison is paired, episode by episode:
+#   1. --density jam, and --density high --incidents 2: lawnmower, greedy, queue-aware, the policy and
+#      the clairvoyant oracle;
+#   2. free flow, densities none..high: lawnmower, queue-aware, the policy and the oracle;
+#   3. densities none, low, high x 0, 2 or 6 vehicles kept on the deck: the policy, none of whose
+#      episodes may be truncated at env.max_steps;
 #   4. 1's incidents with the CNN in the loop, and the shipped highway bridge
-#      (configs/highway_bridge.yaml: densities none and high, 0 or 2 incidents, 3 episodes).
+#      (configs/highway_bridge.yaml: densities none and high, 0 or 2 incidents), 1's policies.
 #
 #   scripts/eval_ppo.sh [MODEL] [OUT]     # defaults: models/ppo_bridge.shmnn, models/ppo_bridge
-# About 10 minutes on 2 cores.
+#   EPISODES=30 (per cell; at least 30 for the reported figures)
+# Some hours on 2 cores: a jam episode takes minutes, and section 1 alone flies 300 of them.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 MODEL="${1:-$ROOT/models/ppo_bridge.shmnn}"
@@ -19,23 +24,28 @@ BUILD="${BUILD:-$ROOT/build}"
 BIN="$BUILD/apps/shm_cosim"
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 [[ -x "$BIN" ]] || { echo "eval_ppo.sh: $BIN not found; build first" >&2; exit 2; }
+EPISODES="${EPISODES:-30}"
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
 
 declare -a names=(congestion_jam congestion_incidents free_flow fixed_cars cnn_incidents highway_bridge)
+ALL=lawnmower,greedy,queue-aware,ppo,oracle
+TEST="--split test --reference lawnmower --episodes $EPISODES"
 declare -A args=(
-  [congestion_jam]="--density jam --policy lawnmower,greedy,ppo --detector canny --episodes 5 --seed 1001"
-  [congestion_incidents]="--density high --incidents 2 --policy lawnmower,greedy,ppo --detector canny --episodes 5 --seed 1001"
-  [free_flow]="--density none,low,medium,high --policy lawnmower,ppo --detector canny --episodes 5 --seed 1001"
-  [fixed_cars]="--density none,low,high --cars 0,2,6 --policy ppo --detector canny --episodes 4 --seed 2002"
-  [cnn_incidents]="--density high --incidents 2 --policy lawnmower,greedy,ppo --detector cnn --episodes 5 --seed 1001"
-  [highway_bridge]="--config configs/highway_bridge.yaml --density none,high --incidents 0,2 --policy lawnmower,greedy,ppo --detector canny --episodes 3 --seed 1001"
+  [congestion_jam]="--density jam --policy $ALL --detector canny $TEST"
+  [congestion_incidents]="--density high --incidents 2 --policy $ALL --detector canny $TEST"
+  [free_flow]="--density none,low,medium,high --policy lawnmower,queue-aware,ppo,oracle --detector canny $TEST"
+  [fixed_cars]="--density none,low,high --cars 0,2,6 --policy ppo --detector canny $TEST"
+  [cnn_incidents]="--density high --incidents 2 --policy $ALL --detector cnn $TEST"
+  [highway_bridge]="--config configs/highway_bridge.yaml --density none,high --incidents 0,2 --policy $ALL --detector canny $TEST"
 )
 cd "$ROOT"  # configs/highway_bridge.yaml names its net relative to the checkout
 {
   echo "# PPO policy evaluation"
   echo
-  echo "\`scripts/eval_ppo.sh\` with $(basename "$MODEL"), 5 real cracks; per-episode means with 95 % intervals."
+  echo "\`scripts/eval_ppo.sh\` with $(basename "$MODEL"), 5 real cracks, $EPISODES test-seed episodes per cell; per-episode"
+  echo "means with 95 % intervals, then per cell the paired ratios (time / lawnmower's, / oracle's, / lower bound over"
+  echo "the same episodes) with 95 % percentile bootstrap intervals (docs/evaluation.md)."
 } > "$WORK/evaluation.md"
 for n in "${names[@]}"; do
   echo "eval_ppo.sh: $n" >&2

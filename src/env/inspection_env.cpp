@@ -112,6 +112,7 @@ TrafficForecast InspectionEnv::forecastTraffic(std::uint64_t seed, double horizo
   f.step_s = source->stepLength();
   const long steps = traffic::stepsFor(horizon_s, f.step_s);
   f.cells.reserve(size_t(steps));
+  f.standing.reserve(size_t(steps));
   for (long k = 0; k < steps; ++k) {
     if (k > 0) {
       try {
@@ -122,6 +123,7 @@ TrafficForecast InspectionEnv::forecastTraffic(std::uint64_t seed, double horizo
     }
     occupancy_.update(source->footprints());
     f.cells.push_back(occupancy_.cells(g.cell_m, g.cols, g.rows));
+    f.standing.push_back(standingCells(source->footprints(), g, spec_.env.standing_speed_mps));
   }
   return f;
 }

@@ -47,12 +47,18 @@ struct PhaseTimes {
 /// Every cell's traffic at every traffic step of an episode, recorded ahead of it by
 /// InspectionEnv::forecastTraffic (what the clairvoyant oracle knows).
 struct TrafficForecast {
-  double step_s = 0.0;                           ///< traffic step, s
-  std::vector<std::vector<std::uint8_t>> cells;  ///< per traffic step from the survey's start: s_t per grid index
+  double step_s = 0.0;                              ///< traffic step, s
+  std::vector<std::vector<std::uint8_t>> cells;     ///< per traffic step from the survey's start: s_t per grid index
+  std::vector<std::vector<std::uint8_t>> standing;  ///< per traffic step: a vehicle stands there (standingCells)
 
   /// s_t of grid index `cell` at traffic step `step`; false past the recording.
-  bool busy(long step, int cell) const {
-    return step >= 0 && step < long(cells.size()) && cells[size_t(step)][size_t(cell)] != 0;
+  bool busy(long step, int cell) const { return at(cells, step, cell); }
+  /// A vehicle stands in grid index `cell` at traffic step `step`; false past the recording.
+  bool stands(long step, int cell) const { return at(standing, step, cell); }
+
+private:
+  static bool at(const std::vector<std::vector<std::uint8_t>>& v, long step, int cell) {
+    return step >= 0 && step < long(v.size()) && v[size_t(step)][size_t(cell)] != 0;
   }
 };
 
@@ -94,7 +100,8 @@ public:
   /// One control step; throws core::Error("env", ...) for an invalid action or a finished episode.
   rl::StepResult step(int action) override;
   /// The traffic reset(seed) will start, run alone for `horizon_s` simulated seconds (at least one
-  /// step; less when a replayed recording ends): s_t of every cell at every traffic step. The
+  /// step; less when a replayed recording ends): s_t of every cell, and where a vehicle stands, at
+  /// every traffic step. The
   /// traffic does not depend on the UAV, so the episode meets exactly this. Ends the current
   /// episode's traffic first (libsumo runs one simulation per process): call reset(seed) next.
   TrafficForecast forecastTraffic(std::uint64_t seed, double horizon_s);

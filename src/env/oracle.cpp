@@ -10,6 +10,14 @@
 
 namespace shm::env {
 
+long doneStep(const TrafficForecast& f, int cell, long arrive, long last) {
+  for (long k = arrive; k <= last; ++k) {
+    if (!f.busy(k, cell)) return k;
+    if (k >= arrive + 2 && !f.stands(k - 1, cell) && !f.stands(k, cell)) return k;
+  }
+  return -1;
+}
+
 OracleSurvey oracleSurvey(const OracleWorld& w, const EpisodeState& s, long step) {
   OracleSurvey o;
   o.uav = s.uav;
@@ -45,16 +53,15 @@ OracleSearch oracleSearch(const OracleWorld& w, const OracleSurvey& o) {
       if (!g.inside(c)) continue;
       const int v = g.index(c);
       if (!(*w.flyable)[size_t(v)] || closed[size_t(v)]) continue;
-      // Alg. 1 on arrival: an unfinished cell under traffic holds the UAV until a step without
-      // traffic there (the cell is seen whole and done) or for delta pauses (a skip).
+      // Alg. 1 on arrival: an unfinished cell under traffic holds the UAV until it is done
+      // (doneStep) or for delta pauses (a skip).
       const long arrive = at + w.move_steps;
       long ready = arrive;
       bool finishes = false;
       if (!o.done[size_t(v)]) {
-        long k = 0;
-        while (k < w.pause_limit && w.forecast->busy(arrive + k, v)) ++k;
-        finishes = !w.forecast->busy(arrive + k, v);
-        ready = arrive + k;
+        const long done = doneStep(*w.forecast, v, arrive, arrive + w.pause_limit);
+        finishes = done >= 0;
+        ready = finishes ? done : arrive + w.pause_limit;
       }
       if (r.ready[size_t(v)] >= 0 && r.ready[size_t(v)] <= ready) continue;
       r.ready[size_t(v)] = ready;

@@ -5,12 +5,14 @@
 // does not depend on the UAV, so the episode then meets exactly that traffic. At each step the
 // planner knows the future: a time-dependent search gives, for every cell, the earliest traffic
 // step the UAV can be done there (flying round or through cells, with the pauses Alg. 1 forces on
-// an unfinished cell under traffic, and the skip after delta of them), and a rollout of that
+// an unfinished cell under traffic until doneStep's model says it is seen, and the skip after delta
+// of them), and a rollout of that
 // earliest-first rule from each of the first few candidates picks the next cell by the whole
 // survey's finish. The survey is flown through the normal env, so Alg. 1, coverage and the
-// detector apply as for any policy. It is not optimal: the rollouts are greedy, and its model
-// takes a cell as done when the UAV is over it at a step with no traffic in it (pauses under
-// traffic can also complete it: the real coverage is used as it comes).
+// detector apply as for any policy. It is not optimal: the rollouts are greedy, and its model of
+// when a cell is seen (doneStep) is a rule over cell bits, not the pixel coverage the env keeps;
+// each step it replans from the env's real state, so a cell done sooner or later than the model
+// said is taken as it comes.
 
 #include "env/inspection_env.hpp"
 #include "rl/policy.hpp"
@@ -37,6 +39,13 @@ struct OracleSurvey {
   std::vector<char> done;       ///< complete or given up (or not surveyable)
   std::vector<char> queued;     ///< skipped once
 };
+
+/// The oracle's model of when an unfinished cell the UAV reaches at traffic step `arrive` is done,
+/// pausing there up to step `last`: at the first step with no traffic in it (the frame sees it
+/// whole), or after two pauses at the first step whose frame and the one before have no vehicle
+/// standing in it (passing traffic has uncovered what it hid; a standing vehicle holds its patch).
+/// -1 when neither comes by `last`.
+long doneStep(const TrafficForecast& forecast, int cell, long arrive, long last);
 
 /// The planner's view of `state` at traffic step `step`.
 OracleSurvey oracleSurvey(const OracleWorld& world, const EpisodeState& state, long step);

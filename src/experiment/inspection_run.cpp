@@ -119,6 +119,7 @@ CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode, const
     const std::uint64_t seed = episodeSeed(s.seed, i);
     if (oracle) oracle->prepare(seed);
     result.episodes.push_back(env::runEpisode(env, *policy, seed, frame));
+    if (oracle) result.forecast_misses += oracle->forecastMisses();
     if (onEnv) onEnv(env, result.episodes.back(), i);
     if (onEpisode) onEpisode(i + 1, result.episodes.back());
   }
@@ -170,6 +171,7 @@ nlohmann::json summaryJson(const CellResult& r) {
   const MeanCi bound = meanCi(bounds);
   j["mean_lower_bound_s"] = bound.mean;
   j["mean_lower_bound_s_ci95"] = bound.half;
+  if (r.spec.policy == PolicyKind::Oracle) j["oracle_forecast_misses"] = r.forecast_misses;
   nlohmann::json missReasons = nlohmann::json::object();
   for (int k = 0; k < deck::kMissReasonCount; ++k)
     missReasons[deck::toString(deck::MissReason(k))] =

@@ -34,6 +34,7 @@ struct CellSpec {
 struct CellResult {
   CellSpec spec;
   std::vector<env::EpisodeResult> episodes;
+  long forecast_misses = 0;  ///< oracle only: steps whose traffic differed from the recorded one (0 when it replayed exactly)
 };
 
 /// The seed range (rl/seeds.hpp) a master seed lies in: "training", "validation", "test", or "none".

@@ -136,6 +136,10 @@ TEST_CASE("bad episode flags fail with one line and exit 2", "[apps]") {
       {"--episodes 0", "--episodes"},
       {"--record " + (dir / "v.avi").string(), "must end in .mp4"},
       {"--policy ppo --model " + (dir / "missing.shmnn").string(), "missing.shmnn"},
+      {"--split holdout", "--split: 'holdout' must be one of training, validation, test"},
+      {"--split test --seed 1001", "--seed: 1001 lies outside the test seeds 10000-19999"},
+      {"--policy lawnmower --reference mower", "--reference: 'mower' must be one of random, lawnmower"},
+      {"--policy lawnmower,greedy --reference oracle", "--reference: 'oracle' is not among --policy lawnmower,greedy"},
   };
   for (const auto& [args, expect] : cases) {
     INFO(args);

@@ -15,12 +15,16 @@ namespace {
 
 // A forecast over `g` for `steps` steps with no traffic anywhere.
 TrafficForecast freeForecast(const deck::Grid& g, long steps) {
-  return {0.5, std::vector<std::vector<std::uint8_t>>(size_t(steps), std::vector<std::uint8_t>(size_t(g.count()), 0))};
+  const std::vector<std::vector<std::uint8_t>> none(size_t(steps), std::vector<std::uint8_t>(size_t(g.count()), 0));
+  return {0.5, none, none};
 }
 
-// Traffic over `cell` at steps [from, to).
-void busy(TrafficForecast& f, int cell, long from, long to) {
-  for (long k = from; k < to; ++k) f.cells[size_t(k)][size_t(cell)] = 1;
+// Traffic over `cell` at steps [from, to): passing, or a vehicle standing there.
+void busy(TrafficForecast& f, int cell, long from, long to, bool standing) {
+  for (long k = from; k < to; ++k) {
+    f.cells[size_t(k)][size_t(cell)] = 1;
+    f.standing[size_t(k)][size_t(cell)] = standing;
+  }
 }
 
 // The planner's survey with every surveyable cell unfinished, the UAV at `uav` at step 0.
@@ -30,12 +34,26 @@ OracleSurvey startAt(const deck::Grid& g, deck::Cell uav) {
 
 }  // namespace
 
+TEST_CASE("the oracle's model: a cell is seen in a frame without traffic, or after two pauses with none standing", "[env]") {
+  const deck::Grid g{10.0, 2, 1};
+  TrafficForecast f = freeForecast(g, 50);
+  CHECK(doneStep(f, 0, 3, 10) == 3);
+  busy(f, 0, 0, 20, false);
+  CHECK(doneStep(f, 0, 3, 10) == 5);  // passing traffic: two pauses
+  busy(f, 0, 0, 8, true);
+  CHECK(doneStep(f, 0, 3, 10) == 9);  // the vehicle stood until step 7: two frames without it
+  CHECK(doneStep(f, 0, 3, 6) == -1);
+  busy(f, 0, 0, 50, true);
+  CHECK(doneStep(f, 0, 3, 10) == -1);
+  CHECK(doneStep(f, 0, 60, 70) == 60);  // past the recording: taken as free
+}
+
 TEST_CASE("the oracle's search waits out traffic where it must and goes round it where that is sooner", "[env]") {
   const deck::Grid g{10.0, 4, 2};
   const std::vector<char> all(size_t(g.count()), 1);
   TrafficForecast f = freeForecast(g, 400);
-  busy(f, g.index({1, 0}), 0, 300);  // a queue over (1, 0) for 150 s
-  busy(f, g.index({3, 0}), 0, 11);   // traffic passing (3, 0) for 5.5 s
+  busy(f, g.index({1, 0}), 0, 300, true);   // a queue over (1, 0) for 150 s
+  busy(f, g.index({3, 0}), 0, 11, false);   // traffic passing (3, 0) for 5.5 s
   const OracleWorld w{&g, &all, &all, &f, 2, 20};
   const OracleSearch r = oracleSearch(w, startAt(g, {0, 0}));
   // Over the queue: delta = 20 pauses and a skip.
@@ -61,7 +79,7 @@ TEST_CASE("flying a planned way completes free cells, queues a skipped one and g
   const deck::Grid g{10.0, 3, 1};
   const std::vector<char> all(size_t(g.count()), 1);
   TrafficForecast f = freeForecast(g, 100);
-  busy(f, 1, 0, 100);
+  busy(f, 1, 0, 100, true);
   const OracleWorld w{&g, &all, &all, &f, 2, 5};
   OracleSurvey s = startAt(g, {0, 0});
   s.done[0] = 1;
@@ -86,8 +104,8 @@ TEST_CASE("the oracle's rollouts choose the order the earliest-first rule gets w
   const deck::Grid g{10.0, 5, 1};
   const std::vector<char> all(size_t(g.count()), 1);
   TrafficForecast f = freeForecast(g, 400);
-  busy(f, 3, 10, 300);
-  busy(f, 4, 10, 300);
+  busy(f, 3, 10, 300, true);
+  busy(f, 4, 10, 300, true);
   const OracleWorld w{&g, &all, &all, &f, 2, 400};
   OracleSurvey s = startAt(g, {2, 0});
   s.done[2] = 1;
