@@ -110,3 +110,15 @@ TEST_CASE("tables.md row: a live-traffic cell has no car count", "[experiment]")
                "| 12.4 |\n");
   CHECK(ex::tablesMarkdownHeader().find("| density | cars |") == 0);
 }
+
+TEST_CASE("tables.md paired row: ratios with their intervals and the verdict; none without paired figures", "[experiment]") {
+  json run = cell("jam", -1, 0, "canny", "ppo", 600.0, 50.0);
+  CHECK(ex::pairedMarkdownRow(run).empty());
+  run["incidents"] = 2;
+  run["paired"] = {{"reference", "lawnmower"}, {"mean_ratio", 0.8}, {"ci95_low", 0.7}, {"ci95_high", 0.9},
+                   {"iqm_ratio", 0.79}, {"share_faster", 0.9}, {"faster_holds", true}, {"slower_holds", false}};
+  run["over_oracle"] = {{"mean_ratio", 1.5}, {"ci95_low", 1.25}, {"ci95_high", 1.75}};
+  CHECK(ex::pairedMarkdownRow(run) == "| jam | 2 | - | 0 | canny | ppo | 5 | lawnmower | 0.800 [0.700, 0.900] | 0.790 | 0.90 | "
+                                      "faster | 1.500 [1.250, 1.750] | - |\n");
+  CHECK(ex::pairedMarkdownHeader().find("| density | incidents | cars |") == 0);
+}

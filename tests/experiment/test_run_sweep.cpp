@@ -65,3 +65,28 @@ TEST_CASE("a failing cell fails the sweep and leaves no --out", "[experiment]") 
   CHECK_THROWS_AS(experiment::runSweep(plan, singleProcess(), out), std::runtime_error);
   CHECK_FALSE(fs::exists(out));
 }
+
+TEST_CASE("paired figures: each cell of a setting against the reference, the oracle and the lower bound", "[experiment]") {
+  using experiment::PolicyKind;
+  const auto cell = [](std::vector<double> times, std::vector<double> bounds) {
+    return nlohmann::json{{"summary", nlohmann::json::object()}, {"times", times}, {"bounds", bounds}};
+  };
+  nlohmann::json mower = cell({100, 200, 300}, {50, 50, 50}), ppo = cell({80, 220, 240}, {50, 50, 50}),
+                 oracle = cell({50, 100, 100}, {50, 50, 50});
+  std::vector<nlohmann::json*> setting = {&mower, &ppo, &oracle};
+  experiment::addPairedFigures(setting, {PolicyKind::Lawnmower, PolicyKind::Ppo, PolicyKind::Oracle}, PolicyKind::Lawnmower);
+  const nlohmann::json& p = ppo["summary"];
+  CHECK(p["paired"]["reference"] == "lawnmower");
+  CHECK(p["paired"]["mean_ratio"].get<double>() == Approx((0.8 + 1.1 + 0.8) / 3));
+  CHECK(p["paired"]["share_faster"].get<double>() == Approx(2.0 / 3));
+  CHECK(p["over_oracle"]["mean_ratio"].get<double>() == Approx((1.6 + 2.2 + 2.4) / 3));
+  CHECK(oracle["summary"]["over_bound"]["mean_ratio"].get<double>() == Approx((1.0 + 2.0 + 2.0) / 3));
+  CHECK(mower["summary"]["paired"]["mean_ratio"].get<double>() == Approx(1.0));
+  // Without the reference among the policies, no paired object; a zero bound gives no over_bound.
+  nlohmann::json greedy = cell({100}, {0});
+  std::vector<nlohmann::json*> alone = {&greedy};
+  experiment::addPairedFigures(alone, {PolicyKind::Greedy}, PolicyKind::Lawnmower);
+  CHECK_FALSE(greedy["summary"].contains("paired"));
+  CHECK_FALSE(greedy["summary"].contains("over_oracle"));
+  CHECK_FALSE(greedy["summary"].contains("over_bound"));
+}
