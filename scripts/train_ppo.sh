@@ -4,6 +4,9 @@
 # of 11 m) over a mix of traffic settings, with Canny in three envs of four and the CNN in the fourth,
 # data-parallel on two MPI ranks, and copies its learning curve, evaluations and log into
 # models/ppo_bridge/.
+# Seeds (docs/evaluation.md, src/rl/seeds.hpp): it trains on master seed 1 of the training range; a
+# change to it is judged on the validation range (shm_cosim --split validation), never on
+# scripts/eval_ppo.sh's test seeds, which are for the figures reported once it is chosen.
 #
 #   scripts/train_ppo.sh                 # build dir "build", run dir build/ppo_bridge_run
 #   BUILD=build-train scripts/train_ppo.sh
