@@ -1,14 +1,19 @@
 #include "cli.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/quote.hpp"
 
 #include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <filesystem>
+#include <iostream>
+#include <limits>
 #include <new>
 #include <stdexcept>
 
@@ -19,11 +24,23 @@ namespace {
 
 const char* g_tool = "tool";
 
+// Past this a message is cut (values in messages are cut to core::kQuoteMaxBytes where they are
+// quoted; this holds for text from libraries too, CLI11's echo of a flag's value among them).
+constexpr std::size_t kLineMaxBytes = 2000;
+
 std::string oneLine(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
-  return s;
+  return core::clipped(s, kLineMaxBytes);
+}
+
+// Under mpirun every rank parses the same command line and fails alike: rank 0 says it once. The
+// launchers' variables tell the rank before (and without) MPI_Init, which a tool may not reach.
+bool quietRank() {
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* rank = std::getenv(var); rank && *rank) return std::string(rank) != "0";
+  return false;
 }
 
 int internalFault(const char* tool, const std::string& what) {
@@ -63,36 +80,58 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, const char* tool)
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(tool, e.what());
+    return quietRank() ? kExitBadInput : fail(tool, e.what());
   }
   return std::nullopt;
 }
 
-int guard(const char* tool, const std::function<int()>& body, bool speak) {
+namespace {
+
+/// Results on stdout that did not all arrive (a full disk, a closed pipe) fail the run: core::Error.
+void flushStdout() {
+  errno = 0;
+  std::cout.flush();
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout) && std::cout.good()) return;
+  throw core::Error("stdout", std::string("cannot write the results: ") + (errno != 0 ? std::strerror(errno) : "a write failed"));
+}
+
+}  // namespace
+
+int guard(const char* tool, const std::function<int()>& body, const std::function<bool()>& speak) {
   g_tool = tool;
   std::signal(SIGPIPE, SIG_IGN);
   std::set_terminate(onTerminate);
   try {
-    return body();
+    const int code = body();
+    if (code == 0) flushStdout();
+    return code;
   } catch (const core::Error& e) {
-    return speak ? fail(tool, e.what()) : kExitBadInput;
+    return speak() ? fail(tool, e.what()) : kExitBadInput;
   } catch (const std::bad_alloc&) {
-    return speak ? fail(tool, "out of memory (a setting asks for more than this machine has)") : kExitBadInput;
+    return speak() ? fail(tool, "out of memory (a setting asks for more than this machine has)") : kExitBadInput;
   } catch (const std::logic_error& e) {
-    return speak ? internalFault(tool, e.what()) : kExitInternal;
+    return speak() ? internalFault(tool, e.what()) : kExitInternal;
   } catch (const std::exception& e) {
-    return speak ? fail(tool, e.what()) : kExitBadInput;
+    return speak() ? fail(tool, e.what()) : kExitBadInput;
   } catch (...) {
-    return speak ? internalFault(tool, "unknown exception") : kExitInternal;
+    return speak() ? internalFault(tool, "unknown exception") : kExitInternal;
   }
+}
+
+int guard(const char* tool, const std::function<int()>& body, bool speak) {
+  return guard(tool, body, [speak] { return speak; });
 }
 
 const CLI::Validator kNonNegativeInteger(
     [](std::string& v) {
       errno = 0;
       const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
-      if (digits && (std::strtoull(v.c_str(), nullptr, 10), errno != ERANGE)) return std::string();
-      return "'" + v + "' must be a whole number >= 0";
+      if (!digits) return core::quoted(v) + " must be a whole number >= 0";
+      std::strtoull(v.c_str(), nullptr, 10);
+      if (errno == ERANGE)
+        return core::clipped(v) + " is over " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+               " (2^64 - 1), the largest whole number it may be";
+      return std::string();
     },
     "UINT");
 
@@ -103,7 +142,7 @@ const CLI::Validator kPositiveSeconds(
       // A year bounds it: longer is no study of a bridge's traffic, and 1e300 s would never end.
       constexpr double kYear_s = 365.0 * 86400.0;
       if (!v.empty() && *end == '\0' && std::isfinite(d) && d > 0 && d <= kYear_s) return std::string();
-      return "'" + v + "' must be a positive number of seconds, at most 31536000 (one year)";
+      return core::quoted(v) + " must be a positive number of seconds, at most 31536000 (one year)";
     },
     "SECONDS");
 
@@ -111,7 +150,7 @@ const CLI::Validator kNotADirectory(
     [](std::string& v) {
       std::error_code ec;
       if (!std::filesystem::is_directory(v, ec)) return std::string();
-      return "'" + v + "' is a directory; give a YAML file";
+      return core::quoted(v) + " is a directory; give a YAML file";
     },
     "FILE");
 
@@ -141,7 +180,7 @@ std::string resolveNet(const std::string& flagValue, const config::Settings& set
   const std::string net = !flagValue.empty()      ? flagValue
                           : !settings.net.empty() ? settings.net
                                                   : SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
-  if (!std::filesystem::is_regular_file(net)) throw core::Error("--net", "cannot read '" + net + "'");
+  core::checkInputFile(net, "--net");
   return net;
 }
 

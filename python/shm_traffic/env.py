@@ -17,6 +17,12 @@ DETECTORS = ("canny", "cnn")
 TRAFFIC_MODES = ("per-episode", "recorded", "continuing")
 
 
+def shown(value, limit=200):
+    """``repr(value)`` for a message, cut to ``limit`` characters with its length, as the C++ errors cut."""
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text)} characters)"
+
+
 def _yaml(value):
     """A Python value as the YAML text the config reader parses."""
     if isinstance(value, bool):
@@ -33,9 +39,9 @@ def config_overrides(density="high", cars=-1, cracks=5, false_cracks=0, detector
     ``env.max_steps``). Values are checked by the C++ config reader, which names key, value and range.
     """
     if density not in DENSITIES:
-        raise ValueError(f"density={density!r}: must be one of {', '.join(DENSITIES)}")
+        raise ValueError(f"density={shown(density)}: must be one of {', '.join(DENSITIES)}")
     if detector not in DETECTORS:
-        raise ValueError(f"detector={detector!r}: must be one of {', '.join(DETECTORS)}")
+        raise ValueError(f"detector={shown(detector)}: must be one of {', '.join(DETECTORS)}")
     kv = [("traffic.density", density), ("traffic.fixed_count", cars), ("cracks.count", cracks),
           ("cracks.false_count", false_cracks), ("detect.detector", detector), ("traffic.incidents", incidents)]
     kv += [(k.replace("__", "."), v) for k, v in overrides.items()]
@@ -52,6 +58,8 @@ class BridgeInspectionEnv(_Base):
     shm_cosim. ``traffic_mode``: "per-episode" (a fresh SUMO run per episode, the main job's way),
     "recorded" (one run recorded once and replayed; SUMO leaves the loop) or "continuing".
     libsumo holds one simulation per process: one live env per process (VectorEnv uses workers).
+    A call out of order (``step``, ``action_masks``, ``metrics`` or ``render`` before the first ``reset``,
+    any call after ``close``) raises RuntimeError.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
@@ -59,9 +67,9 @@ class BridgeInspectionEnv(_Base):
     def __init__(self, net=None, density="high", cars=-1, cracks=5, false_cracks=0, detector="canny",
                  incidents=0, config=None, render_mode=None, traffic_mode="per-episode", **overrides):
         if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode={render_mode!r}: must be None or 'rgb_array'")
+            raise ValueError(f"render_mode={shown(render_mode)}: must be None or 'rgb_array'")
         if traffic_mode not in TRAFFIC_MODES:
-            raise ValueError(f"traffic_mode={traffic_mode!r}: must be one of {', '.join(TRAFFIC_MODES)}")
+            raise ValueError(f"traffic_mode={shown(traffic_mode)}: must be one of {', '.join(TRAFFIC_MODES)}")
         kv = config_overrides(density, cars, cracks, false_cracks, detector, incidents, **overrides)
         self.render_mode = render_mode
         self._core = _core.CoreEnv(net or "", config or "", kv, traffic_mode, 1)
@@ -71,12 +79,21 @@ class BridgeInspectionEnv(_Base):
         self.action_space = Discrete(self._core.num_actions)
         self._rng = np.random.default_rng()
         self._started = False
+        self._episode = False
         self._done = False
+
+    def _live(self, method, episode=True):
+        """The C++ env for ``method``; RuntimeError once closed or, when ``episode``, before the first reset()."""
+        if self._core is None:
+            raise RuntimeError(f"{method}() on a closed BridgeInspectionEnv: make a new one")
+        if episode and not self._episode:
+            raise RuntimeError(f"{method}() before reset(): call reset() first")
+        return self._core
 
     @property
     def deck(self):
         """Grid size, cell side, surveyable cells, step limit and net of this env."""
-        return self._core.describe()
+        return self._live("deck", episode=False).describe()
 
     def _episode_seed(self, seed):
         if HAVE_GYMNASIUM:
@@ -92,39 +109,41 @@ class BridgeInspectionEnv(_Base):
 
     def reset(self, seed=None, options=None):
         """Starts an episode: (observation, info). The same ``seed`` replays the same episodes."""
-        obs = self._core.reset(self._episode_seed(seed))
+        core = self._live("reset", episode=False)
+        obs = core.reset(self._episode_seed(seed))
+        self._episode = True
         self._done = False
-        return obs, {"action_mask": self._core.action_mask()}
+        return obs, {"action_mask": core.action_mask()}
 
     def step(self, action):
         """(observation, reward, terminated, truncated, info); terminated once the survey is complete."""
-        if not self._started:
-            raise RuntimeError("step() before reset()")
+        core = self._live("step")
         if self._done:
             raise RuntimeError("step() after the episode ended: call reset()")
         if not self.action_space.contains(action):
-            raise ValueError(f"action {action!r} is not in {self.action_space}")
-        obs, reward, terminated, truncated, info = self._core.step(int(action))
-        info["action_mask"] = self._core.action_mask()
+            raise ValueError(f"action {shown(action)} is not in {self.action_space}")
+        obs, reward, terminated, truncated, info = core.step(int(action))
+        info["action_mask"] = core.action_mask()
         if terminated or truncated:
             self._done = True
-            info["episode"] = self._core.metrics()
+            info["episode"] = core.metrics()
         return obs, float(reward), bool(terminated), bool(truncated), info
 
     def action_masks(self):
         """The current mask (int8), the name sb3-contrib's MaskablePPO looks for."""
-        return self._core.action_mask()
+        return self._live("action_masks").action_mask()
 
     def metrics(self):
         """The episode's figures so far (as in summary.json)."""
-        return self._core.metrics()
+        return self._live("metrics").metrics()
 
     def render(self):
         """The camera frame under the UAV, HxWx3 uint8, for render_mode="rgb_array"; else None."""
+        core = self._live("render")
         if self.render_mode != "rgb_array":
             return None
-        return self._core.frame()
+        return core.frame()
 
     def close(self):
-        """Ends the env's SUMO run; the env cannot be used afterwards."""
+        """Ends the env's SUMO run; the env cannot be used afterwards (closing again does nothing)."""
         self._core = None

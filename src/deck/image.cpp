@@ -1,9 +1,13 @@
 #include "deck/image.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include <filesystem>
 
 namespace shm::deck {
 
@@ -14,18 +18,29 @@ void writePng(const std::string& path, const Image& image) {
                      const_cast<std::uint8_t*>(image.data.data()));
   cv::Mat out = view;
   if (image.channels == 3) cv::cvtColor(view, out, cv::COLOR_RGB2BGR);  // OpenCV writes BGR
+  // Encoded in memory and written by core::writeFile: a full disk is an error naming the file, not
+  // libpng's own line on stderr and a cut file.
+  std::vector<uchar> bytes;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, out);
+    const std::string ext = std::filesystem::path(path).extension().string();
+    ok = cv::imencode(ext.empty() ? ".png" : ext, out, bytes);  // the format by its name, as imwrite picks it
   } catch (const cv::Exception& e) {
     throw core::Error("deck", "cannot write " + path + ": " + e.what());
   }
   if (!ok) throw core::Error("deck", "cannot write " + path);
+  core::writeFile(path, std::string(bytes.begin(), bytes.end()));
 }
 
 Image readImage(const std::string& path, int channels) {
-  const cv::Mat m = cv::imread(path, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
-  if (m.empty()) throw core::Error("deck", "cannot read image " + path);
+  const std::string file = core::readInputFile(path, "deck", core::kMaxResultBytes);
+  cv::Mat m;
+  try {
+    m = cv::imdecode(cv::_InputArray(file.data(), int(file.size())), channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    m.release();  // a decoder that throws is reported like one that returns nothing
+  }
+  if (m.empty()) throw core::Error("deck", "cannot read image " + path + ": the decoder rejected it");
   cv::Mat rgb = m;
   if (channels == 3) cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
   Image img(rgb.cols, rgb.rows, channels);

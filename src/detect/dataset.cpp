@@ -1,6 +1,9 @@
 #include "detect/dataset.hpp"
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/number_text.hpp"
+#include "core/stderr_capture.hpp"
 #include "core/size_limit.hpp"
 #include "detect/cv_view.hpp"
 
@@ -10,23 +13,16 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdio>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 
 namespace shm::detect {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-bool isImage(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
-}
 
 std::string contents(const fs::path& dir) {
   std::vector<std::string> names;
@@ -59,7 +55,7 @@ void addClass(const fs::path& root, const char* cls, bool crack, std::vector<Sam
   std::error_code ec;
   std::vector<std::string> paths;
   for (const auto& e : fs::directory_iterator(dir, ec))
-    if (isImage(e.path())) {
+    if (isImageName(e.path())) {
       requireRegular(e);
       paths.push_back(e.path().string());
     }
@@ -131,6 +127,20 @@ std::array<std::uint32_t, 2> headerSize(const std::vector<std::uint8_t>& b) {
 
 }  // namespace
 
+bool isImageName(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+}
+
+void createClassFolders(const std::string& dir) {
+  for (const char* cls : {"Positive", "Negative"}) {
+    std::error_code ec;
+    fs::create_directories(fs::path(dir) / cls, ec);
+    if (ec) throw core::Error("dataset", "cannot create " + (fs::path(dir) / cls).string() + ": " + ec.message());
+  }
+}
+
 std::vector<Sample> listDataset(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw core::Error("dataset", "no dataset folder " + dir);
@@ -144,20 +154,10 @@ std::vector<Sample> listDataset(const std::string& dir) {
 }
 
 deck::Image loadSample(const std::string& path, int side, double max_image_mb) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (fs::exists(st) && !fs::is_regular_file(st)) throw core::Error("dataset", "cannot read image " + path + ": not a regular file");
-  const std::uintmax_t file_bytes = fs::file_size(path, ec);
-  if (!ec && double(file_bytes) > max_image_mb * 1e6) {
-    std::ostringstream s;
-    s.precision(3);
-    s << "cannot read image " << path << ": the file is " << double(file_bytes) / 1e6 << " MB, over limits.max_image_mb = "
-      << max_image_mb;
-    throw core::Error("dataset", s.str());
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::Error("dataset", "cannot read image " + path);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The file is held to the decoded limit too: a compressed image is smaller than its pixels.
+  const std::string file = core::readInputFile(path, "dataset", std::uint64_t(std::min(max_image_mb * 1e6, 9e18)),
+                                               "limits.max_image_mb = " + core::significant(max_image_mb, 3));
+  const std::vector<std::uint8_t> bytes(file.begin(), file.end());
   if (const std::string why = containerProblem(bytes); !why.empty())
     throw core::Error("dataset", "cannot read image " + path + ": " + why);
   const auto [w, h] = headerSize(bytes);
@@ -165,12 +165,18 @@ deck::Image loadSample(const std::string& path, int side, double max_image_mb) {
   core::requireWithin({"dataset", "decoded image", path + " (header: " + std::to_string(w) + " x " + std::to_string(h) + " px)",
                        double(w), double(h), 3.0, max_image_mb, "limits.max_image_mb"});
   cv::Mat bgr;
+  // libpng and libjpeg print their own complaints: caught, and part of the one error line.
+  core::StderrCapture capture;
   try {
     bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
   } catch (const cv::Exception&) {
     bgr.release();  // a decoder that throws is reported like one that returns nothing
   }
-  if (bgr.empty()) throw core::Error("dataset", "cannot read image " + path + ": the decoder rejected it");
+  const std::string said = capture.finish();
+  if (bgr.empty())
+    throw core::Error("dataset", "cannot read image " + path + ": the decoder rejected it" +
+                                     (said.empty() ? "" : " (" + core::foldLines(said) + ")"));
+  std::fputs(said.c_str(), stderr);
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   if (side > 0 && (rgb.cols != side || rgb.rows != side)) {

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "experiment/sweep.hpp"
 #include "rl/seeds.hpp"
 
@@ -9,7 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <sstream>
 
 namespace shm::experiment {
 namespace {
@@ -52,8 +53,9 @@ std::string joined(const std::vector<std::string>& t) {
 }
 
 std::vector<std::string> readArgsFile(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw core::Error("--resume", "no run to resume: cannot read '" + path.string() + "'");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw core::Error("--resume", "no run to resume: cannot read '" + path.string() + "'");
+  std::istringstream in(core::readInputFile(path.string(), "--resume", core::kMaxConfigBytes));
   std::vector<std::string> t;
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) t.push_back(line);
@@ -174,8 +176,8 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
                                    "' (a resumed run stays in its directory)");
   dir_ = resume ? fs::path(place.resume) : fs::path(place.out);
   if (dir_.empty()) throw core::Error("--out", "an output directory is required");
+  folder_.emplace(dir_, resume, resume ? "--resume" : "--out", rank == 0);
   if (resume) {
-    if (!fs::is_directory(dir_)) throw core::Error("--resume", "'" + place.resume + "' is not a directory");
     const std::vector<std::string> stored = readArgsFile(dir_ / kArgsFile);
     // Flags given with --resume must repeat the stored ones (the defaults of --traffic and
     // --traffic-record aside, which a bare `--resume DIR` also carries).
@@ -184,27 +186,23 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
       throw core::Error("--resume", "'" + place.resume + "' was trained with: " + joined(stored) +
                                         " (given: " + joined(tokens) + ")");
     args_ = TrainingArgs::fromTokens(stored, (dir_ / kArgsFile).string());
-  } else if (fs::exists(dir_ / "checkpoint.shmnn")) {
-    throw core::Error("--out", "'" + place.out + "' already holds a training run; continue it with --resume " +
-                                   place.out + " or choose another directory");
   }
 
   if (args_.steps.empty()) throw core::Error("--steps", "required (environment steps to train)");
   const long long steps = parseCount(args_.steps, "--steps", 1);
   const std::vector<config::Override> o = overrides(args_);
-  if (!args_.config.empty() && !fs::is_regular_file(args_.config))
-    throw core::Error("--config", "cannot read '" + args_.config + "'");
+  if (!args_.config.empty()) core::checkInputFile(args_.config, "--config");
   const std::vector<std::string> kinds = detectors(args_.detector);
   settings_ = experiment::loadSettings(args_.config, withDetector(o, kinds.front()));
   net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
-  if (!fs::is_regular_file(net_)) throw core::Error("--net", "cannot read '" + net_ + "'");
+  core::checkInputFile(net_, "--net");
   bridges_.push_back({net_, perDetector(args_.config, {}, o, kinds)});
   for (const std::string& file : args_.bridges) {
-    if (!fs::is_regular_file(file)) throw core::Error("--bridge", "cannot read '" + file + "'");
+    core::checkInputFile(file, "--bridge");
     MixBridge b{"", perDetector(args_.config, config::fileOverrides(file), o, kinds)};
     b.net = b.by_detector.front().net;
     if (b.net.empty()) throw core::Error("--bridge", "'" + file + "' names no net: add its key 'net'");
-    if (!fs::is_regular_file(b.net)) throw core::Error("--bridge", "'" + file + "': cannot read net '" + b.net + "'");
+    core::checkInputFile(b.net, "--bridge " + file + ": net");
     bridges_.push_back(std::move(b));
   }
   try {
@@ -239,10 +237,8 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   if (restart_) train_.resume = false;
 }
 
-void TrainingRun::store() const {
-  std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec) throw core::Error("--out", "cannot create '" + dir_.string() + "': " + ec.message());
+void TrainingRun::store() {
+  folder_->open();
   if (!train_.resume) writeArgsFile(dir_ / kArgsFile, args_.tokens());
 }
 

@@ -1,6 +1,8 @@
 #include "rl/training_log.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/number_text.hpp"
 
 #include <cstdio>
@@ -19,7 +21,7 @@ std::string num(double v) { return core::significant(v, 9); }
 void start(const fs::path& path, const std::string& header, bool resume, std::int64_t keep_upto) {
   std::string body = header + "\n";
   if (resume && fs::exists(path)) {
-    std::ifstream in(path);
+    std::istringstream in(core::readInputFile(path.string(), "train", core::kMaxResultBytes));
     std::string line;
     std::getline(in, line);
     while (std::getline(in, line)) {
@@ -29,16 +31,10 @@ void start(const fs::path& path, const std::string& header, bool resume, std::in
       if (end != line.c_str() && *end == ',' && update <= keep_upto) body += line + "\n";
     }
   }
-  std::ofstream out(path, std::ios::trunc);
-  out << body;
-  if (!out) throw core::Error("train", "cannot write '" + path.string() + "'");
+  core::writeFile(path.string(), body);
 }
 
-void append(const fs::path& path, const std::string& line) {
-  std::ofstream out(path, std::ios::app);
-  out << line << "\n";
-  if (!out) throw core::Error("train", "cannot write '" + path.string() + "'");
-}
+void append(const fs::path& path, const std::string& line) { core::writeFile(path.string(), line + "\n", true); }
 
 }  // namespace
 

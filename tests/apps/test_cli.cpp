@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <new>
@@ -68,4 +69,34 @@ TEST_CASE("a rank that does not speak keeps the exit code and prints nothing", "
   Ended e = guarded([]() -> int { throw shm::core::Error("config", "bad"); }, false);
   CHECK(e.code == 2);
   CHECK(e.err.empty());
+}
+
+TEST_CASE("under mpirun rank 0 alone says a bad flag; a rank that fails alone still says its failure", "[apps]") {
+  const auto parsed = [] {
+    CLI::App app{"tool"};
+    char name[] = "tool", flag[] = "--no-such-flag";
+    char* argv[] = {name, flag};
+    return guarded([&] { return shm::apps::parse(app, 2, argv, "tool").value_or(0); });
+  };
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+    ::setenv(var, "1", 1);
+    Ended e = parsed();
+    CHECK(e.code == 2);
+    CHECK(e.err.empty());
+    // Past the command line the tool decides (shm_train: a rank failing alone speaks for itself).
+    CHECK(guarded([]() -> int { throw shm::core::Error("traffic", "SUMO died"); }).err == "tool: traffic: SUMO died\n");
+    ::setenv(var, "0", 1);
+    e = parsed();
+    CHECK(e.code == 2);
+    CHECK_THAT(e.err, Catch::Matchers::StartsWith("tool: "));
+    CHECK_THAT(e.err, Catch::Matchers::Contains("--no-such-flag"));
+    ::unsetenv(var);
+  }
+}
+
+TEST_CASE("a message past 2000 bytes is cut, with its size", "[apps]") {
+  const Ended e = guarded([]() -> int { throw shm::core::Error("config", std::string(50000, 'x')); });
+  CHECK(e.code == 2);
+  CHECK(e.err.size() < 2100);
+  CHECK_THAT(e.err, Catch::Matchers::EndsWith("... (50008 bytes)\n"));
 }

@@ -1,10 +1,12 @@
 #include "core/error.hpp"
+#include "core/stderr_capture.hpp"
 #include "detect/dataset.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +114,33 @@ TEST_CASE("the dataset reader rejects a corrupt image naming the file", "[detect
   fs::remove_all(d);
 }
 
+TEST_CASE("a decoder's own complaint is part of the one error, not a line of its own", "[detect]") {
+  const fs::path d = freshDir("shm_detect_ds_decoder");
+  deck::writePng((d / "whole.png").string(), deck::Image(64, 64, 3, 120));
+  std::vector<std::uint8_t> b = bytesOf(d / "whole.png");
+  // The IDAT chunk keeps half its data under a checksum that matches: a whole file to every check
+  // but the decoder's, which stops short and says so through libpng.
+  const auto idat = std::search(b.begin(), b.end(), std::begin("IDAT"), std::end("IDAT") - 1) - b.begin();
+  const std::uint32_t len = std::uint32_t(b[idat - 4]) << 24 | b[idat - 3] << 16 | b[idat - 2] << 8 | b[idat - 1];
+  std::vector<std::uint8_t> cut(b.begin(), b.begin() + idat + 4 + len / 2);
+  put(cut, size_t(idat - 4), len / 2, 4);
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (size_t i = size_t(idat); i < cut.size(); ++i) {
+    crc ^= cut[i];
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  cut.resize(cut.size() + 4);
+  put(cut, cut.size() - 4, crc ^ 0xFFFFFFFFu, 4);
+  cut.insert(cut.end(), b.end() - 12, b.end());  // IEND
+  writeBytes(d / "short.png", cut);
+  core::StderrCapture around;  // what reaches this process's stderr during the load
+  const std::string msg = errorOf([&] { detect::loadSample((d / "short.png").string()); });
+  CHECK(around.finish().empty());
+  CHECK_THAT(msg, Catch::Contains("short.png: the decoder rejected it (libpng"));
+  CHECK(msg.find('\n') == std::string::npos);
+  fs::remove_all(d);
+}
+
 TEST_CASE("the dataset reader takes any size, png and jpg, and resizes to the input side", "[detect]") {
   const fs::path d = freshDir("shm_detect_ds_sizes");
   fs::create_directories(d / "Positive");
@@ -177,4 +206,21 @@ TEST_CASE("splits are disjoint, interleaved per class and cover the set", "[dete
   CHECK(train.size() == 12);
   CHECK(test[1].path == "p5");
   CHECK(test[2].path == "n0");
+}
+
+TEST_CASE("image names are png, jpg or jpeg in any case", "[detect]") {
+  for (const char* name : {"a.png", "dir/b.JPG", "c.Jpeg", "d.tar.png"}) CHECK(detect::isImageName(name));
+  for (const char* name : {"a.gif", "png", "b.png.txt", "c.", ".jpgx"}) CHECK_FALSE(detect::isImageName(name));
+}
+
+TEST_CASE("class folders are created for a set to be written, and a blocked one is named", "[detect]") {
+  const fs::path d = freshDir("shm_detect_ds_classes");
+  detect::createClassFolders((d / "new" / "set").string());
+  CHECK(fs::is_directory(d / "new" / "set" / "Positive"));
+  CHECK(fs::is_directory(d / "new" / "set" / "Negative"));
+  detect::createClassFolders((d / "new" / "set").string());  // folders already there: nothing to do
+  std::ofstream(d / "blocked").put('x');                     // a file where the set's folder would go
+  CHECK_THAT(errorOf([&] { detect::createClassFolders((d / "blocked").string()); }),
+             Catch::Contains("cannot create " + (d / "blocked" / "Positive").string()));
+  fs::remove_all(d);
 }

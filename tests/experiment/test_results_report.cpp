@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
+#include "experiment/inspection_run.hpp"
 #include "experiment/results_report.hpp"
 
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -26,11 +28,52 @@ std::string read(const fs::path& p) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
+/// A summary.json cell as shm_cosim writes it: two episodes of a lawnmower survey.
+nlohmann::json cellRun() {
+  ex::CellResult cell;
+  cell.spec.policy = ex::PolicyKind::Lawnmower;
+  for (double t : {100.0, 120.0}) {
+    shm::env::EpisodeResult e;
+    e.metrics.completion_time_s = t;
+    cell.episodes.push_back(e);
+  }
+  return ex::summaryJson(cell);
+}
+
 }  // namespace
+
+TEST_CASE("a summary with a figure or setting missing or mistyped fails, naming the cell and the key", "[experiment]") {
+  const fs::path dir = freshDir("schema");
+  auto failure = [&](nlohmann::json second) {
+    write(dir / "summary.json", nlohmann::json{{"runs", {cellRun(), second}}}.dump());
+    try {
+      ex::readSummaryRuns(dir);
+    } catch (const shm::core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  nlohmann::json run = cellRun();
+  run.erase("mean_completion_time_s");
+  CHECK_THAT(failure(run), Catch::Contains("summary.json: runs[1]: 'mean_completion_time_s' is missing"));
+  run = cellRun();
+  run.erase("cars");  // once read as a fixed-count cell of 0 cars
+  CHECK_THAT(failure(run), Catch::Contains("runs[1]: 'cars' is missing"));
+  run = cellRun();
+  run["pauses_ci95"] = "3";
+  CHECK_THAT(failure(run), Catch::Contains("'pauses_ci95' is \"3\", not a number"));
+  run = cellRun();
+  run["miss_reasons"].erase("never_seen_unoccluded");
+  CHECK_THAT(failure(run), Catch::Contains("miss_reasons: 'never_seen_unoccluded' is missing"));
+  run = cellRun();
+  run["mean_reward"] = nullptr;  // a mean of no episodes is written as null
+  CHECK(failure(run).empty());
+  fs::remove_all(dir);
+}
 
 TEST_CASE("report inputs: a sweep's runs, JSON lines with notes skipped, errors naming the file", "[experiment]") {
   const fs::path dir = freshDir("inputs");
-  write(dir / "summary.json", R"({"tool": "shm_cosim", "runs": [{"density": "low"}, {"density": "high"}]})");
+  write(dir / "summary.json", nlohmann::json{{"tool", "shm_cosim"}, {"runs", {cellRun(), cellRun()}}}.dump());
   CHECK(ex::readSummaryRuns(dir).size() == 2);
   write(dir / "lines.jsonl", "shm_bench: note\n{\"name\": \"a\", \"value\": 1}\n\n{\"name\": \"b\", \"value\": 2}\n");
   CHECK(ex::readJsonLines(dir / "lines.jsonl").size() == 2);
@@ -39,6 +82,11 @@ TEST_CASE("report inputs: a sweep's runs, JSON lines with notes skipped, errors 
   CHECK_THROWS_WITH(ex::readSummaryRuns(dir / "missing"), Catch::Contains("missing/summary.json"));
   write(dir / "summary.json", R"({"runs": 3})");
   CHECK_THROWS_WITH(ex::readSummaryRuns(dir), Catch::Contains("is not a shm_cosim summary"));
+  // A FIFO in a result folder (no writer: reading it would never end) or a device is refused at once.
+  fs::remove(dir / "summary.json");
+  REQUIRE(::mkfifo((dir / "summary.json").c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(ex::readSummaryRuns(dir), Catch::Contains("summary.json': a FIFO (named pipe), not a regular file"));
+  CHECK_THROWS_WITH(ex::readJsonLines("/dev/zero"), Catch::Contains("'/dev/zero': a character device"));
   fs::remove_all(dir);
 }
 
@@ -61,6 +109,6 @@ TEST_CASE("report: every table file and report.json with the cells and the claim
   // A rerun replaces its own earlier report; a folder of other files is refused.
   ex::writeReport(in, dir / "report");
   write(dir / "other.txt", "x");
-  CHECK_THROWS_WITH(ex::writeReport(in, dir), Catch::Contains("holds files but no report.json"));
+  CHECK_THROWS_WITH(ex::writeReport(in, dir), Catch::Contains("holds files that no shm_report run wrote"));
   fs::remove_all(dir);
 }
