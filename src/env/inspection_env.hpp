@@ -51,6 +51,24 @@ struct FixedDeck {
   std::uint64_t surface_seed = 0;   ///< seed of the concrete texture they are painted into
 };
 
+/// Every cell's traffic at every traffic step of an episode, recorded ahead of it by
+/// InspectionEnv::forecastTraffic (what the clairvoyant oracle knows).
+struct TrafficForecast {
+  double step_s = 0.0;                              ///< traffic step, s
+  std::vector<std::vector<std::uint8_t>> cells;     ///< per traffic step from the survey's start: s_t per grid index
+  std::vector<std::vector<std::uint8_t>> standing;  ///< per traffic step: a vehicle stands there (standingCells)
+
+  /// s_t of grid index `cell` at traffic step `step`; false past the recording.
+  bool busy(long step, int cell) const { return at(cells, step, cell); }
+  /// A vehicle stands in grid index `cell` at traffic step `step`; false past the recording.
+  bool stands(long step, int cell) const { return at(standing, step, cell); }
+
+private:
+  static bool at(const std::vector<std::vector<std::uint8_t>>& v, long step, int cell) {
+    return step >= 0 && step < long(v.size()) && v[size_t(step)][size_t(cell)] != 0;
+  }
+};
+
 /// What the env needs of a run's settings (EnvPool style: an env is made from its spec alone),
 /// checked once by the constructor against the config rules (config::validate).
 struct EnvSpec {
@@ -92,6 +110,12 @@ public:
   void fixFeatures(FixedDeck deck) { fixed_ = std::move(deck); }
   /// One control step; throws core::Error("env", ...) for an invalid action or a finished episode.
   rl::StepResult step(int action) override;
+  /// The traffic reset(seed) will start, run alone for `horizon_s` simulated seconds (at least one
+  /// step; less when a replayed recording ends): s_t of every cell, and where a vehicle stands, at
+  /// every traffic step. The
+  /// traffic does not depend on the UAV, so the episode meets exactly this. Ends the current
+  /// episode's traffic first (libsumo runs one simulation per process): call reset(seed) next.
+  TrafficForecast forecastTraffic(std::uint64_t seed, double horizon_s);
   /// A move onto a flyable cell of the grid; a pause only when Alg. 1 calls for one (mustPause).
   rl::ActionMask actionMask() const override;
   int observationSize() const override { return layout_.size(); }
