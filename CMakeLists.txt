@@ -29,6 +29,7 @@ endif()
 message(STATUS "SHM_WITH_SUMO: ${SHM_WITH_SUMO}")
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Data-parallel training and distributed sweeps (src/dist); on by default when MPI is installed.
 find_package(MPI COMPONENTS CXX QUIET)

@@ -38,6 +38,14 @@ traffic:
     min: 60
     max: 300
   incident_window_s: 300       # incidents start at seeded times within this many s after warm-up
+  run_ahead: auto              # auto | on | off: SUMO steps ahead of the env in a thread of its own, so the
+                               # env's render and detect overlap SUMO's step; outputs are the same either way.
+                               # auto = on when the machine has more cores than this job's MPI ranks on it
+                               # (OMPI_COMM_WORLD_LOCAL_SIZE / MPI_LOCALNRANKS, else 1). Never with gui or
+                               # fcd_output: sumo-gui shows SUMO in the loop, and FCD output must end where the
+                               # survey ends (on is then an error, auto runs sequentially)
+  run_ahead_steps: 32          # SUMO steps that may wait, each a snapshot of the deck's vehicles (~112 B a
+                               # vehicle: ~48 KB at 428 vehicles); 32 = 4 moves of 8 steps, enough to keep SUMO busy
 
 deck:
   cell_size_m: 0               # survey grid cell side, m; 0 = the camera footprint (uav.scan_range_m)

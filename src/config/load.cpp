@@ -23,6 +23,7 @@ constexpr int kMaxInt = std::numeric_limits<int>::max();
 
 const std::vector<std::string> kDensities = {"none", "low", "medium", "high", "jam"};
 const std::vector<std::string> kBackends = {"libsumo", "traci", "fcd", "none"};
+const std::vector<std::string> kRunAhead = {"auto", "on", "off"};
 const std::vector<std::string> kDetectors = {"canny", "cnn"};
 
 template <typename R>
@@ -65,6 +66,11 @@ void read(R r, TrafficConfig& t) {
   incident.number("max", t.incident_max_s, t.incident_min_s, 86400.0);
   incident.finish();
   r.number("incident_window_s", t.incident_window_s, 0.0, 86400.0);
+  r.choice("run_ahead", t.run_ahead, kRunAhead);
+  if (t.run_ahead == RunAheadMode::On && t.gui) r.fail("run_ahead", "on needs SUMO out of the loop: not with gui (use auto or off)");
+  if (t.run_ahead == RunAheadMode::On && !t.fcd_output.empty())
+    r.fail("run_ahead", "on would let SUMO write FCD output past the survey's end: not with fcd_output (use auto or off)");
+  r.integer("run_ahead_steps", t.run_ahead_steps, 1, 100000);
   r.finish();
 }
 
@@ -400,6 +406,7 @@ void validate(const LimitsConfig& l, const std::string& origin) { check(l, "limi
 
 const char* toString(Density d) { return kDensities[size_t(d)].c_str(); }
 const char* toString(TrafficBackend b) { return kBackends[size_t(b)].c_str(); }
+const char* toString(RunAheadMode m) { return kRunAhead[size_t(m)].c_str(); }
 const char* toString(DetectorKind k) { return kDetectors[size_t(k)].c_str(); }
 
 }  // namespace shm::config

@@ -9,6 +9,7 @@ namespace shm::config {
 
 enum class Density { None, Low, Medium, High, Jam };
 enum class TrafficBackend { Libsumo, Traci, Fcd, None };
+enum class RunAheadMode { Auto, On, Off };
 
 /// Share of each SUMO vehicle class in generated flows; normalised at use, must not all be 0.
 struct VehicleMix {
@@ -47,10 +48,15 @@ struct TrafficConfig {
   double incident_min_s = 60.0;                ///< shortest incident, s (traffic.incident_duration_s.min)
   double incident_max_s = 300.0;               ///< longest incident, s (traffic.incident_duration_s.max)
   double incident_window_s = 300.0;            ///< incidents start within this many s after warm-up, s
+  /// SUMO steps ahead of the env in a thread of its own (traffic/run_ahead.hpp): auto = when a
+  /// core is free for it; never with gui or fcd_output, which need SUMO in the loop
+  RunAheadMode run_ahead = RunAheadMode::Auto;
+  int run_ahead_steps = 32;                    ///< snapshots that may wait, steps (4 moves of 8 steps; ~48 KB each at 428 vehicles)
 };
 
 /// Lower-case name of a density, as on the command line.
 const char* toString(Density d);
 const char* toString(TrafficBackend b);
+const char* toString(RunAheadMode m);
 
 }  // namespace shm::config

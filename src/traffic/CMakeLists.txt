@@ -2,8 +2,8 @@
 # (none, FCD replay, recorded, continuing), footprints, occupancy, flows; no SUMO.
 shm_add_module(traffic
   SOURCES traffic_source.cpp bridge_geometry.cpp occupancy.cpp xml_scan.cpp net_file.cpp net_location.cpp flows.cpp incident.cpp
-          fcd_replay.cpp recorded.cpp continuing.cpp
-  PUBLIC_DEPS shm::core shm::config)
+          fcd_replay.cpp recorded.cpp continuing.cpp run_ahead.cpp
+  PUBLIC_DEPS shm::core shm::config Threads::Threads)
 
 # shm_traffic_sumo: the libsumo and TraCI clients behind one seam (sumo/) and the factory that makes
 # every configured source; SUMO stays a private dependency.

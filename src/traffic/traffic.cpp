@@ -1,6 +1,7 @@
 #include "traffic/traffic.hpp"
 
 #include "traffic/fcd_replay.hpp"
+#include "traffic/run_ahead.hpp"
 #include "traffic/sumo/net_reader.hpp"
 #include "traffic/sumo/sumo_source.hpp"
 
@@ -27,9 +28,17 @@ Traffic makeTraffic(const config::TrafficConfig& cfg, const TrafficRun& run) {
     case config::TrafficBackend::Libsumo:
     case config::TrafficBackend::Traci: {
       const bool traci = cfg.backend == config::TrafficBackend::Traci || cfg.gui;
-      auto s = traci ? sumo::startTraci(cfg, run) : sumo::startEmbedded(cfg, run);
-      t.geometry = s->geometry();
-      t.source = std::move(s);
+      auto start = [cfg, run, traci] { return traci ? sumo::startTraci(cfg, run) : sumo::startEmbedded(cfg, run); };
+      if (runAheadWanted(cfg)) {
+        // SUMO starts on the producer thread, which makes every call to it.
+        t.source = std::make_unique<RunAhead>(start, std::size_t(cfg.run_ahead_steps), [&t](TrafficSource& s) {
+          t.geometry = static_cast<sumo::SumoSource&>(s).geometry();
+        });
+      } else {
+        auto s = start();
+        t.geometry = s->geometry();
+        t.source = std::move(s);
+      }
       break;
     }
     case config::TrafficBackend::Fcd:

@@ -1,7 +1,7 @@
 # Sources that need no SUMO, scripted or from inline files.
 shm_add_test(test_traffic
   SOURCES test_traffic_source.cpp test_bridge_geometry.cpp test_occupancy.cpp test_xml_scan.cpp
-          test_net_file.cpp test_net_location.cpp test_flows.cpp test_incident.cpp test_fcd_replay.cpp test_recorded.cpp test_continuing.cpp
+          test_net_file.cpp test_net_location.cpp test_flows.cpp test_incident.cpp test_fcd_replay.cpp test_recorded.cpp test_continuing.cpp test_run_ahead.cpp
   DEPS shm::traffic)
 
 # The SUMO clients, the net reader and the factory, against small nets netconvert builds.

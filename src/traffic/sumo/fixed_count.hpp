@@ -29,6 +29,8 @@ public:
   /// `step_s`; `length` gives a vehicle's length, m.
   void keep(SumoClient& client, const std::vector<VehicleState>& near, double step_s,
             const std::function<double(const VehicleState&)>& length);
+  /// Whether `on_deck` is the count.
+  bool holds(std::size_t on_deck) const { return int(on_deck) == count_; }
   /// Throws core::Error("traffic", ...) unless `on_deck` is the count; `when` says when, for the message.
   void check(std::size_t on_deck, const std::string& when) const;
 

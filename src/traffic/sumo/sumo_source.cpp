@@ -63,10 +63,7 @@ public:
 
   ~Source() override { close(); }
 
-  void advance(double seconds) override {
-    stepBy(stepsFor(seconds, step_));
-    if (fixed_) fixed_->check(footprints_.size(), "at t = " + core::significant(time(), 12) + " s");  // no message to format per step otherwise
-  }
+  void advance(double seconds) override { stepBy(stepsFor(seconds, step_)); }
   double time() const override { return double(steps_ - warmupSteps_) * step_; }
   const std::vector<Footprint>& footprints() const override { return footprints_; }
   double stepLength() const override { return step_; }
@@ -140,7 +137,7 @@ private:
       return 0;
     });
     warmupSteps_ = std::lround(cfg.warmup_s / step_);
-    if (warmupSteps_ > 0) stepBy(warmupSteps_);
+    if (warmupSteps_ > 0) stepBy(warmupSteps_, false);
     else refresh();
     if (fixed_) fixed_->check(footprints_.size(), "after warm-up");
   }
@@ -154,7 +151,9 @@ private:
     writeVehicleSizes(path, sizes);
   }
 
-  void stepBy(long n) {
+  /// `check`: the fixed count is checked after every step, so an advance of n steps and n
+  /// advances of one step see the same (run_ahead.hpp steps one at a time).
+  void stepBy(long n, bool check = true) {
     try {
       if (fixed_) {
         const auto length = [this](const VehicleState& v) { return sizeOf(v.type, v.id).length_m; };
@@ -165,6 +164,8 @@ private:
             timedStep(1);
             refresh();
           });
+          if (check && !fixed_->holds(footprints_.size()))
+            fixed_->check(footprints_.size(), "at t = " + core::significant(time(), 12) + " s");
         }
       } else if (stops_) {
         // One step at a time, so each stop is placed at its own step whatever the client.
