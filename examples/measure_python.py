@@ -11,9 +11,12 @@
      their trajectories in two threads against one;
   3. examples/torch_ppo.py against the C++ trainer (shm_traffic.train): steps/s and the mean
      training-episode reward after the same number of steps.
+  4. traffic run ahead (traffic.run_ahead): BridgeInspectionEnv steps/s with live SUMO (continuing
+     traffic: warm-up paid once per env) with SUMO stepping ahead in its own thread and without,
+     interleaved over the repeats on the same seeds and actions, and their median ratio.
 
   PYTHONPATH=build/python nice /usr/bin/python3 examples/measure_python.py [--steps N] [--repeats N]
-      [--train-steps N] [--no-training]
+      [--train-steps N] [--no-training] [--live-steps N] [--only-live]
 
 Prints one JSON object per figure (name, value, unit, and what it was compared with).
 """
@@ -83,6 +86,27 @@ def async_steps(venv, steps, seed):
     return elapsed
 
 
+def live_run_ahead(args):
+    """Figure 4: one libsumo per process, so each repeat makes and closes one env per mode."""
+    per_s = {"on": [], "off": []}
+    ratios = []
+    for rep in range(args.repeats):
+        seconds = {}
+        for mode in ("off", "on"):
+            env = shm_traffic.BridgeInspectionEnv(density=args.density, traffic_mode="continuing",
+                                                  traffic__run_ahead=mode)
+            seconds[mode] = python_steps(env, args.live_steps, 11 + rep)[0]
+            env.close()
+            per_s[mode].append(args.live_steps / seconds[mode])
+        ratios.append(seconds["off"] / seconds["on"])
+    emit("python_live_env_steps_per_s", float(np.median(per_s["off"])), "steps/s", density=args.density,
+         traffic="continuing", run_ahead="off", repeats=args.repeats, steps=args.live_steps)
+    emit("python_live_env_steps_per_s_run_ahead", float(np.median(per_s["on"])), "steps/s", density=args.density,
+         traffic="continuing", run_ahead="on", repeats=args.repeats, steps=args.live_steps)
+    emit("python_run_ahead_speedup", float(np.median(ratios)), "ratio", target_min=1.4,
+         what="run-ahead steps/s over sequential, median of the ratio within each repeat")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=2000, help="env steps per speed figure")
@@ -91,8 +115,13 @@ def main():
     ap.add_argument("--no-training", action="store_true", help="leave out figure 3 (the two PPO runs)")
     ap.add_argument("--density", default="high")
     ap.add_argument("--traffic-mode", default="recorded")
+    ap.add_argument("--live-steps", type=int, default=1000, help="env steps per run of figure 4 (live SUMO)")
+    ap.add_argument("--only-live", action="store_true", help="figure 4 alone")
     args = ap.parse_args()
     shm_traffic.set_image_threads(1)
+    live_run_ahead(args)
+    if args.only_live:
+        return
     kw = dict(density=args.density, traffic_mode=args.traffic_mode)
 
     env = shm_traffic.BridgeInspectionEnv(**kw)

@@ -10,6 +10,12 @@
 // each. env_sumo_over_standalone: TrafficSource::advance per env step over stand-alone SUMO for
 // the same simulated time (target <= 1.15). env_steps_fraction_of_bound: env steps/s over the
 // bound 1 / (stand-alone SUMO + render + detect + occupancy per step) (target >= 0.9).
+//
+// Run-ahead (traffic.run_ahead, traffic/run_ahead.hpp): each repeat also runs the env with SUMO
+// stepping ahead in its own thread, interleaved with the sequential run on the same seeds.
+// env_run_ahead_speedup: its steps/s over the sequential env's; env_steps_fraction_of_sumo_bound:
+// its steps/s over 1 / (stand-alone SUMO per env step), the most SUMO allows (target >= 0.85);
+// env_run_ahead_same_traffic: 1 when both runs saw the same SUMO steps and vehicles.
 
 #include "bench.hpp"
 
@@ -65,10 +71,14 @@ struct EnvRun {
   double vehicles = 0.0, reset_s = 0.0;
 };
 
-EnvRun runEnv(const config::Settings& s, const std::string& net) {
+// `ahead`: SUMO runs ahead in its own thread; its source's own times are then not read (they
+// belong to that thread).
+EnvRun runEnv(config::Settings s, const std::string& net, bool ahead) {
+  s.traffic.run_ahead = ahead ? config::RunAheadMode::On : config::RunAheadMode::Off;
   traffic::Traffic live = traffic::makeTraffic(s.traffic, {net, kSeed, {}});
   const auto* sumo = dynamic_cast<const traffic::sumo::SumoSource*>(live.source.get());
-  if (!sumo) throw std::runtime_error("the env benchmark needs the embedded SUMO source");
+  if (!sumo && !ahead) throw std::runtime_error("the env benchmark needs the embedded SUMO source");
+  const traffic::sumo::SourceTimes none;
   env::InspectionEnv env(s, live.geometry, traffic::continuingFactory(*live.source),
                          std::make_shared<detect::CannyDetector>(s.detect.canny));
   env::LawnmowerPolicy mower(env);
@@ -76,7 +86,7 @@ EnvRun runEnv(const config::Settings& s, const std::string& net) {
   EnvRun r;
   env::PhaseTimes inResets;
   rl::Observation obs;
-  const traffic::sumo::SourceTimes src0 = sumo->times();
+  const traffic::sumo::SourceTimes src0 = sumo ? sumo->times() : none;
   const auto start = Clock::now();
   const double cpu0 = processCpu();
   double resetCpu = 0.0;
@@ -104,7 +114,8 @@ EnvRun runEnv(const config::Settings& s, const std::string& net) {
   r.wall_s = secondsSince(start) - r.reset_s;
   r.cpu_s = processCpu() - cpu0 - resetCpu;
   r.phases = minus(env.phaseTimes(), inResets);
-  r.source = {sumo->times().step_s - src0.step_s, sumo->times().read_s - src0.read_s};
+  const traffic::sumo::SourceTimes src1 = sumo ? sumo->times() : none;
+  r.source = {src1.step_s - src0.step_s, src1.read_s - src0.read_s};
   return r;
 }
 
@@ -121,10 +132,13 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
   traffic::sumo::writeBridgeRoutes(net, s.traffic, s.traffic.flow_per_lane_vph[size_t(s.traffic.density)], routes);
 
   std::vector<double> perS, perCpuS, stepMs, sumoStepsPer, sumoMs, clientMs, readMs, occMs, renderMs, detectMs, bookMs,
-      resetMs, standaloneMs, overStandalone, fractionOfBound, vehicles;
+      resetMs, standaloneMs, overStandalone, fractionOfBound, vehicles, aheadPerS, speedup, fractionOfSumo;
   long steps = 0, moves = 0, episodes = 0;
+  bool same = true;
   for (int k = 0; k < kRepeats; ++k) {
-    const EnvRun r = runEnv(s, net);
+    const EnvRun r = runEnv(s, net, false);
+    const EnvRun a = runEnv(s, net, true);
+    same = same && a.steps == r.steps && a.sumo_steps == r.sumo_steps && a.vehicles == r.vehicles && a.moves == r.moves;
     // The env's traffic ran from the end of warm-up for r.sumo_steps steps: SUMO alone over the same span.
     const double warm = s.traffic.warmup_s, step = s.traffic.step_length_s;
     const bench::Timing full = bench::sumoRun(net, routes, step, kSeed, warm + double(r.sumo_steps) * step),
@@ -141,6 +155,9 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
     overStandalone.push_back(t.traffic / standalone);
     fractionOfBound.push_back((n / r.wall_s) / (n / (standalone + t.render + t.detect + t.occupancy)));
     vehicles.push_back(r.vehicles / n);
+    aheadPerS.push_back(double(a.steps) / a.wall_s);
+    speedup.push_back((double(a.steps) / a.wall_s) / (n / r.wall_s));
+    fractionOfSumo.push_back((double(a.steps) / a.wall_s) / (n / standalone));
     steps += r.steps, moves += r.moves, episodes += r.episodes;
   }
   std::filesystem::remove_all(dir);
@@ -170,6 +187,14 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
              "\"target_max\":1.15,\"what\":\"env_sumo_ms over env_standalone_sumo_ms\"" + ratio);
   rep.figure("env_steps_fraction_of_bound", median(fractionOfBound), "ratio",
              "\"target_min\":0.9,\"what\":\"env steps/s over 1 / (stand-alone sumo + render + detect + occupancy per step)\"" + ratio);
+  rep.figure("env_steps_per_s_run_ahead", median(aheadPerS), "steps/s",
+             where + ",\"what\":\"traffic.run_ahead on, " + std::to_string(s.traffic.run_ahead_steps) + " steps ahead at most\"");
+  rep.figure("env_run_ahead_speedup", median(speedup), "ratio",
+             "\"target_min\":1.5,\"what\":\"env_steps_per_s_run_ahead over env_steps_per_s\"" + ratio);
+  rep.figure("env_steps_fraction_of_sumo_bound", median(fractionOfSumo), "ratio",
+             "\"target_min\":0.85,\"what\":\"run-ahead env steps/s over 1 / (stand-alone sumo per env step)\"" + ratio);
+  rep.figure("env_run_ahead_same_traffic", same ? 1.0 : 0.0, "bool",
+             "\"what\":\"1 when the run-ahead runs saw the sequential runs' steps, moves, SUMO steps and vehicles\"");
 });
 
 }  // namespace

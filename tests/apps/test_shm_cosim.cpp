@@ -10,6 +10,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -99,6 +100,45 @@ TEST_CASE("a density sweep writes one run per cell into summary.json", "[apps][s
   CHECK(j["runs"][2]["mean_vehicles_on_deck"].get<double>() > j["runs"][1]["mean_vehicles_on_deck"].get<double>());
   CHECK(j["runs"][2]["mean_occupancy"].get<double>() > j["runs"][1]["mean_occupancy"].get<double>());
   fs::remove_all(out.parent_path());
+}
+
+namespace {
+
+/// The bytes of a file, "" when it is missing.
+std::string bytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST_CASE("traffic run ahead writes the sequential run's summary, episodes and crack maps byte for byte", "[apps][slow]") {
+  fs::path dir = scratch("run_ahead");
+  const std::string flags[] = {"--density high --incidents 0,1 --policy lawnmower --cracks 3 --episodes 2 --seed 5",
+                               "--cars 2 --policy greedy --cracks 3 --episodes 1 --seed 6"};
+  for (const std::string& f : flags) {
+    INFO(f);
+    for (const char* mode : {"on", "off"}) {
+      std::ofstream(dir / (std::string(mode) + ".yaml")) << "traffic:\n  warmup_s: 60\n  run_ahead: " << mode << "\n";
+      Result r = run("--quiet --config " + (dir / (std::string(mode) + ".yaml")).string() + " " + f + " --out " +
+                     (dir / mode).string());
+      REQUIRE(r.code == 0);
+    }
+    size_t maps = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir / "off")) {
+      const fs::path rel = fs::relative(e.path(), dir / "off");
+      const bool compared = rel == "summary.json" || rel == "episodes.csv" || rel.parent_path().filename() == "crack_map";
+      if (!e.is_regular_file() || !compared) continue;
+      INFO(rel.string());
+      maps += rel.parent_path().filename() == "crack_map";
+      CHECK(fs::exists(dir / "on" / rel));
+      CHECK(bytes(dir / "on" / rel) == bytes(e.path()));
+    }
+    CHECK(maps > 0);
+    fs::remove_all(dir / "on");
+    fs::remove_all(dir / "off");
+  }
+  fs::remove_all(dir);
 }
 
 TEST_CASE("--help and --version exit 0", "[apps]") {
