@@ -242,3 +242,16 @@ TEST_CASE("a config that is a FIFO or a device is refused without reading it", "
   CHECK_THROWS_WITH(loadSettings("/dev/zero"), Contains("a character device, not a regular file"));
   CHECK_THROWS_WITH(fileOverrides("/dev/urandom"), Contains("a character device, not a regular file"));
 }
+
+TEST_CASE("traffic.run_ahead is auto, on or off, never on with SUMO in the loop", "[config]") {
+  CHECK(parseSettings("").traffic.run_ahead == RunAheadMode::Auto);
+  CHECK(parseSettings("").traffic.run_ahead_steps == 32);
+  const Settings s = parseSettings("traffic:\n  run_ahead: off\n  run_ahead_steps: 8\n");
+  CHECK(s.traffic.run_ahead == RunAheadMode::Off);
+  CHECK(s.traffic.run_ahead_steps == 8);
+  CHECK_THAT(errorOf("traffic:\n  run_ahead: yes\n"), Contains("traffic.run_ahead = 'yes' must be one of auto, on, off"));
+  CHECK_THAT(errorOf("traffic:\n  run_ahead_steps: 0\n"), Contains("traffic.run_ahead_steps = 0 is out of range [1, 100000]"));
+  CHECK_THAT(errorOf("traffic:\n  backend: traci\n  gui: true\n  run_ahead: on\n"), Contains("not with gui"));
+  CHECK_THAT(errorOf("traffic:\n  fcd_output: x.xml\n  run_ahead: on\n"), Contains("not with fcd_output"));
+  CHECK(parseSettings("traffic:\n  backend: traci\n  gui: true\n").traffic.run_ahead == RunAheadMode::Auto);
+}

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <string>
 #include <thread>
 
@@ -153,4 +154,35 @@ TEST_CASE("run-ahead traffic ends cleanly with a full queue, its source destroye
     RunAhead fresh([&] { return std::make_unique<Scripted>(log); }, 2);  // destroyed at once, mid-production
   }
   CHECK(log.destroyed == 2);
+}
+
+TEST_CASE("run-ahead is wanted for SUMO with a core free, never with SUMO in the loop", "[traffic]") {
+  config::TrafficConfig cfg;
+  cfg.run_ahead = config::RunAheadMode::On;
+  CHECK(runAheadWanted(cfg));
+  cfg.gui = true;
+  CHECK_FALSE(runAheadWanted(cfg));
+  cfg.gui = false;
+  cfg.fcd_output = "out.fcd.xml";
+  CHECK_FALSE(runAheadWanted(cfg));
+  cfg.fcd_output.clear();
+  for (auto b : {config::TrafficBackend::None, config::TrafficBackend::Fcd}) {
+    cfg.backend = b;
+    CHECK_FALSE(runAheadWanted(cfg));
+  }
+  cfg.backend = config::TrafficBackend::Traci;
+  CHECK(runAheadWanted(cfg));
+  cfg.run_ahead = config::RunAheadMode::Off;
+  CHECK_FALSE(runAheadWanted(cfg));
+
+  cfg.run_ahead = config::RunAheadMode::Auto;
+  const unsigned cores = std::thread::hardware_concurrency();
+  ::setenv("OMPI_COMM_WORLD_LOCAL_SIZE", std::to_string(cores).c_str(), 1);  // every core has its rank
+  CHECK_FALSE(runAheadWanted(cfg));
+  ::setenv("OMPI_COMM_WORLD_LOCAL_SIZE", "1", 1);
+  CHECK(runAheadWanted(cfg) == (cores > 1));
+  ::unsetenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  ::setenv("MPI_LOCALNRANKS", std::to_string(cores + 1).c_str(), 1);
+  CHECK_FALSE(runAheadWanted(cfg));
+  ::unsetenv("MPI_LOCALNRANKS");
 }
