@@ -24,6 +24,7 @@
 #include "env/inspection_env.hpp"
 #include "env/lawnmower.hpp"
 #include "traffic/continuing.hpp"
+#include "traffic/run_ahead.hpp"
 #include "traffic/sumo/net_reader.hpp"
 #include "traffic/sumo/sumo_source.hpp"
 #include "traffic/traffic.hpp"
@@ -67,6 +68,7 @@ struct EnvRun {
   double wall_s = 0.0, cpu_s = 0.0, policy_s = 0.0;  // over the measured steps, resets left out
   env::PhaseTimes phases;                          // over the measured steps
   traffic::sumo::SourceTimes source;               // inside the SUMO source, over the measured steps
+  traffic::RunAhead::Times ahead;                  // run-ahead: the env waiting, SUMO's thread working
   long steps = 0, moves = 0, sumo_steps = 0, episodes = 0;
   double vehicles = 0.0, reset_s = 0.0;
 };
@@ -87,6 +89,8 @@ EnvRun runEnv(config::Settings s, const std::string& net, bool ahead) {
   env::PhaseTimes inResets;
   rl::Observation obs;
   const traffic::sumo::SourceTimes src0 = sumo ? sumo->times() : none;
+  const auto* runAhead = dynamic_cast<const traffic::RunAhead*>(live.source.get());
+  const traffic::RunAhead::Times ahead0 = runAhead ? runAhead->times() : traffic::RunAhead::Times{};
   const auto start = Clock::now();
   const double cpu0 = processCpu();
   double resetCpu = 0.0;
@@ -116,6 +120,7 @@ EnvRun runEnv(config::Settings s, const std::string& net, bool ahead) {
   r.phases = minus(env.phaseTimes(), inResets);
   const traffic::sumo::SourceTimes src1 = sumo ? sumo->times() : none;
   r.source = {src1.step_s - src0.step_s, src1.read_s - src0.read_s};
+  if (runAhead) r.ahead = {runAhead->times().wait_s - ahead0.wait_s, runAhead->times().produce_s - ahead0.produce_s};
   return r;
 }
 
@@ -132,7 +137,8 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
   traffic::sumo::writeBridgeRoutes(net, s.traffic, s.traffic.flow_per_lane_vph[size_t(s.traffic.density)], routes);
 
   std::vector<double> perS, perCpuS, stepMs, sumoStepsPer, sumoMs, clientMs, readMs, occMs, renderMs, detectMs, bookMs,
-      resetMs, standaloneMs, overStandalone, fractionOfBound, vehicles, aheadPerS, speedup, fractionOfSumo;
+      resetMs, standaloneMs, overStandalone, fractionOfBound, vehicles, aheadPerS, speedup, fractionOfSumo,
+      aheadCpuPerS, waitMs, produceMs;
   long steps = 0, moves = 0, episodes = 0;
   bool same = true;
   for (int k = 0; k < kRepeats; ++k) {
@@ -158,6 +164,8 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
     aheadPerS.push_back(double(a.steps) / a.wall_s);
     speedup.push_back((double(a.steps) / a.wall_s) / (n / r.wall_s));
     fractionOfSumo.push_back((double(a.steps) / a.wall_s) / (n / standalone));
+    aheadCpuPerS.push_back(double(a.steps) / a.cpu_s);
+    waitMs.push_back(1000.0 * a.ahead.wait_s / double(a.steps)), produceMs.push_back(1000.0 * a.ahead.produce_s / double(a.steps));
     steps += r.steps, moves += r.moves, episodes += r.episodes;
   }
   std::filesystem::remove_all(dir);
@@ -189,6 +197,11 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
              "\"target_min\":0.9,\"what\":\"env steps/s over 1 / (stand-alone sumo + render + detect + occupancy per step)\"" + ratio);
   rep.figure("env_steps_per_s_run_ahead", median(aheadPerS), "steps/s",
              where + ",\"what\":\"traffic.run_ahead on, " + std::to_string(s.traffic.run_ahead_steps) + " steps ahead at most\"");
+  rep.figure("env_steps_per_cpu_s_run_ahead", median(aheadCpuPerS), "steps/s",
+             "\"what\":\"run-ahead, per CPU second of this process (both threads)\"");
+  rep.figure("env_run_ahead_wait_ms", median(waitMs), "ms", "\"what\":\"run-ahead: the env waiting for SUMO's thread per step\"");
+  rep.figure("env_run_ahead_produce_ms", median(produceMs), "ms",
+             "\"what\":\"run-ahead: SUMO's thread per env step, stepping one step at a time and copying each step's footprints\"");
   rep.figure("env_run_ahead_speedup", median(speedup), "ratio",
              "\"target_min\":1.5,\"what\":\"env_steps_per_s_run_ahead over env_steps_per_s\"" + ratio);
   rep.figure("env_steps_fraction_of_sumo_bound", median(fractionOfSumo), "ratio",

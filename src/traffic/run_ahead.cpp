@@ -1,10 +1,15 @@
 #include "traffic/run_ahead.hpp"
 
+#include <chrono>
 #include <cstdlib>
 #include <string>
 
 namespace shm::traffic {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// Ranks of this job on this machine, as the MPI launcher says; 1 when not launched by one.
 unsigned localRanks() {
@@ -85,6 +90,7 @@ void RunAhead::produce(const Make& make, const Started& started) {
       }
     }
     Snapshot s;
+    const auto t0 = Clock::now();
     try {
       inner->advance(step_);
       s.time_s = inner->time();
@@ -101,6 +107,7 @@ void RunAhead::produce(const Make& make, const Started& started) {
     {
       std::lock_guard lock(mutex_);
       queue_.push_back(std::move(s));
+      times_.produce_s += since(t0);
     }
     changed_.notify_all();
     buffer = {};
@@ -110,7 +117,11 @@ void RunAhead::produce(const Make& make, const Started& started) {
 
 void RunAhead::take() {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return !queue_.empty() || error_; });
+  if (queue_.empty() && !error_) {
+    const auto t0 = Clock::now();
+    changed_.wait(lock, [&] { return !queue_.empty() || error_; });
+    times_.wait_s += since(t0);
+  }
   if (queue_.empty()) std::rethrow_exception(error_);
   spare_.push_back(std::move(current_.footprints));
   current_ = std::move(queue_.front());
@@ -121,6 +132,11 @@ void RunAhead::take() {
 
 void RunAhead::advance(double seconds) {
   for (long n = stepsFor(seconds, step_); n > 0; --n) take();
+}
+
+RunAhead::Times RunAhead::times() const {
+  std::lock_guard lock(mutex_);
+  return times_;
 }
 
 std::size_t RunAhead::queued() const {

@@ -65,6 +65,14 @@ public:
   /// Snapshots waiting now (for tests of the bound).
   std::size_t queued() const;
 
+  /// Wall time so far, s: the consumer waiting for a snapshot, and the producer stepping the inner
+  /// source and copying its footprints (warm-up left out).
+  struct Times {
+    double wait_s = 0.0;     ///< advance() blocked on an empty queue
+    double produce_s = 0.0;  ///< producer's advance(one step) and snapshot copy
+  };
+  Times times() const;
+
 private:
   struct Snapshot {
     double time_s = 0.0;               ///< inner source's time(), s
@@ -85,6 +93,7 @@ private:
   bool started_ = false;             ///< the inner source is made (or failed)
   bool stop_ = false;                ///< the consumer is going
   std::exception_ptr error_;         ///< the producer's exception, after the queued snapshots
+  Times times_;
   std::thread producer_;
 };
 
