@@ -19,6 +19,7 @@ holds up no other, which lockstep stepping cannot avoid.
 """
 import multiprocessing as mp
 import multiprocessing.connection
+import os
 import traceback
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from multiprocessing import shared_memory
@@ -157,6 +158,9 @@ class VectorEnv(_Base):
         self._obs, self._rew, self._term, self._trunc, self._mask = (
             np.ndarray(s, dtype=d, buffer=m.buf) for m, (s, d) in zip(self._shms, shapes))
         ctx = mp.get_context("spawn")  # a fresh interpreter: nothing of the parent's SUMO state
+        if "traffic__run_ahead" not in kwargs and self.num_envs >= (os.cpu_count() or 1):
+            # Workers with a core each leave none for SUMO to run ahead on (traffic.run_ahead auto).
+            kwargs = dict(kwargs, traffic__run_ahead="off")
         self._pipes, self._procs = [], []
         self._closed = False
         for i in range(self.num_envs):
