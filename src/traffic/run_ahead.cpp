@@ -65,7 +65,7 @@ void RunAhead::produce(const Make& make, const Started& started) {
     if (started) started(*inner);
     std::lock_guard lock(mutex_);
     step_ = inner->stepLength();
-    queue_.push_back({inner->time(), inner->footprints()});
+    queue_.push_back({0, inner->time(), inner->footprints()});
   } catch (...) {
     inner.reset();
     std::lock_guard lock(mutex_);
@@ -79,11 +79,15 @@ void RunAhead::produce(const Make& make, const Started& started) {
   if (!inner) return;
 
   std::vector<Footprint> buffer;
+  long produced = 0;  // steps of the inner source since it was made
   while (true) {
+    long steps = 1;
     {
       std::unique_lock lock(mutex_);
       changed_.wait(lock, [&] { return stop_ || queue_.size() < max_; });
       if (stop_) break;
+      // The env waits for step want_ and drops the steps before it unseen: go there in one advance.
+      if (want_ > produced + 1) steps = want_ - produced;
       if (!spare_.empty()) {
         buffer = std::move(spare_.back());
         spare_.pop_back();
@@ -92,7 +96,9 @@ void RunAhead::produce(const Make& make, const Started& started) {
     Snapshot s;
     const auto t0 = Clock::now();
     try {
-      inner->advance(step_);
+      inner->advance(double(steps) * step_);
+      produced += steps;
+      s.step = produced;
       s.time_s = inner->time();
       buffer.assign(inner->footprints().begin(), inner->footprints().end());
       s.footprints = std::move(buffer);
@@ -115,23 +121,33 @@ void RunAhead::produce(const Make& make, const Started& started) {
   inner.reset();  // on this thread too: libsumo closes from the thread that ran it
 }
 
-void RunAhead::take() {
+void RunAhead::advance(double seconds) {
+  const long target = current_.step + stepsFor(seconds, step_);
   std::unique_lock lock(mutex_);
-  if (queue_.empty() && !error_) {
-    const auto t0 = Clock::now();
-    changed_.wait(lock, [&] { return !queue_.empty() || error_; });
-    times_.wait_s += since(t0);
+  want_ = target;
+  changed_.notify_all();
+  const auto t0 = Clock::now();
+  bool waited = false;
+  while (true) {
+    // Snapshots before the target are dropped as they come, which also makes room for the producer.
+    bool dropped = false;
+    while (!queue_.empty() && queue_.front().step < target) {
+      spare_.push_back(std::move(queue_.front().footprints));
+      queue_.pop_front();
+      dropped = true;
+    }
+    if (!queue_.empty()) break;
+    if (error_) std::rethrow_exception(error_);
+    if (dropped) changed_.notify_all();
+    waited = true;
+    changed_.wait(lock);
   }
-  if (queue_.empty()) std::rethrow_exception(error_);
+  if (waited) times_.wait_s += since(t0);
   spare_.push_back(std::move(current_.footprints));
   current_ = std::move(queue_.front());
   queue_.pop_front();
   lock.unlock();
   changed_.notify_all();
-}
-
-void RunAhead::advance(double seconds) {
-  for (long n = stepsFor(seconds, step_); n > 0; --n) take();
 }
 
 RunAhead::Times RunAhead::times() const {

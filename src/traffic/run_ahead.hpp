@@ -2,8 +2,11 @@
 // Traffic that runs ahead of the co-simulation: the traffic never depends on what the UAV does, so
 // a producer thread steps the inner source one simulation step at a time while the env renders and
 // detects, and hands over a snapshot (time, footprints) per step through a bounded queue. The
-// env's advance(seconds) takes stepsFor(seconds) snapshots, so it sees what the inner source
-// shows after as many single steps.
+// env's advance(seconds) takes the snapshot stepsFor(seconds) steps on, so it sees what the inner
+// source shows after as many single steps. A step the env waits for and the producer has not
+// reached yet is reached in one advance of the inner source, reading its vehicles once: the inner
+// source must show the same after advance(n steps) as after n advances of one step (the SUMO
+// sources do: fixed-count keeping, incidents and the count check act per SUMO step).
 //
 // The producer thread owns the inner source for its whole life: it makes it (a SUMO start and
 // warm-up included), steps it and destroys it, so every libsumo or TraCI call comes from that one
@@ -75,23 +78,24 @@ public:
 
 private:
   struct Snapshot {
+    long step = 0;                     ///< inner source's steps since it was made
     double time_s = 0.0;               ///< inner source's time(), s
     std::vector<Footprint> footprints; ///< inner source's footprints()
   };
 
   void produce(const Make& make, const Started& started);
-  void take();
 
   std::size_t max_;
   double step_ = 0.0;
   Snapshot current_;
 
   mutable std::mutex mutex_;
-  std::condition_variable changed_;  ///< a snapshot was pushed or taken, or the producer stopped
+  std::condition_variable changed_;  ///< a snapshot was pushed or taken, a step is wanted, or the producer stopped
   std::deque<Snapshot> queue_;
   std::vector<std::vector<Footprint>> spare_;  ///< taken snapshots' vectors, reused by the producer
   bool started_ = false;             ///< the inner source is made (or failed)
   bool stop_ = false;                ///< the consumer is going
+  long want_ = 0;                    ///< the step advance() waits for
   std::exception_ptr error_;         ///< the producer's exception, after the queued snapshots
   Times times_;
   std::thread producer_;

@@ -19,6 +19,7 @@ class Scripted final : public TrafficSource {
 public:
   struct Log {
     std::atomic<long> steps{0};
+    std::atomic<long> calls{0};  ///< advance() calls
     std::atomic<int> destroyed{0};
     std::atomic<std::thread::id> made, stepped, gone;
   };
@@ -34,6 +35,7 @@ public:
 
   void advance(double seconds) override {
     log_.stepped = std::this_thread::get_id();
+    ++log_.calls;
     const long n = stepsFor(seconds, 0.5);
     if (end_ >= 0 && steps_ + n >= end_) throw RecordingEnded("fcd", "the script ends at step " + std::to_string(end_));
     steps_ += n;
@@ -185,4 +187,19 @@ TEST_CASE("run-ahead is wanted for SUMO with a core free, never with SUMO in the
   ::setenv("MPI_LOCALNRANKS", std::to_string(cores + 1).c_str(), 1);
   CHECK_FALSE(runAheadWanted(cfg));
   ::unsetenv("MPI_LOCALNRANKS");
+}
+
+TEST_CASE("run-ahead traffic reaches a step the env waits for in one advance, past a full queue", "[traffic]") {
+  Scripted::Log seqLog, aheadLog;
+  Scripted sequential(seqLog);
+  RunAhead ahead([&] { return std::make_unique<Scripted>(aheadLog); }, 2);
+  for (double dt : {4.0, 10.0, 0.5, 4.0}) {  // 20 steps: more than the queue holds
+    sequential.advance(dt);
+    ahead.advance(dt);
+    CHECK(ahead.time() == sequential.time());
+    CHECK(sameFootprints(ahead.footprints(), sequential.footprints()));
+  }
+  REQUIRE(eventually([&] { return ahead.queued() == 2; }));
+  CHECK(aheadLog.steps == 37 + 2);
+  CHECK(aheadLog.calls < aheadLog.steps);  // a wait for step 8 or 28 is one advance, not one a step
 }

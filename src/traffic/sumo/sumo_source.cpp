@@ -152,7 +152,7 @@ private:
   }
 
   /// `check`: the fixed count is checked after every step, so an advance of n steps and n
-  /// advances of one step see the same (run_ahead.hpp steps one at a time).
+  /// advances of one step see the same (run_ahead.hpp mixes both).
   void stepBy(long n, bool check = true) {
     try {
       if (fixed_) {
