@@ -25,7 +25,9 @@ unsigned localRanks() {
 
 }  // namespace
 
-std::size_t snapshotBytes(std::size_t vehicles) { return sizeof(double) + vehicles * sizeof(Footprint); }
+std::size_t snapshotBytes(std::size_t vehicles) {
+  return sizeof(long) + sizeof(double) + sizeof(std::vector<Footprint>) + vehicles * sizeof(Footprint);
+}
 
 bool runAheadWanted(const config::TrafficConfig& cfg) {
   const bool sumo = cfg.backend == config::TrafficBackend::Libsumo || cfg.backend == config::TrafficBackend::Traci;

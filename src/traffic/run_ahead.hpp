@@ -14,8 +14,9 @@
 // of an FCD recording) is kept in the queue at the step it happened and rethrown, as it was, from
 // the advance() that reaches that step; steps never asked for never raise.
 //
-// Memory: at most `max_steps` snapshots wait, each about sizeof(Footprint) (snapshotBytes) per
-// vehicle on the deck plus the heap of ids longer than the short-string buffer. SUMO in the loop
+// Memory: at most `max_steps` snapshots wait (with the env's current one and the one being filled,
+// max_steps + 2 exist; their vectors are reused), each snapshotBytes: sizeof(Footprint) per vehicle
+// on the deck plus the heap of ids longer than the short-string buffer. SUMO in the loop
 // (sumo-gui, FCD output that must end where the survey ends) needs the sequential loop:
 // runAheadWanted says when.
 
