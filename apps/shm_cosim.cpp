@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     app.add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
     for (const apps::SettingFlag& f : apps::settingFlags())
       app.add_option(f.flag, swept[f.flag], std::string(f.help) + "; a comma list sweeps");
-    app.add_option("--policy", policy, "random|lawnmower|greedy|queue-aware|oracle|ppo, or a comma list (default ppo: the shipped policy)");
+    app.add_option("--policy", policy, experiment::policyNames("|") + ", or a comma list (default ppo: the shipped policy)");
     app.add_option("--reference", reference,
                    "the policy the others are paired against, episode by episode (default lawnmower; it must be "
                    "among --policy, or with the default, the paired figures are left out)");

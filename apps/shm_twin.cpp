@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     campaign->add_option("--start", start, "date of the first survey, YYYY-MM-DD (default 2026-01-05)");
     campaign->add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
     for (const apps::SettingFlag& f : apps::settingFlags()) campaign->add_option(f.flag, values[f.flag], f.help);
-    campaign->add_option("--policy", policy, "random|lawnmower|greedy|ppo (default lawnmower)");
+    campaign->add_option("--policy", policy, experiment::policyNames("|") + " (default lawnmower)");
     campaign->add_option("--model", model, "PPO policy file for --policy ppo (default: the shipped policy)");
     campaign->add_option("--seed", seed, "master seed of the campaign (default: config seed)")->check(apps::kNonNegativeInteger);
     campaign->add_option("--config", configPath, "YAML config (default: built-in paper defaults)")->check(apps::kNotADirectory);

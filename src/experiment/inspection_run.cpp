@@ -72,10 +72,16 @@ std::string seedRangeName(std::uint64_t seed) {
 
 std::string shippedPolicy() { return SHM_SOURCE_DIR "/models/ppo_bridge.shmnn"; }
 
+std::string policyNames(const std::string& separator) {
+  std::string out;
+  for (const std::string& p : kPolicies) out += (out.empty() ? "" : separator) + p;
+  return out;
+}
+
 PolicyKind parsePolicy(const std::string& name) {
   for (size_t i = 0; i < kPolicies.size(); ++i)
     if (kPolicies[i] == name) return PolicyKind(i);
-  throw core::Error("policy", "'" + name + "' must be one of random, lawnmower, ppo, greedy, queue-aware, oracle");
+  throw core::Error("policy", "'" + name + "' must be one of " + policyNames(", "));
 }
 
 const char* toString(PolicyKind p) { return kPolicies[size_t(p)].c_str(); }

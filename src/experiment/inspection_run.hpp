@@ -18,6 +18,8 @@ enum class PolicyKind { Random, Lawnmower, Ppo, Greedy, QueueAware, Oracle };
 
 /// Parses "random", "lawnmower", "ppo", "greedy", "queue-aware" or "oracle"; core::Error("policy", ...) otherwise.
 PolicyKind parsePolicy(const std::string& name);
+/// Every policy's name, in PolicyKind order, joined by `separator` (for help and error texts).
+std::string policyNames(const std::string& separator);
 const char* toString(PolicyKind p);
 
 /// The shipped PPO policy file, trained on the shipped bridge (scripts/train_ppo.sh); what --policy
