@@ -13,6 +13,8 @@ import os
 import re
 import sys
 
+from marked_block import replace_block
+
 BEGIN, END = "<!-- modules:begin -->", "<!-- modules:end -->"
 
 
@@ -57,14 +59,8 @@ def mermaid(deps):
 
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    doc = os.path.join(root, "docs", "architecture.md")
-    with open(doc) as f:
-        text = f.read()
-    if text.count(BEGIN) != 1 or text.count(END) != 1 or text.index(BEGIN) > text.index(END):
-        raise SystemExit(f"module_graph.py: {doc} needs one '{BEGIN}' line and one '{END}' line after it")
-    head, rest = text.split(BEGIN)
-    with open(doc, "w") as f:
-        f.write(head + BEGIN + "\n" + mermaid(reduce(modules(root))) + "\n" + END + rest.split(END, 1)[1])
+    replace_block(os.path.join(root, "docs", "architecture.md"), BEGIN, END, mermaid(reduce(modules(root))),
+                  "module_graph.py")
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from marked_block import replace_block  # noqa: E402
 
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
 
@@ -249,13 +250,7 @@ def headline(report):
 
 def write_readme_table(path, report):
     """Replaces what stands between README.md's results markers by the headline table."""
-    with open(path) as f:
-        text = f.read()
-    if text.count(BEGIN) != 1 or text.count(END) != 1 or text.index(BEGIN) > text.index(END):
-        raise SystemExit(f"results_report.py: {path} needs one '{BEGIN}' line and one '{END}' line after it")
-    head, rest = text.split(BEGIN)
-    with open(path, "w") as f:
-        f.write(head + BEGIN + "\n" + headline(report) + "\n" + END + rest.split(END, 1)[1])
+    replace_block(path, BEGIN, END, headline(report), "results_report.py")
 
 
 def machine():
