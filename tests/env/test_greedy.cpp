@@ -26,16 +26,22 @@ EpisodeState surveyState(const deck::Grid& g, deck::Cell uav, bool complete) {
   return s;
 }
 
-}  // namespace
-
-TEST_CASE("without traffic greedy completes a rectangle in n - 1 moves", "[env]") {
+/// A rule flying a rectangle without traffic completes it in n - 1 moves and no pause.
+template <typename Rule>
+void checkFreeRectangle() {
   const auto deck = test::rectangleDeck(100, 60);
   InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
-  GreedyPolicy greedy(env);
-  const EpisodeResult r = runEpisode(env, greedy, 4);
+  Rule rule(env);
+  const EpisodeResult r = runEpisode(env, rule, 4);
   CHECK(r.metrics.completed);
   CHECK(r.metrics.moves == env.deck().surveyableCount() - 1);
   CHECK(r.metrics.pauses == 0);
+}
+
+}  // namespace
+
+TEST_CASE("without traffic greedy completes a rectangle in n - 1 moves", "[env]") {
+  checkFreeRectangle<GreedyPolicy>();
 }
 
 TEST_CASE("greedy never enters a cell with traffic while a free unfinished one exists", "[env]") {
@@ -162,13 +168,7 @@ TEST_CASE("greedy's way: the nearest free cell round traffic, then occupied ones
 }
 
 TEST_CASE("without traffic queue-aware completes a rectangle in n - 1 moves", "[env]") {
-  const auto deck = test::rectangleDeck(100, 60);
-  InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
-  QueueAwarePolicy rule(env);
-  const EpisodeResult r = runEpisode(env, rule, 4);
-  CHECK(r.metrics.completed);
-  CHECK(r.metrics.moves == env.deck().surveyableCount() - 1);
-  CHECK(r.metrics.pauses == 0);
+  checkFreeRectangle<QueueAwarePolicy>();
 }
 
 TEST_CASE("behind a standing queue queue-aware flies round it to passing traffic, greedy into it", "[env]") {
