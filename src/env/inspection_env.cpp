@@ -277,16 +277,11 @@ rl::StepResult InspectionEnv::step(int action) {
   if (!traffic_) throw core::Error("env", "step before reset()");
   if (done()) throw core::Error("env", "step after the episode ended; call reset()");
   const Action requested = actionOf(action);
-  if (!actionMask()[size_t(action)])
-    throw core::Error("env", std::string("action ") + toString(requested) +
-                                 (requested == Action::Pause ? " is allowed only while traffic holds an unfinished cell"
-                                                             : " leaves the flyable grid") +
-                                 " at cell (" + std::to_string(state_.uav.col) + ", " + std::to_string(state_.uav.row) + ")");
   const auto t0 = Clock::now();
   const deck::Grid& g = deck_.grid;
   const config::EnvConfig& cfg = spec_.env;
   const size_t here = size_t(g.index(state_.uav));
-  const Control ctl = applyPauseRule(requested, cellStatus(), cfg.pause_limit);
+  const Control ctl = actionMask()[size_t(action)] ? applyPauseRule(requested, cellStatus(), cfg.pause_limit) : refuseAction();
   if (ctl.skip) {
     if (skipOutcome(state_.queued[here]) == SkipOutcome::Queued) {
       state_.queued[here] = 1;
@@ -304,6 +299,7 @@ rl::StepResult InspectionEnv::step(int action) {
 
   StepEvents ev;
   ev.paused = ctl.action == Action::Pause;
+  ev.refused = ctl.refused;
   bool returned = false;
   core::Vec2 motion = core::Vec2::Zero();
   if (ev.paused) {
@@ -355,6 +351,7 @@ rl::StepResult InspectionEnv::result(double reward) const {
   r.info = {{"forced_pause", last_.control.forced ? 1.0 : 0.0},
             {"skip", last_.control.skip ? 1.0 : 0.0},
             {"paused", last_.events.paused ? 1.0 : 0.0},
+            {"refused", last_.control.refused ? 1.0 : 0.0},
             {"new_cracks", double(last_.events.new_cracks)},
             {"time_s", state_.time_s},
             {"coverage", state_.coverage->fraction()},

@@ -34,8 +34,10 @@ double stepDuration(Action taken, double cell_m, double speed_mps, double traffi
   return taken == Action::Pause ? traffic_step_s : cell_m / speed_mps;
 }
 
+Control refuseAction() { return {Action::Pause, true, false, true}; }
+
 double stepReward(const config::RewardConfig& r, const StepEvents& e) {
-  double total = e.paused ? r.pause : r.move;
+  double total = e.paused && !e.refused ? r.pause : r.move;
   if (e.new_location) total += r.new_location;
   if (e.revisit) total += r.revisit;
   total += r.crack * e.new_cracks;

@@ -21,6 +21,7 @@ struct Control {
   Action action = Action::Pause;
   bool forced = false;  ///< the rule turned the requested move into a pause
   bool skip = false;    ///< the UAV leaves the cell incomplete; it is queued for a revisit
+  bool refused = false; ///< the requested action was outside the action mask: the UAV held its cell
 };
 
 /// Algorithm 1's pause condition: the cell has traffic, is not complete and fewer than
@@ -34,6 +35,10 @@ bool mustPause(const CellStatus& cell, int pause_limit);
 /// hides what is left) is a skip.
 Control applyPauseRule(Action requested, const CellStatus& cell, int pause_limit);
 
+/// What an action outside the mask does (a Gymnasium user may send any action of the space): the
+/// UAV holds its cell for one traffic step, as a forced pause, and the step is rewarded as a move
+/// (stepReward), so sending masked actions can never be a cheaper way to wait than flying.
+Control refuseAction();
 /// What a skip makes of the cell left. The first skip queues it for a revisit (Alg. 1). A cell
 /// skipped again, i.e. still blocked by traffic when it was revisited and waited for delta pauses
 /// once more, is given up: the survey ends without it and reports it as not inspected because of
@@ -57,10 +62,11 @@ struct StepEvents {
   bool revisit = false;       ///< entered a cell already surveyed (complete)
   int new_cracks = 0;         ///< detections not seen before (deduplicated by location)
   bool completed = false;     ///< the survey became complete with this step
+  bool refused = false;       ///< the action requested was outside the mask (refuseAction)
 };
 
 /// Sec. IV-C: r_p for a pause, else r_m (a pause is the neutral step, the temporal penalty is
-/// for flying), plus r_nl for a new location, r_v for a revisit, r_c per new crack and r_e on
+/// for flying; a refused action pays r_m too), plus r_nl for a new location, r_v for a revisit, r_c per new crack and r_e on
 /// completion.
 double stepReward(const config::RewardConfig& r, const StepEvents& e);
 

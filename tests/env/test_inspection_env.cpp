@@ -57,11 +57,27 @@ TEST_CASE("grid and observation size and mask on a 5 x 3 deck", "[env]") {
   CHECK(env.state().uav == deck::Cell{0, 0});
   // At the base corner only up and right are allowed; no traffic, so no pause (Alg. 1).
   CHECK(env.actionMask() == rl::ActionMask{true, false, false, true, false});
-  CHECK_THROWS_WITH(act(env, Action::Pause), Catch::Contains("only while traffic"));
-  CHECK_THROWS_AS(act(env, Action::Left), core::Error);
+  CHECK_THROWS_AS(env.step(kNumActions), core::Error);  // outside the action space
   // The base is inspected by the reset frame: with no traffic, complete.
   CHECK(env.state().complete[0]);
   CHECK(env.state().visited[0]);
+}
+
+TEST_CASE("an action outside the mask holds the cell one traffic step at a move's reward", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  InspectionEnv env(test::smallSettings(), deck, test::noTraffic(), test::canny());
+  env.reset(3);
+  const config::RewardConfig& r = test::smallSettings().env.reward;
+  for (Action masked : {Action::Left, Action::Pause}) {  // off the deck; a pause with no traffic (Alg. 1)
+    const double before_s = env.state().time_s;
+    const rl::StepResult out = act(env, masked);
+    CHECK(env.state().uav == deck::Cell{0, 0});
+    CHECK(out.info.at("refused") == 1.0);
+    CHECK(out.info.at("time_s") - before_s == Approx(0.5));  // one traffic step
+    CHECK(env.lastStep().reward == Approx(r.move));           // not the pause's r_p: no cheaper way to wait
+  }
+  CHECK(env.metrics().forced_pauses == 2);
+  CHECK(act(env, Action::Right).info.at("refused") == 0.0);
 }
 
 TEST_CASE("the observation's way to work is wayToWork's first move", "[env]") {

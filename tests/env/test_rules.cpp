@@ -66,6 +66,20 @@ TEST_CASE("rewards follow Sec. IV-C with the paper's defaults", "[env]") {
   CHECK(stepReward(r, {false, true, false, 1, true}) == Approx(-1 + 5 + 10 + 20));
 }
 
+TEST_CASE("a refused action is a forced pause rewarded as a move", "[env]") {
+  const Control c = refuseAction();
+  CHECK(c.action == Action::Pause);
+  CHECK(c.forced);
+  CHECK(c.refused);
+  CHECK_FALSE(c.skip);
+  const config::RewardConfig r;
+  StepEvents e;
+  e.paused = true;
+  CHECK(stepReward(r, e) == Approx(r.pause));
+  e.refused = true;
+  CHECK(stepReward(r, e) == Approx(r.move));
+}
+
 TEST_CASE("rewards come from the config", "[env]") {
   config::RewardConfig r;
   r.move = -0.5;
