@@ -1,7 +1,6 @@
 #include "cli.hpp"
 
 #include "core/error.hpp"
-#include "core/input_file.hpp"
 #include "core/quote.hpp"
 
 #include <cerrno>
@@ -154,18 +153,6 @@ const CLI::Validator kNotADirectory(
     },
     "FILE");
 
-const std::vector<SettingFlag>& settingFlags() {
-  static const std::vector<SettingFlag> flags = {
-      {"--density", "traffic.density", "traffic density none|low|medium|high|jam (jam: a signal at every deck exit)"},
-      {"--incidents", "traffic.incidents", "vehicles stopped in a deck lane per episode, traffic.incident_duration_s each"},
-      {"--cars", "traffic.fixed_count", "keep exactly N vehicles on the deck (paper: 2)"},
-      {"--cracks", "cracks.count", "real cracks per episode (paper: 5 or 10)"},
-      {"--false-cracks", "cracks.false_count", "false cracks per episode (paper: 0,1,2,5)"},
-      {"--detector", "detect.detector", "canny|cnn"},
-  };
-  return flags;
-}
-
 std::vector<config::Override> runOverrides(const std::string& seed, const std::string& bridgeEdges, bool traci,
                                            bool gui) {
   std::vector<config::Override> o;
@@ -174,14 +161,6 @@ std::vector<config::Override> runOverrides(const std::string& seed, const std::s
   if (traci || gui) o.push_back({"traffic.backend", "traci", gui ? "--gui" : "--traci"});
   if (gui) o.push_back({"traffic.gui", "true", "--gui"});
   return o;
-}
-
-std::string resolveNet(const std::string& flagValue, const config::Settings& settings) {
-  const std::string net = !flagValue.empty()      ? flagValue
-                          : !settings.net.empty() ? settings.net
-                                                  : SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
-  core::checkInputFile(net, "--net");
-  return net;
 }
 
 }  // namespace shm::apps

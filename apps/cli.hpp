@@ -43,23 +43,9 @@ extern const CLI::Validator kPositiveSeconds;
 /// Validator: a path that is not a directory (a YAML config); a missing file is the loader's to report.
 extern const CLI::Validator kNotADirectory;
 
-/// A flag that sets one config key, the same in every tool that builds its settings from flags.
-struct SettingFlag {
-  const char* flag;  ///< e.g. "--density"
-  const char* key;   ///< config key path, e.g. "traffic.density"
-  const char* help;  ///< what one value means
-};
-
-/// --density, --cars, --cracks, --false-cracks and --detector, in that order (a sweep's axis order).
-const std::vector<SettingFlag>& settingFlags();
-
 /// The overrides of the run-wide flags: --seed (if `seed` is not empty), --bridge-edges (a comma
 /// list, if not empty), --traci and --gui (both select the TraCI backend; --gui also sumo-gui).
 std::vector<config::Override> runOverrides(const std::string& seed, const std::string& bridgeEdges, bool traci,
                                            bool gui);
-
-/// The SUMO net of a run: `flagValue` (--net) if given, else the config's `net`, else the shipped
-/// bridge; core::Error("--net", ...) if that file cannot be read.
-std::string resolveNet(const std::string& flagValue, const config::Settings& settings);
 
 }  // namespace shm::apps

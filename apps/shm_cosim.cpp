@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "dist/communicator.hpp"
 #include "experiment/inspection_run.hpp"
+#include "experiment/run_spec.hpp"
 #include "experiment/run_sweep.hpp"
 #include "experiment/sweep.hpp"
 #include "rl/seeds.hpp"
@@ -29,14 +30,14 @@ int main(int argc, char** argv) {
   return apps::guard("shm_cosim", [&] {
     CLI::App app{"shm_cosim: UAV bridge-deck inspection under live SUMO traffic (SHM-Traffic)"};
     app.set_version_flag("--version", "shm_cosim " SHM_VERSION);
-    std::map<std::string, std::string> swept;  // flag -> its value list, for settingFlags()
+    std::map<std::string, std::string> swept;  // flag -> its value list, for the run spec's settings
     std::string net, policy = "ppo", configPath, bridgeEdges, out = "out", split, reference = "lawnmower";
     std::uint64_t seed = 0;
     experiment::SweepPlan plan;
     bool traci = false, gui = false, quiet = false;
-    app.add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
-    for (const apps::SettingFlag& f : apps::settingFlags())
-      app.add_option(f.flag, swept[f.flag], std::string(f.help) + "; a comma list sweeps");
+    app.add_option("--net", net, "SUMO network (.net.xml); default: the shipped bridge, " + experiment::shippedNet());
+    for (const experiment::RunSetting& f : experiment::runSettings())
+      app.add_option(f.flag, swept[f.flag], experiment::helpText(f) + "; a comma list sweeps");
     app.add_option("--policy", policy, experiment::policyNames("|") + ", or a comma list (default ppo: the shipped policy)");
     app.add_option("--reference", reference,
                    "the policy the others are paired against, episode by episode (default lawnmower; it must be "
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
     const bool seeded = app.count("--seed") || app.count("--split");
     const std::vector<config::Override> base = apps::runOverrides(seeded ? std::to_string(seed) : "", bridgeEdges, traci, gui);
     std::vector<experiment::Axis> axes;
-    for (const apps::SettingFlag& f : apps::settingFlags()) {
+    for (const experiment::RunSetting& f : experiment::runSettings()) {
       if (!app.count(f.flag)) continue;
       axes.push_back({f.key, f.flag, experiment::splitList(swept[f.flag])});
       if (axes.back().values.empty()) throw core::Error(f.flag, "needs at least one value");
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
       o.insert(o.end(), cell.begin(), cell.end());
       plan.settings.push_back(experiment::loadSettings(configPath, o));
     }
-    plan.net = apps::resolveNet(net, plan.settings.front());
+    plan.net = experiment::resolveNet(net, plan.settings.front(), "--net");
     if (!plan.record.empty() && std::filesystem::path(plan.record).extension() != ".mp4")
       throw core::Error("--record", "'" + plan.record + "' must end in .mp4");
     plan.progress = !quiet;

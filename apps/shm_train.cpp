@@ -29,6 +29,7 @@
 #include "detect/detector.hpp"
 #include "dist/communicator.hpp"
 #include "dist/training_group.hpp"
+#include "experiment/run_spec.hpp"
 #include "experiment/training_run.hpp"
 
 #include "cli.hpp"
@@ -61,14 +62,14 @@ void addRunFlags(CLI::App& app, experiment::TrainingArgs& a) {
   app.add_option("--config", a.config, "YAML config (default: built-in paper defaults, see configs/default.yaml)");
   app.add_option("--steps", a.steps, "environment steps to train (rounded up to whole rollouts of ppo.buffer)");
   app.add_option("--seed", a.seed, "master seed (default: config seed); evaluation episodes use their own seeds");
-  app.add_option("--net", a.net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
-  app.add_option("--density", a.density, "traffic density none|low|medium|high|jam");
-  app.add_option("--cars", a.cars, "keep exactly N vehicles on the deck (paper: 2)");
-  app.add_option("--cracks", a.cracks, "real cracks per episode");
-  app.add_option("--false-cracks", a.false_cracks, "false cracks per episode");
-  app.add_option("--detector", a.detector,
-                 "canny|cnn (canny is the fast one for training), or a list, e.g. canny,canny,cnn: an env per entry, "
-                 "each episode in one");
+  app.add_option("--net", a.net, "SUMO network (.net.xml); default: the shipped bridge, " + experiment::shippedNet());
+  for (const experiment::RunSetting& s : experiment::runSettings()) {
+    const bool detector = &s == experiment::findRunSetting("--detector");
+    app.add_option(s.flag, detector ? a.detector : a.settings[s.flag],
+                   experiment::helpText(s) + (detector ? "; or a list, e.g. canny,canny,cnn: an env per entry, each "
+                                                         "episode in one (canny is the fast one for training)"
+                                                       : ""));
+  }
   app.add_option("--traffic", a.traffic, "recorded (default) | per-episode | continuing, see --help text above");
   app.add_option("--traffic-record", a.record, "simulated seconds of traffic recorded for --traffic recorded (default 3600)");
   app.add_option("--mix", a.mix, "train on a traffic mix, one recording each, e.g. none,low,high,jam,high+i4,c2 (cN: N cars, +iN: N incidents)");
@@ -124,14 +125,15 @@ int main(int argc, char** argv) {
   experiment::TrainingArgs args;
   addRunFlags(app, args);
   experiment::RunPlace place;
-  std::string stopAfter, checkpointSeconds = "300";
+  std::string stopAfter, checkpointSeconds = core::significant(rl::TrainOptions{}.checkpoint_every_s, 6);
   bool quiet = false;
   app.add_option("--out", place.out, "output directory (learning_curve.csv, eval.csv, checkpoint.shmnn, policy.shmnn)");
   app.add_option("--resume", place.resume, "continue the run in DIR from its checkpoint, with its stored settings");
   app.add_option("--stop-after", stopAfter,
                  "stop with a checkpoint once this invocation has trained this many steps (continue with --resume)");
   app.add_option("--checkpoint-every-s", checkpointSeconds,
-                 "wall-clock seconds between checkpoints, 0 = none by time (default 300; not stored with the run)");
+                 "wall-clock seconds between checkpoints, 0 = none by time (default " + checkpointSeconds +
+                     "; not stored with the run)");
   app.add_flag("--quiet", quiet, "no progress lines");
   if (auto code = apps::parse(app, argc, argv, "shm_train")) return *code;
   quiet = quiet || !root;

@@ -7,7 +7,9 @@
 
 #include "core/error.hpp"
 #include "dist/communicator.hpp"
+#include "core/number_text.hpp"
 #include "experiment/inspection_run.hpp"
+#include "experiment/run_spec.hpp"
 #include "experiment/twin_campaign.hpp"
 #include "experiment/twin_report.hpp"
 #include "twin/run_folder.hpp"
@@ -53,18 +55,23 @@ int main(int argc, char** argv) {
     campaign->add_option("--interval-days", plan.interval_days, "days between surveys")->required()->check(CLI::Range(1, 36525));
     campaign->add_option("--out", out, "output directory (survey runs, tracking.json, truth.json)")->required();
     campaign->add_option("--start", start, "date of the first survey, YYYY-MM-DD (default 2026-01-05)");
-    campaign->add_option("--net", net, "SUMO network (.net.xml); default: the shipped 800 m x 600 m bridge");
-    for (const apps::SettingFlag& f : apps::settingFlags()) campaign->add_option(f.flag, values[f.flag], f.help);
+    campaign->add_option("--net", net, "SUMO network (.net.xml); default: the shipped bridge, " + experiment::shippedNet());
+    for (const experiment::RunSetting& f : experiment::runSettings())
+      campaign->add_option(f.flag, values[f.flag], experiment::helpText(f));
     campaign->add_option("--policy", policy, experiment::policyNames("|") + " (default lawnmower)");
     campaign->add_option("--model", model, "PPO policy file for --policy ppo (default: the shipped policy)");
     campaign->add_option("--seed", seed, "master seed of the campaign (default: config seed)")->check(apps::kNonNegativeInteger);
     campaign->add_option("--config", configPath, "YAML config (default: built-in paper defaults)")->check(apps::kNotADirectory);
     campaign->add_option("--bridge-edges", bridgeEdges, "comma list of the net's bridge edge ids");
     // Growth flags set config keys of the twin section (configs/default.yaml), checked by its rules.
-    const std::vector<std::array<const char*, 3>> growthFlags = {
-        {"--width-rate", "twin.width_rate_per_year", "median width growth rate of a crack, 1/year (default 0.5)"},
-        {"--length-rate", "twin.length_rate_per_year", "median length growth rate, 1/year (default 0.15)"},
-        {"--new-cracks-per-year", "twin.new_cracks_per_year", "new cracks on the deck per year (default 2)"}};
+    const twin::GrowthLaw law;
+    const std::vector<std::array<std::string, 3>> growthFlags = {
+        {"--width-rate", "twin.width_rate_per_year",
+         "median width growth rate of a crack, 1/year (default " + core::significant(law.width_rate_per_year, 3) + ")"},
+        {"--length-rate", "twin.length_rate_per_year",
+         "median length growth rate, 1/year (default " + core::significant(law.length_rate_per_year, 3) + ")"},
+        {"--new-cracks-per-year", "twin.new_cracks_per_year",
+         "new cracks on the deck per year (default " + core::significant(law.new_cracks_per_year, 3) + ")"}};
     for (const auto& [flag, key, help] : growthFlags) campaign->add_option(flag, values[flag], help);
 
     CLI::App* ingest = app.add_subcommand("ingest", "add a finished survey run (a one-cell shm_cosim --out folder)");
@@ -86,7 +93,7 @@ int main(int argc, char** argv) {
       if (comm.size() > 1) throw core::Error("campaign", "runs on one process: its surveys follow one another");
       std::vector<config::Override> o = apps::runOverrides(campaign->count("--seed") ? std::to_string(seed) : "", bridgeEdges,
                                                            false, false);
-      for (const apps::SettingFlag& f : apps::settingFlags()) {
+      for (const experiment::RunSetting& f : experiment::runSettings()) {
         if (!campaign->count(f.flag)) continue;
         if (values[f.flag].find(',') != std::string::npos)
           throw core::Error(f.flag, "'" + values[f.flag] + "': a campaign flies one setting, not a list");
@@ -95,7 +102,7 @@ int main(int argc, char** argv) {
       for (const auto& [flag, key, help] : growthFlags)
         if (campaign->count(flag)) o.push_back({key, values[flag], flag});
       plan.settings = experiment::loadSettings(configPath, o);
-      plan.net = apps::resolveNet(net, plan.settings);
+      plan.net = experiment::resolveNet(net, plan.settings, "--net");
       plan.policy = experiment::parsePolicy(policy);
       plan.model = model;
       plan.start_date = start;

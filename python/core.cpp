@@ -9,7 +9,9 @@
 #include "core/quote.hpp"
 #include "detect/detector.hpp"
 #include "experiment/env_factory.hpp"
-#include "experiment/training_folder.hpp"
+#include "experiment/inspection_run.hpp"
+#include "experiment/run_spec.hpp"
+#include "experiment/training_run.hpp"
 #include "rl/policy.hpp"
 #include "rl/policy_file.hpp"
 #include "rl/trainer.hpp"
@@ -19,6 +21,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <stdexcept>
@@ -27,9 +30,6 @@ namespace py = pybind11;
 using namespace shm;
 
 namespace {
-
-const char* kShippedPolicy = SHM_SOURCE_DIR "/models/ppo_bridge.shmnn";
-const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
 
 // A float vector handed to numpy without a copy: the array keeps the moved Eigen buffer alive.
 py::array_t<float> toNumpy(rl::Observation&& v) {
@@ -45,15 +45,12 @@ py::array_t<std::int8_t> maskArray(const rl::ActionMask& mask) {
   return a;
 }
 
-// Settings from a YAML file (empty: defaults) and "key=value" overrides, each named in errors.
-experiment::Settings settingsOf(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
-  std::vector<config::Override> o;
-  for (const auto& [k, v] : kv) o.push_back({k, v, core::clipped(k) + "="});
-  return experiment::loadSettings(config, o);
-}
+// Keyword arguments as (keyword, YAML value text): run-spec keywords and config keys with "__".
+using Keywords = std::vector<std::pair<std::string, std::string>>;
 
-std::string netOf(const std::string& net, const experiment::Settings& s) {
-  return !net.empty() ? net : !s.net.empty() ? s.net : kDefaultNet;
+// Settings from a YAML file (empty: defaults) and keyword arguments, each named in errors.
+experiment::Settings settingsOf(const std::string& config, const Keywords& kv) {
+  return experiment::loadSettings(config, experiment::keywordOverrides(kv));
 }
 
 py::dict metricsDict(const env::EpisodeMetrics& m) {
@@ -81,10 +78,10 @@ py::dict metricsDict(const env::EpisodeMetrics& m) {
 // One inspection env built as the apps build theirs (experiment::makeEnv).
 class CoreEnv {
 public:
-  CoreEnv(const std::string& net, const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv,
+  CoreEnv(const std::string& net, const std::string& config, const Keywords& kv,
           const std::string& traffic_mode, std::uint64_t traffic_seed) {
     settings_ = settingsOf(config, kv);
-    net_ = netOf(net, settings_);
+    net_ = experiment::resolveNet(net, settings_, "net");
     experiment::EnvOptions opts;
     opts.traffic = experiment::parseTrafficMode(traffic_mode);
     opts.traffic_seed = traffic_seed;
@@ -195,7 +192,7 @@ class CorePolicy {
 public:
   CorePolicy(const std::string& path, int obs_size, int num_actions, const std::vector<int>& hidden, bool greedy,
              std::uint64_t seed)
-      : policy_(rl::loadPolicy(path.empty() ? kShippedPolicy : path, obs_size, num_actions, hidden), greedy),
+      : policy_(rl::loadPolicy(path.empty() ? experiment::shippedPolicy() : path, obs_size, num_actions, hidden), greedy),
         rng_(seed) {}
 
   int act(py::array_t<float, py::array::c_style | py::array::forcecast> obs,
@@ -214,21 +211,38 @@ private:
   core::Rng rng_;
 };
 
-py::dict train(const std::string& net, const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv,
-               std::int64_t steps, const std::string& out_dir, const std::string& traffic_mode, int eval_episodes,
-               bool resume, const std::function<bool(py::dict)>& callback) {
-  const experiment::Settings settings = settingsOf(config, kv);
-  experiment::EnvOptions opts;
-  opts.traffic = experiment::parseTrafficMode(traffic_mode);
-  opts.traffic_seed = settings.seed;
-  rl::TrainOptions t;
-  t.steps = steps;
-  t.seed = settings.seed;
-  t.out_dir = out_dir;
-  t.resume = resume;
-  t.eval_episodes = eval_episodes;
-  t.info_columns = {"completion_time_s", "episode_reward"};
-  t.eval_max_steps = long(settings.env.max_steps) + 1;
+// shm_train's arguments for the keyword arguments: run-spec settings as its flags, the seed as
+// --seed, every other config key as --set KEY=VALUE, so a run from Python follows shm_train's rules.
+experiment::TrainingArgs trainingArgs(const std::string& net, const std::string& config, const Keywords& kv,
+                                      std::int64_t steps, const std::string& traffic_mode, int eval_episodes) {
+  experiment::TrainingArgs a;
+  a.net = net;
+  a.config = config;
+  a.steps = std::to_string(steps);
+  a.traffic = traffic_mode;
+  a.eval_episodes = std::to_string(eval_episodes);
+  const experiment::RunSetting* detector = experiment::findRunSetting("--detector");
+  for (const config::Override& o : experiment::keywordOverrides(kv)) {
+    const auto& spec = experiment::runSettings();
+    const auto s = std::find_if(spec.begin(), spec.end(), [&](const experiment::RunSetting& x) { return o.key == x.key; });
+    if (o.key == "seed")
+      a.seed = o.value;
+    else if (s == spec.end())
+      a.set.push_back(o.key + "=" + o.value);
+    else if (&*s == detector)
+      a.detector = o.value;
+    else
+      a.settings[s->flag] = o.value;
+  }
+  return a;
+}
+
+py::dict train(const std::string& net, const std::string& config, const Keywords& kv, std::int64_t steps,
+               const std::string& out_dir, const std::string& traffic_mode, int eval_episodes, bool resume,
+               const std::function<bool(py::dict)>& callback) {
+  experiment::RunPlace place{resume ? "" : out_dir, resume ? out_dir : "", "out_dir", "out_dir"};
+  experiment::TrainingRun run(trainingArgs(net, config, kv, steps, traffic_mode, eval_episodes), place,
+                              rl::TrainOptions{}.checkpoint_every_s, 1, 0);
   rl::TrainCallback cb;
   if (callback)
     cb = [&](const rl::UpdateLog& log) {
@@ -246,11 +260,10 @@ py::dict train(const std::string& net, const std::string& config, const std::vec
   rl::TrainResult r;
   {
     py::gil_scoped_release release;
-    // The folder rule of shm_train: a user's folder is refused, a run's folder locked while in use.
-    experiment::TrainingFolder folder(out_dir, resume, "out_dir", true);
-    experiment::EnvBundle bundle = experiment::makeEnv(settings, netOf(net, settings), opts);
-    folder.open();
-    r = rl::train(*bundle.env, settings.ppo, t, cb);
+    // shm_train's run: a user's folder is refused, a run's folder locked while in use.
+    experiment::MixBundle mix = experiment::makeEnvMix(run.bridges(), run.envOptions());
+    run.store();
+    r = rl::train(*mix.env, run.settings().ppo, run.trainOptions(), cb);
   }
   py::dict d;
   d["steps"] = r.steps;
@@ -264,13 +277,13 @@ py::dict train(const std::string& net, const std::string& config, const std::vec
 }
 
 // Observation and action sizes of the env `config` and `kv` describe, without building it (no SUMO).
-std::pair<int, int> spaceSizes(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
+std::pair<int, int> spaceSizes(const std::string& config, const Keywords& kv) {
   const experiment::Settings s = settingsOf(config, kv);
   return {env::ObservationLayout{s.env.obs_window, s.env.obs_coarse}.size(), env::kNumActions};
 }
 
 // The traffic backend ("libsumo", "traci", "fcd", "none") `config` and `kv` select.
-std::string trafficBackend(const std::string& config, const std::vector<std::pair<std::string, std::string>>& kv) {
+std::string trafficBackend(const std::string& config, const Keywords& kv) {
   return config::toString(settingsOf(config, kv).traffic.backend);
 }
 
@@ -286,12 +299,25 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
-  m.attr("shipped_policy") = kShippedPolicy;
-  m.attr("default_net") = kDefaultNet;
+  m.attr("shipped_policy") = experiment::shippedPolicy();
+  m.attr("default_net") = experiment::shippedNet();
+  m.def("run_settings", [] {
+    py::list out;
+    for (const experiment::RunSetting& s : experiment::runSettings()) {
+      py::dict d;
+      d["keyword"] = s.keyword;
+      d["flag"] = s.flag;
+      d["key"] = s.key;
+      d["default"] = s.value(config::Settings{});
+      d["help"] = experiment::helpText(s);
+      out.append(d);
+    }
+    return out;
+  }, "The run spec: every run setting's keyword, flag, config key, default and help, as shm_cosim --help");
   m.def("set_image_threads", &detect::setImageThreads, py::arg("threads"),
         "Threads OpenCV may use per image (1 = one core per env, as shm_train uses)");
   py::class_<CoreEnv>(m, "CoreEnv")
-      .def(py::init<const std::string&, const std::string&, const std::vector<std::pair<std::string, std::string>>&,
+      .def(py::init<const std::string&, const std::string&, const Keywords&,
                     const std::string&, std::uint64_t>(),
            py::arg("net"), py::arg("config"), py::arg("overrides"), py::arg("traffic_mode"), py::arg("traffic_seed"))
       .def("reset", &CoreEnv::reset, py::arg("seed"))

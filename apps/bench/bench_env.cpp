@@ -23,6 +23,7 @@
 #include "detect/canny.hpp"
 #include "env/inspection_env.hpp"
 #include "env/lawnmower.hpp"
+#include "experiment/run_spec.hpp"
 #include "traffic/continuing.hpp"
 #include "traffic/run_ahead.hpp"
 #include "traffic/sumo/net_reader.hpp"
@@ -130,7 +131,7 @@ static bench::Register envSteps("env_steps", [](bench::Report& rep) {
   s.traffic.density = config::Density::High;
   s.cracks.count = 10;
   s.cracks.false_count = 0;  // expansion joints find no room on the 16 m strips of this deck (deck issue)
-  const std::string net = std::string(SHM_SOURCE_DIR) + "/sumo_scenarios/bridge/bridge.net.xml";
+  const std::string net = experiment::shippedNet();
   const auto dir = std::filesystem::temp_directory_path() / ("shm-bench-env-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string routes = (dir / "bridge.high.rou.xml").string();

@@ -7,6 +7,7 @@
 #include "bench.hpp"
 
 #include "core/number_text.hpp"
+#include "experiment/run_spec.hpp"
 #include "traffic/occupancy.hpp"
 #include "traffic/sumo/net_reader.hpp"
 #include "traffic/sumo/sumo_source.hpp"
@@ -114,7 +115,7 @@ CosimTiming cosim(bool traci, const config::TrafficConfig& cfg, const std::strin
 }
 
 static bench::Register traffic("traffic", [](bench::Report& rep) {
-  const std::string net = std::string(SHM_SOURCE_DIR) + "/sumo_scenarios/bridge/bridge.net.xml";
+  const std::string net = experiment::shippedNet();
   config::TrafficConfig cfg;
   cfg.density = config::Density::High;
   cfg.warmup_s = kWarmup;

@@ -23,11 +23,12 @@ import os
 import traceback
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from multiprocessing import shared_memory
+from typing import Any, Dict, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _core
-from .env import BridgeInspectionEnv, config_overrides, shown
+from .env import BridgeInspectionEnv, settings_keywords, shown
 from .spaces import HAVE_GYMNASIUM, Box, Discrete, gymnasium
 
 _Base = gymnasium.vector.VectorEnv if HAVE_GYMNASIUM else object
@@ -78,7 +79,7 @@ def _worker(index, kwargs, names, shapes, pipe):
         pipe.close()
 
 
-def needs_sumo(kwargs):
+def needs_sumo(kwargs: Dict[str, Any]) -> bool:
     """Whether the envs ``kwargs`` describe call SUMO (one simulation per process, not thread-safe)
     after they are made: per-episode traffic starts SUMO, or reads the net through it, at every
     reset; continuing live traffic steps it. Recorded traffic ran SUMO once, when the env was made."""
@@ -87,7 +88,7 @@ def needs_sumo(kwargs):
         return False
     if mode == "per-episode":
         return True
-    backend = _core.traffic_backend(kwargs.get("config") or "", config_overrides(**_env_settings(kwargs)))
+    backend = _core.traffic_backend(kwargs.get("config") or "", settings_keywords(**_env_settings(kwargs)))
     return backend not in ("none", "fcd")
 
 
@@ -104,7 +105,7 @@ class VectorEnv(_Base):
 
     metadata = {"autoreset_mode": "NextStep"}
 
-    def __init__(self, n, backend="auto", batch_size=None, **kwargs):
+    def __init__(self, n: int, backend: str = "auto", batch_size: Optional[int] = None, **kwargs: Any) -> None:
         self._closed = True
         self._started = False
         if int(n) < 1:
@@ -118,7 +119,7 @@ class VectorEnv(_Base):
             raise ValueError(f"backend={shown(backend)}: must be one of {', '.join(BACKENDS)}")
         self.num_envs = int(n)
         # Sizes (and the settings' validity) from the config alone: no SUMO in this process.
-        n_obs, n_act = _core.space_sizes(kwargs.get("config") or "", config_overrides(**_env_settings(kwargs)))
+        n_obs, n_act = _core.space_sizes(kwargs.get("config") or "", settings_keywords(**_env_settings(kwargs)))
         live = needs_sumo(kwargs)
         if backend == "threads" and live:
             raise ValueError(f"backend='threads': traffic_mode={shown(kwargs.get('traffic_mode', 'per-episode'))} "
@@ -270,7 +271,8 @@ class VectorEnv(_Base):
         return seed if isinstance(seed, (list, tuple)) else [None if seed is None else seed + i
                                                             for i in range(self.num_envs)]
 
-    def reset(self, seed=None, options=None):
+    def reset(self, seed: Union[None, int, Sequence[Optional[int]]] = None,
+              options: Optional[Dict[str, Any]] = None) -> Tuple[np.ndarray, Dict[str, Any]]:
         """Resets every sub-env: (observations (n, obs), batched info)."""
         self._live("reset", episode=False)
         infos = self._dispatch([("reset", s) for s in self._seeds(seed)])
@@ -278,7 +280,7 @@ class VectorEnv(_Base):
         self._ended[:] = False
         return self._obs.copy(), self._batched_infos(infos, np.arange(self.num_envs))
 
-    def step(self, actions):
+    def step(self, actions: Any) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Dict[str, Any]]:
         """One step of every sub-env: batched (obs, rewards, terminated, truncated, info)."""
         self._live("step")
         actions = np.asarray(actions)
@@ -293,7 +295,7 @@ class VectorEnv(_Base):
         """Next-step autoreset: a sub-env whose episode ended resets, its action ignored."""
         return ("reset", None) if self._ended[i] else ("step", int(action))
 
-    def async_reset(self, seed=None):
+    def async_reset(self, seed: Union[None, int, Sequence[Optional[int]]] = None) -> None:
         """Starts a reset of every sub-env (seeds as ``reset``) without waiting: ``recv()`` returns them."""
         self._live("async_reset", episode=False)
         if self._pending:
@@ -304,7 +306,7 @@ class VectorEnv(_Base):
         self._started = True
         self._ended[:] = False
 
-    def send(self, actions, env_ids):
+    def send(self, actions: Any, env_ids: Any) -> None:
         """Starts one step of each sub-env in ``env_ids`` with its action (next-step autoreset as
         ``step``) without waiting: ``recv()`` returns them."""
         self._live("send")
@@ -319,7 +321,7 @@ class VectorEnv(_Base):
                 raise RuntimeError(f"send: sub-env {i} has a call in flight: recv() it first")
             self._start(i, self._command(i, a))
 
-    def recv(self):
+    def recv(self) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Dict[str, Any]]:
         """The first ``batch_size`` sub-envs to finish their call (lowest id first when several have):
         (obs, rewards, terminated, truncated, info), each with one row per sub-env and
         ``info["env_id"]`` naming them."""
@@ -338,15 +340,18 @@ class VectorEnv(_Base):
         info["env_id"] = ids
         return self._obs[ids], self._rew[ids], self._term[ids], self._trunc[ids], info
 
-    def action_masks(self):
+    def action_masks(self) -> np.ndarray:
         """The current masks, (n, actions) int8."""
         self._live("action_masks")
         return self._mask.copy()
 
-    def close(self, **kwargs):
+    def close(self, **kwargs: Any) -> None:
+        """Ends every sub-env (and its worker); closing again does nothing."""
         if getattr(self, "_closed", True):
             return
         self._closed = True
+        if HAVE_GYMNASIUM:
+            super().close(**kwargs)
         if self.backend == "threads":
             if hasattr(self, "_pool"):
                 self._pool.shutdown(wait=True)

@@ -2,6 +2,7 @@
 // Crack detectors (Sec. III-B, Table III).
 
 #include <string>
+#include <vector>
 
 namespace shm::config {
 
@@ -47,5 +48,7 @@ struct DetectConfig {
 };
 
 const char* toString(DetectorKind k);
+/// Every detector's name, in DetectorKind order: the allowed values of detect.detector.
+const std::vector<std::string>& detectorNames();
 
 }  // namespace shm::config

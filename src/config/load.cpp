@@ -409,5 +409,7 @@ const char* toString(Density d) { return kDensities[size_t(d)].c_str(); }
 const char* toString(TrafficBackend b) { return kBackends[size_t(b)].c_str(); }
 const char* toString(RunAheadMode m) { return kRunAhead[size_t(m)].c_str(); }
 const char* toString(DetectorKind k) { return kDetectors[size_t(k)].c_str(); }
+const std::vector<std::string>& densityNames() { return kDensities; }
+const std::vector<std::string>& detectorNames() { return kDetectors; }
 
 }  // namespace shm::config

@@ -56,6 +56,8 @@ struct TrafficConfig {
 
 /// Lower-case name of a density, as on the command line.
 const char* toString(Density d);
+/// Every density's name, in Density order: the allowed values of traffic.density.
+const std::vector<std::string>& densityNames();
 const char* toString(TrafficBackend b);
 const char* toString(RunAheadMode m);
 

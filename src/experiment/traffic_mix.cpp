@@ -9,8 +9,6 @@
 namespace shm::experiment {
 namespace {
 
-const char* kDensityNames[] = {"none", "low", "medium", "high", "jam"};
-
 int count(const std::string& digits, const std::string& item) {
   char* end = nullptr;
   const long n = digits.empty() ? -1 : std::strtol(digits.c_str(), &end, 10);
@@ -32,12 +30,16 @@ std::vector<TrafficVariant> parseTrafficMix(const std::string& list) {
       v.incidents = count(item.substr(plus + 2), item);
     }
     bool known = false;
-    for (int d = 0; d < 5; ++d)
-      if (head == kDensityNames[d]) v.density = config::Density(d), known = true;
+    const std::vector<std::string>& densities = config::densityNames();
+    for (size_t d = 0; d < densities.size(); ++d)
+      if (head == densities[d]) v.density = config::Density(d), known = true;
     if (!known && head.size() > 1 && head[0] == 'c') v.fixed_count = count(head.substr(1), item), known = true;
-    if (!known)
-      throw core::Error("--mix", "'" + item + "' must be a density (none, low, medium, high, jam) or cN (N vehicles), "
+    if (!known) {
+      std::string names;
+      for (const std::string& d : densities) names += (names.empty() ? "" : ", ") + d;
+      throw core::Error("--mix", "'" + item + "' must be a density (" + names + ") or cN (N vehicles), "
                                              "optionally with +iN (N incidents), e.g. high+i4");
+    }
     if (v.fixed_count >= 0 && v.incidents > 0)
       throw core::Error("--mix", "'" + item + "': incidents need density flows, not a fixed count");
     out.push_back(v);

@@ -3,6 +3,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "experiment/run_spec.hpp"
 #include "experiment/sweep.hpp"
 #include "rl/seeds.hpp"
 
@@ -17,9 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kDefaultNet = SHM_SOURCE_DIR "/sumo_scenarios/bridge/bridge.net.xml";
-
-// The stored flags in train_args.txt order; a repeatable flag (--bridge, --set) has a list instead.
+// The stored flags in train_args.txt order; a repeatable flag (--bridge, --set) has a list instead,
+// and the entry without a flag stands for the run spec's settings, in the spec's order.
 struct Field {
   const char* flag;
   std::string TrainingArgs::*member;
@@ -31,10 +31,7 @@ const Field kFields[] = {
     {"--steps", &TrainingArgs::steps, false},
     {"--seed", &TrainingArgs::seed, false},
     {"--net", &TrainingArgs::net, true},
-    {"--density", &TrainingArgs::density, false},
-    {"--cars", &TrainingArgs::cars, false},
-    {"--cracks", &TrainingArgs::cracks, false},
-    {"--false-cracks", &TrainingArgs::false_cracks, false},
+    {nullptr, nullptr, false},
     {"--detector", &TrainingArgs::detector, false},
     {"--traffic", &TrainingArgs::traffic, false},
     {"--traffic-record", &TrainingArgs::record, false},
@@ -71,10 +68,9 @@ void writeArgsFile(const fs::path& path, const std::vector<std::string>& t) {
 std::vector<config::Override> overrides(const TrainingArgs& a) {
   std::vector<config::Override> o;
   if (!a.seed.empty()) o.push_back({"seed", std::to_string(parseCount(a.seed, "--seed", 0)), "--seed"});
-  if (!a.density.empty()) o.push_back({"traffic.density", a.density, "--density"});
-  if (!a.cars.empty()) o.push_back({"traffic.fixed_count", a.cars, "--cars"});
-  if (!a.cracks.empty()) o.push_back({"cracks.count", a.cracks, "--cracks"});
-  if (!a.false_cracks.empty()) o.push_back({"cracks.false_count", a.false_cracks, "--false-cracks"});
+  for (const RunSetting& s : runSettings())
+    if (const auto it = a.settings.find(s.flag); it != a.settings.end() && !it->second.empty())
+      o.push_back({s.key, it->second, s.flag});
   for (const std::string& kv : a.set) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) throw core::Error("--set", "'" + kv + "' must be KEY=VALUE");
@@ -94,7 +90,8 @@ std::vector<std::string> detectors(const std::string& list) {
 
 /// `o` with detect.detector set to `detector` (unless empty), where --detector would set it.
 std::vector<config::Override> withDetector(std::vector<config::Override> o, const std::string& detector) {
-  if (!detector.empty()) o.insert(o.begin(), {"detect.detector", detector, "--detector"});
+  const RunSetting& d = *findRunSetting("--detector");
+  if (!detector.empty()) o.insert(o.begin(), {d.key, detector, d.flag});
   return o;
 }
 
@@ -123,7 +120,10 @@ std::vector<std::string> TrainingArgs::tokens() const {
     return f.path && !v.empty() ? fs::absolute(v).lexically_normal().string() : v;
   };
   for (const Field& f : kFields) {
-    if (f.list)
+    if (!f.flag) {
+      for (const RunSetting& s : runSettings())
+        if (const auto it = settings.find(s.flag); it != settings.end()) put(s.flag, it->second);
+    } else if (f.list)
       for (const std::string& v : this->*f.list) put(f.flag, value(f, v));
     else
       put(f.flag, value(f, this->*f.member));
@@ -135,10 +135,14 @@ TrainingArgs TrainingArgs::fromTokens(const std::vector<std::string>& tokens, co
   TrainingArgs a;
   for (std::size_t i = 0; i < tokens.size(); i += 2) {
     const auto f = std::find_if(std::begin(kFields), std::end(kFields),
-                                [&](const Field& x) { return tokens[i] == x.flag; });
-    if (f == std::end(kFields) || i + 1 == tokens.size())
+                                [&](const Field& x) { return x.flag && tokens[i] == x.flag; });
+    const RunSetting* spec = findRunSetting(tokens[i]);
+    const bool stored = f != std::end(kFields) || (spec && tokens[i] == spec->flag);
+    if (!stored || i + 1 == tokens.size())
       throw core::Error("--resume", "bad '" + file + "': '" + tokens[i] + "' is not a stored flag with a value");
-    if (f->list)
+    if (f == std::end(kFields))
+      a.settings[tokens[i]] = tokens[i + 1];
+    else if (f->list)
       (a.*(f->list)).push_back(tokens[i + 1]);
     else
       a.*(f->member) = tokens[i + 1];
@@ -172,11 +176,11 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   const bool resume = !place.resume.empty();
   if (resume && !place.out.empty() &&
       fs::absolute(place.resume).lexically_normal() != fs::absolute(place.out).lexically_normal())
-    throw core::Error("--out", "'" + place.out + "' differs from --resume '" + place.resume +
-                                   "' (a resumed run stays in its directory)");
+    throw core::Error(place.out_name, "'" + place.out + "' differs from " + place.resume_name + " '" + place.resume +
+                                          "' (a resumed run stays in its directory)");
   dir_ = resume ? fs::path(place.resume) : fs::path(place.out);
-  if (dir_.empty()) throw core::Error("--out", "an output directory is required");
-  folder_.emplace(dir_, resume, resume ? "--resume" : "--out", rank == 0);
+  if (dir_.empty()) throw core::Error(place.out_name, "an output directory is required");
+  folder_.emplace(dir_, resume, resume ? place.resume_name : place.out_name, rank == 0);
   if (resume) {
     const std::vector<std::string> stored = readArgsFile(dir_ / kArgsFile);
     // Flags given with --resume must repeat the stored ones (the defaults of --traffic and
@@ -194,8 +198,7 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   if (!args_.config.empty()) core::checkInputFile(args_.config, "--config");
   const std::vector<std::string> kinds = detectors(args_.detector);
   settings_ = experiment::loadSettings(args_.config, withDetector(o, kinds.front()));
-  net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
-  core::checkInputFile(net_, "--net");
+  net_ = resolveNet(args_.net, settings_, "--net");
   bridges_.push_back({net_, perDetector(args_.config, {}, o, kinds)});
   for (const std::string& file : args_.bridges) {
     core::checkInputFile(file, "--bridge");

@@ -10,6 +10,7 @@
 #include "rl/trainer.hpp"
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +24,7 @@ struct TrainingArgs {
   std::string steps;             ///< environment steps to train, all ranks together
   std::string seed;              ///< master seed (empty: the config's)
   std::string net;               ///< SUMO net (empty: config, else the shipped bridge)
-  std::string density, cars, cracks, false_cracks;  ///< config overrides of the flags alike
+  std::map<std::string, std::string> settings;  ///< run-spec settings (run_spec.hpp) by flag, --detector aside
   std::string detector;          ///< detect.detector, or a comma list: one env per detector, episodes mixed
   std::string traffic = "recorded";  ///< recorded | per-episode | continuing
   std::string record = "3600";       ///< simulated seconds recorded for traffic "recorded"
@@ -44,6 +45,8 @@ struct TrainingArgs {
 struct RunPlace {
   std::string out;     ///< --out (a new run)
   std::string resume;  ///< --resume (an existing run; --out, if given, must name the same folder)
+  std::string out_name = "--out";        ///< what errors call `out` (Python: its argument's name)
+  std::string resume_name = "--resume";  ///< what errors call `resume`
 };
 
 class TrainingRun {

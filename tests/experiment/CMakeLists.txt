@@ -1,6 +1,7 @@
 shm_add_test(test_experiment SOURCES test_sweep.cpp test_traffic_run.cpp test_inspection_run.cpp test_plot.cpp test_run_sweep.cpp
           test_training_run.cpp test_settings.cpp test_traffic_mix.cpp test_env_factory.cpp
           test_report.cpp test_claims.cpp test_results_report.cpp test_twin_campaign.cpp test_twin_report.cpp test_paired.cpp
+          test_run_spec.cpp
   DEPS shm::experiment shm::deck)
 
 # The live sumo-gui view under a virtual X display; skipped (77) only where xvfb-run is missing.
