@@ -8,7 +8,7 @@ import unittest
 import numpy as np
 
 import shm_traffic
-from shm_traffic.env import config_overrides
+from shm_traffic.env import settings_keywords
 from small import SMALL
 
 
@@ -99,8 +99,8 @@ class EnvContract(unittest.TestCase):
         _, info = self.env.reset(seed=5)
         banned = np.flatnonzero(info["action_mask"] == 0)
         self.assertGreater(banned.size, 0)  # at the base corner two moves leave the deck
-        with self.assertRaises(ValueError):
-            self.env.step(int(banned[0]))
+        _, _, _, _, info = self.env.step(int(banned[0]))
+        self.assertEqual(info["refused"], 1.0)  # held its cell (rules.hpp: refuseAction)
         with self.assertRaises(ValueError):
             self.env.step(7)
 
@@ -137,10 +137,19 @@ class EnvArguments(unittest.TestCase):
             self.assertIn(key, str(e.exception))
             self.assertLess(len(str(e.exception)), 500)
 
-    def test_congestion_settings_are_config_keys(self):
-        kv = dict(config_overrides(density="jam", incidents=2))
-        self.assertEqual(kv["traffic.density"], "jam")
-        self.assertEqual(kv["traffic.incidents"], "2")
+    def test_the_run_spec_is_the_c_plus_plus_one(self):
+        spec = {s["keyword"]: s for s in shm_traffic._core.run_settings()}
+        self.assertEqual(spec["density"]["key"], "traffic.density")
+        self.assertEqual(spec["density"]["flag"], "--density")
+        self.assertEqual(spec["incidents"]["default"], "0")
+        self.assertIn("none|low|medium|high|jam", spec["density"]["help"])
+        self.assertEqual(settings_keywords(density="jam", incidents=2, cars=None), [("density", "jam"), ("incidents", "2")])
+
+    def test_a_near_miss_of_a_setting_is_named(self):
+        with self.assertRaisesRegex(ValueError, "did you mean 'density'"):
+            shm_traffic.BridgeInspectionEnv(densty="jam", **SMALL)
+        env = shm_traffic.BridgeInspectionEnv(density="jam", incidents=2, **SMALL)  # both reach the config
+        env.close()
 
     def test_settings_reach_the_env(self):
         env = shm_traffic.BridgeInspectionEnv(cracks=0, env__max_steps=2, traffic__backend="none", camera__frame_px=64)
@@ -186,7 +195,7 @@ class CallOrder(unittest.TestCase):
         env.close()
 
     def test_core_calls_before_reset(self):
-        core = shm_traffic._core.CoreEnv("", "", config_overrides(**SMALL), "per-episode", 1)
+        core = shm_traffic._core.CoreEnv("", "", settings_keywords(**SMALL), "per-episode", 1)
         for call in (core.action_mask, core.metrics, core.frame, lambda: core.step(0)):
             with self.assertRaisesRegex(RuntimeError, "before reset"):
                 call()

@@ -1,26 +1,47 @@
-"""The Gymnasium path: with a ``gymnasium`` importable (here the stand-in in fake_gymnasium/, put on
-PYTHONPATH by CMakeLists.txt) the env is a gymnasium.Env with gymnasium.spaces, seeded through
-Env.reset's np_random, registered for gymnasium.make with keyword arguments passed through, and
-VectorEnv is a gymnasium.vector.VectorEnv; without one (a subprocess where the import fails) the
-same names stand on the package's own spaces."""
+"""The Gymnasium path, against the real Gymnasium (../shared/vendor/python, put on PYTHONPATH by
+CMakeLists.txt, or a user's installed one): the env passes Gymnasium's own env checker, is a
+gymnasium.Env with gymnasium.spaces, seeded through Env.reset's np_random, registered for
+gymnasium.make with keyword arguments passed through, and VectorEnv is a gymnasium.vector.VectorEnv;
+without gymnasium (a subprocess where the import fails) the same names stand on the package's own
+spaces."""
 import os
 import subprocess
 import sys
 import unittest
+import warnings
 
 import numpy as np
 
 import gymnasium
+from gymnasium.utils.env_checker import check_env
 import shm_traffic
 from small import SMALL
 
-FAKE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "fake_gymnasium")
-
 
 class WithGymnasium(unittest.TestCase):
-    def test_the_stand_in_is_what_is_imported(self):
-        self.assertTrue(os.path.abspath(gymnasium.__file__).startswith(FAKE))
+    def test_the_real_gymnasium_is_what_is_imported(self):
         self.assertTrue(shm_traffic.HAVE_GYMNASIUM)
+        self.assertTrue(hasattr(gymnasium.utils, "env_checker"))
+
+    def test_gymnasiums_env_checker_passes(self):
+        # Made by gymnasium.make, so that the checker also remakes it in every render mode.
+        env = gymnasium.make("shm_traffic/BridgeInspection-v0", render_mode="rgb_array", **SMALL).unwrapped
+        with warnings.catch_warnings(record=True) as said:
+            warnings.simplefilter("always")
+            check_env(env)  # raises on a broken contract; steps with unmasked samples of the space
+        self.assertEqual([str(w.message) for w in said], [])
+        env.close()
+
+    def test_an_action_outside_the_mask_holds_the_cell(self):
+        env = shm_traffic.BridgeInspectionEnv(**SMALL)
+        _, info = env.reset(seed=5)
+        banned = int(np.flatnonzero(info["action_mask"] == 0)[0])
+        before = env.metrics()["completion_time_s"]
+        _, reward, term, trunc, info = env.step(banned)
+        self.assertEqual(info["refused"], 1.0)
+        self.assertEqual(reward, -1.0)  # r_m: a refused action never waits cheaper than a pause
+        self.assertGreater(env.metrics()["completion_time_s"], before)
+        env.close()
 
     def test_env_is_a_gymnasium_env_with_gymnasium_spaces(self):
         env = shm_traffic.BridgeInspectionEnv(**SMALL)
@@ -81,9 +102,8 @@ class WithoutGymnasium(unittest.TestCase):
                 "assert obs in env.observation_space and info['action_mask'].dtype == np.int8\n"
                 "np.testing.assert_array_equal(env.reset(seed=3)[0], obs)\n"
                 "print('ok')\n")
-        path = os.pathsep.join(p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != FAKE)
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                             env=dict(os.environ, PYTHONPATH=path), cwd=os.path.dirname(FAKE))
+                             cwd=os.path.dirname(os.path.abspath(__file__)))
         self.assertEqual(out.returncode, 0, out.stderr)
         self.assertEqual(out.stdout.strip(), "ok")
 

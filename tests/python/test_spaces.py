@@ -1,9 +1,11 @@
 """The spaces the env uses without gymnasium: the interface Gymnasium's Box and Discrete have."""
+import sys
 import unittest
 
 import numpy as np
 
-from shm_traffic import spaces
+sys.modules["gymnasium"] = None  # as on a machine without it: `import gymnasium` fails
+from shm_traffic import spaces  # noqa: E402
 
 
 class Spaces(unittest.TestCase):
