@@ -6,7 +6,8 @@ SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 PACKAGES=(build-essential cmake sumo sumo-tools libeigen3-dev libopencv-dev libyaml-cpp-dev catch2
           libcli11-dev nlohmann-json3-dev python3-matplotlib libopenmpi-dev openmpi-bin
-          pybind11-dev python3-dev python3-numpy python3-torch libproj-dev gdal-bin libsqlite3-dev)
+          pybind11-dev python3-dev python3-numpy python3-torch python3-cloudpickle python3-typing-extensions
+          libproj-dev gdal-bin libsqlite3-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
