@@ -22,7 +22,7 @@ TEST_CASE("every run setting has one flag, one keyword and a key the config load
       return k;
     }());
     // Its default, given back as an override of its key, loads and changes nothing.
-    const Settings loaded = loadSettings("", {{s.key, s.value(defaults), s.flag}});
+    const Settings loaded = experiment::loadSettings("", {{s.key, s.value(defaults), s.flag}});
     CHECK(s.value(loaded) == s.value(defaults));
     CHECK(findRunSetting(s.flag) == &s);
     CHECK(findRunSetting(s.keyword) == &s);
@@ -43,12 +43,12 @@ TEST_CASE("Python keywords become config overrides named by their keyword", "[ex
   CHECK((o[0].key == "traffic.density" && o[0].value == "jam" && o[0].flag == "density="));
   CHECK(o[1].key == "env.max_steps");
   CHECK(o[2].key == "seed");
-  const Settings s = loadSettings("", o);
+  const Settings s = experiment::loadSettings("", o);
   CHECK(s.traffic.density == config::Density::Jam);
   CHECK(s.env.max_steps == 50);
   CHECK(s.seed == 7);
   CHECK_THROWS_WITH(keywordOverrides({{"densty", "jam"}}), Catch::Contains("did you mean 'density'"));
-  CHECK_THROWS_WITH(loadSettings("", keywordOverrides({{"density", "rush"}})),
+  CHECK_THROWS_WITH(experiment::loadSettings("", keywordOverrides({{"density", "rush"}})),
                     Catch::Contains("traffic.density") && Catch::Contains("rush"));
 }
 
