@@ -2,11 +2,13 @@
 
 #include "core/error.hpp"
 #include "core/number_text.hpp"
+#include "config/traffic.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace shm::experiment {
 namespace {
@@ -226,6 +228,83 @@ std::vector<json> CongestionCells::ordered() const {
   for (const Setting& s : settings_)
     for (const auto& [policy, run] : cells_.at(s)) out.push_back(run);
   return out;
+}
+
+std::vector<std::string> liveDensities(const std::vector<json>& runs) {
+  std::vector<std::string> out;
+  for (int d = 0; d <= int(config::Density::Jam); ++d) {
+    const std::string name = config::toString(config::Density(d));
+    if (std::any_of(runs.begin(), runs.end(), [&](const json& r) { return whole(r, "cars") < 0 && text(r, "density") == name; }))
+      out.push_back(name);
+  }
+  return out;
+}
+
+std::string headlineTables(const std::vector<json>& runs, const ReportCells& cells, const CongestionCells& congestion) {
+  const std::vector<std::string> densities = liveDensities(runs);
+  if (densities.empty()) return "";
+  std::set<std::string> detectors, policies;
+  for (const json& r : runs) {
+    detectors.insert(text(r, "detector"));
+    policies.insert(text(r, "policy"));
+  }
+  std::vector<const json*> rows;
+  for (const std::string& d : detectors)
+    for (const std::string& p : policies)
+      if (const json* c = cells.find({densities.back(), -1, kTableCracks, 0, d, p})) rows.push_back(c);
+  if (rows.empty()) return "";
+  double fewest = figure(*rows[0], "mean_vehicles_on_deck"), most = fewest;
+  for (const json* r : rows) {
+    fewest = std::min(fewest, figure(*r, "mean_vehicles_on_deck"));
+    most = std::max(most, figure(*r, "mean_vehicles_on_deck"));
+  }
+  const std::string net = text(*rows[0], "net");
+  std::vector<std::string> lines = {
+      "Surveys of `" + net.substr(net.find_last_of('/') + 1) + "` at " + densities.back() + " traffic density (" +
+          fixed(fewest, 0) + "-" + fixed(most, 0) + " vehicles on the deck), " + std::to_string(kTableCracks) +
+          " real cracks, no false cracks, master seed " + std::to_string(rows[0]->at("seed").get<std::uint64_t>()) +
+          "; per-episode means ± the half-width of their 95 % interval:",
+      "",
+      "| detector | policy | episodes | completion time s | reward | cracks found / real | false detections | pauses | skips |",
+      "|---|---|---|---|---|---|---|---|---|"};
+  for (const json* r : rows)
+    lines.push_back("| " + text(*r, "detector") + " | " + text(*r, "policy") + " | " + std::to_string(whole(*r, "episodes")) +
+                    " | " + plusMinus(*r, "mean_completion_time_s") + " | " + plusMinus(*r, "mean_reward") + " | " +
+                    detectedOfTotal(*r) + " | " + plusMinus(*r, "false_detections") + " | " + plusMinus(*r, "pauses") +
+                    " | " + plusMinus(*r, "skips") + " |");
+  const std::vector<json> jams = congestion.ordered();
+  if (!jams.empty()) {
+    // Each value as it first appears over the cells, in table order.
+    auto firsts = [&](const char* key) {
+      std::vector<std::string> out;
+      for (const json& r : jams) {
+        const std::string v = r.at(key).is_string() ? r.at(key).get<std::string>() : r.at(key).dump();
+        if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+      }
+      return out;
+    };
+    auto joined = [](const std::vector<std::string>& vs, const std::string& sep) {
+      std::string out;
+      for (const std::string& v : vs) out += (out.empty() ? "" : sep) + v;
+      return out;
+    };
+    const std::vector<std::string> order = firsts("policy");
+    std::string rule = "|---|---|";
+    for (size_t i = 0; i < order.size(); ++i) rule += "---|";
+    lines.insert(lines.end(), {"", "Standing traffic, completion time s by policy (cracks " + joined(firsts("cracks"), ", ") +
+                                       "; detector " + joined(firsts("detector"), ", ") + "; episodes " +
+                                       joined(firsts("episodes"), ", ") + "):",
+                               "", "| density | incidents | " + joined(order, " | ") + " |", rule});
+    for (const CongestionCells::Setting& s : congestion.settings()) {
+      std::string line = "| " + s.first + " | " + std::to_string(s.second) + " | ";
+      for (size_t i = 0; i < order.size(); ++i) {
+        const json* c = congestion.find(s, order[i]);
+        line += (i ? " | " : "") + (c ? plusMinus(*c, "mean_completion_time_s") : std::string("-"));
+      }
+      lines.push_back(line + " |");
+    }
+  }
+  return joinLines(lines);
 }
 
 std::string congestionTable(const CongestionCells& cells) {

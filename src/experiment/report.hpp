@@ -80,6 +80,15 @@ const std::vector<std::string>& congestionPolicies();
 /// The congestion table; "" without cells.
 std::string congestionTable(const CongestionCells& cells);
 
+/// The densities of the live-traffic cells (cars < 0) among `runs`, in config::Density order.
+std::vector<std::string> liveDensities(const std::vector<nlohmann::json>& runs);
+
+/// README.md's headline tables: every policy and detector of the table cells at the densest live
+/// traffic (no false cracks, the tables' real cracks), then the congestion cells' completion times by
+/// policy; "" without live-traffic cells.
+std::string headlineTables(const std::vector<nlohmann::json>& runs, const ReportCells& cells,
+                           const CongestionCells& congestion);
+
 /// Why real cracks were missed in the Tables IV/V cells (fixed cars, PPO): the mean count per
 /// reason per survey, which add up to the cracks not found; "" without such cells.
 std::string missReasonsTable(const ReportCells& cells);

@@ -6,6 +6,10 @@ shm_add_test(test_shm_train SOURCES test_shm_train.cpp DEPS nlohmann_json::nlohm
 target_compile_definitions(test_shm_train PRIVATE SHM_TRAIN="$<TARGET_FILE:shm_train>")
 add_dependencies(test_shm_train shm_train)
 
+shm_add_test(test_shm_report SOURCES test_shm_report.cpp DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_shm_report PRIVATE SHM_COSIM="$<TARGET_FILE:shm_cosim>" SHM_REPORT="$<TARGET_FILE:shm_report>")
+add_dependencies(test_shm_report shm_cosim shm_report)
+
 shm_add_test(test_cli SOURCES test_cli.cpp DEPS shm_apps_cli shm::core)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 

@@ -4,6 +4,7 @@
 #include "experiment/report.hpp"
 
 #include <string>
+#include <vector>
 
 using nlohmann::json;
 namespace ex = shm::experiment;
@@ -83,6 +84,30 @@ TEST_CASE("congestion table: jam after the free-flow levels, time against the la
   CHECK(m < p);
   CHECK(p != std::string::npos);
   CHECK(ex::congestionTable(ex::CongestionCells({})).empty());
+}
+
+TEST_CASE("headline tables: every policy and detector at the densest live traffic, congestion by policy", "[experiment]") {
+  std::vector<json> runs = {cell("low", -1, 0, "canny", "ppo", 190), cell("high", -1, 0, "cnn", "ppo", 201),
+                            cell("high", -1, 0, "canny", "lawnmower", 205), cell("high", -1, 1, "canny", "ppo", 400),
+                            cell("cars", 2, 0, "canny", "ppo", 188)};
+  for (json& r : runs) r["net"] = "/nets/bridge.net.xml", r["seed"] = 1001;
+  runs[2]["mean_vehicles_on_deck"] = 30.2;
+  json jam = cell("jam", -1, 0, "canny", "lawnmower", 1000), jamPpo = cell("jam", -1, 0, "canny", "ppo", 810);
+  jamPpo["incidents"] = 2;
+  const std::string t = ex::headlineTables(runs, ex::ReportCells(runs), ex::CongestionCells({jamPpo, jam}));
+  CHECK(t.starts_with("Surveys of `bridge.net.xml` at high traffic density (12-30 vehicles on the deck), 10 real cracks, "
+                      "no false cracks, master seed 1001;"));
+  const size_t lawnmower = t.find("| canny | lawnmower | 5 | 205.0 ± 0.0 | 300.0 ± 4.0 | 9.2 / 10 | 1.4 ± 0.5 | 3.0 ± 1.0 | 0.0 ± 0.0 |"),
+               cnn = t.find("| cnn | ppo | 5 | 201.0"), congestion = t.find("| density | incidents | lawnmower | ppo |\n|---|---|---|---|");
+  CHECK(lawnmower < cnn);
+  CHECK(cnn < congestion);
+  CHECK(congestion != std::string::npos);
+  CHECK(t.find("400.0") == std::string::npos);  // a false crack cell
+  CHECK(t.find("190.0") == std::string::npos);  // a lighter density
+  CHECK(t.find("| jam | 0 | 1000.0 ± 0.0 | - |\n| jam | 2 | - | 810.0 ± 0.0 |") != std::string::npos);
+  CHECK(ex::liveDensities(runs) == std::vector<std::string>{"low", "high"});
+  const std::vector<json> fixedOnly = {runs.back()};
+  CHECK(ex::headlineTables(fixedOnly, ex::ReportCells(fixedOnly), ex::CongestionCells({})).empty());
 }
 
 TEST_CASE("miss reasons table: the fixed-count PPO cells, one column per reason", "[experiment]") {

@@ -71,6 +71,30 @@ TEST_CASE("a summary with a figure or setting missing or mistyped fails, naming 
   fs::remove_all(dir);
 }
 
+TEST_CASE("report facts: the densities in table order with the flows of the settings, seeds, episodes per policy",
+          "[experiment]") {
+  ex::ReportInputs in;
+  in.settings.traffic.flow_per_lane_vph = {0.0, 250.0, 800.0, 1700.0, 950.0};
+  in.settings.traffic.incident_min_s = 30.0;
+  for (const char* density : {"high", "none", "low"})
+    for (const char* policy : {"ppo", "random"})
+      in.cells.push_back({{"density", density}, {"cars", -1}, {"false_cracks", 0}, {"detector", "canny"}, {"policy", policy},
+                          {"episodes", policy[0] == 'r' ? 3 : 10}, {"net", "a.net.xml"}, {"seed", 1001}});
+  in.congestion.push_back({{"density", "jam"}, {"cars", -1}, {"seed", 7}});
+  in.deck = ex::ReportDeck{800.0, 600.0, {100.0, 8, 6}};
+  const nlohmann::json f = ex::reportFacts(in);
+  CHECK(f["densities"] == nlohmann::json{"none", "low", "high"});
+  CHECK(f["flow_per_lane_vph"] == nlohmann::json{{"none", 0.0}, {"low", 250.0}, {"high", 1700.0}, {"jam", 950.0}});
+  CHECK(f["incident_duration_s"] == nlohmann::json{{"min", 30.0}, {"max", 300.0}});
+  CHECK(f["seeds"] == nlohmann::json{7, 1001});
+  CHECK(f["episodes"] == nlohmann::json{{"ppo", {10}}, {"random", {3}}});
+  CHECK(f["table_cracks"] == 10);
+  CHECK(f["net"] == "a.net.xml");
+  CHECK(f["deck"]["cols"] == 8);
+  in.cells.back()["net"] = "b.net.xml";
+  CHECK_THROWS_WITH(ex::reportFacts(in), Catch::Contains("two nets, a.net.xml and b.net.xml"));
+}
+
 TEST_CASE("report inputs: a sweep's runs, JSON lines with notes skipped, errors naming the file", "[experiment]") {
   const fs::path dir = freshDir("inputs");
   write(dir / "summary.json", nlohmann::json{{"tool", "shm_cosim"}, {"runs", {cellRun(), cellRun()}}}.dump());
@@ -95,7 +119,8 @@ TEST_CASE("report: every table file and report.json with the cells and the claim
   ex::ReportInputs in;
   for (const char* det : {"canny", "cnn"})
     in.cells.push_back({{"density", "high"}, {"cars", 0}, {"cracks", 10}, {"false_cracks", 0}, {"detector", det},
-                        {"policy", "ppo"}, {"episodes", 2}, {"mean_completion_time_s", 100.0}, {"mean_reward", 50.0}});
+                        {"policy", "ppo"}, {"episodes", 2}, {"mean_completion_time_s", 100.0}, {"mean_reward", 50.0},
+                        {"net", "bridge.net.xml"}, {"seed", 1001}});
   ex::writeReport(in, dir / "report");
   for (const char* t : {"table3_detectors", "table4_canny_false_cracks_x_cars", "table5_cnn_false_cracks_x_cars",
                         "density_canny_false_cracks_x_density", "density_cnn_false_cracks_x_density", "policies_by_density",
@@ -106,6 +131,10 @@ TEST_CASE("report: every table file and report.json with the cells and the claim
   const nlohmann::json j = nlohmann::json::parse(read(dir / "report" / "report.json"));
   CHECK(j["cells"].size() == 2);
   CHECK(j["claims"][0]["verdict"] == "does not hold");  // equal times: no reduction
+  CHECK(j["facts"]["detectors"] == nlohmann::json{"canny", "cnn"});
+  CHECK(j["facts"]["fixed_cars"] == nlohmann::json{0});
+  CHECK(j["facts"]["densities"].empty());  // fixed-count cells only
+  CHECK_FALSE(j["facts"].contains("deck"));  // none given
   // A rerun replaces its own earlier report; a folder of other files is refused.
   ex::writeReport(in, dir / "report");
   write(dir / "other.txt", "x");
