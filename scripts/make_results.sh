@@ -135,12 +135,32 @@ while (( ${#running_name[@]} > 0 )); do finish_one; done
 # Tables and claims (shm_report, from the sweeps' summaries), then figures and README around them
 # into a staging folder, moved into $OUT file by file. The video's run repeats a table cell and the
 # congestion sweeps have a table of their own, so neither is among the table cells.
+# shm_report reads the sweeps' config for the facts it states (flows, incidents, the deck's grid).
 "$BUILD/apps/shm_report" --cells "$WORK"/runs/cars_* "$WORK"/runs/density_* --congestion "$WORK"/runs/congestion_* \
-  --detectors "$WORK/runs/detectors.jsonl" --bench "$WORK/runs/bench_detect.jsonl" --out "$WORK/report"
+  --detectors "$WORK/runs/detectors.jsonl" --bench "$WORK/runs/bench_detect.jsonl" $COSIM_FLAGS --out "$WORK/report"
 stage="$WORK/stage"
+mkdir -p "$stage/tables" "$stage/data/learning_curves"
+# data/: every episode (the video's run repeats a table cell), every run's summary, the learning curves, Table III's
+# figures, shm_report's report and claims; the commands for the README, with $WORK for the scratch folder.
+cp "$WORK"/report/tables/*.md "$stage/tables/"
+printf '%s\n' "$WORK"/runs/*/episodes.csv | grep -v '/video/' | LC_ALL=C sort | xargs awk 'FNR > 1 || NR == 1' \
+  > "$stage/data/episodes.csv"
+"$PY" -c 'import json, sys; json.dump({"runs": [r for p in sorted(sys.argv[1:]) for r in json.load(open(p))["runs"]]}, sys.stdout, indent=1)' \
+  "$WORK"/runs/*/summary.json > "$stage/data/runs.json"
+"$PY" -c 'import json, sys; json.dump(json.load(open(sys.argv[1]))["claims"], sys.stdout, indent=1)' "$WORK/report/report.json" \
+  > "$stage/data/claims.json"
+for curve in "$WORK"/runs/train_*/learning_curve.csv; do cp "$curve" "$stage/data/learning_curves/$(basename "$(dirname "$curve")").csv"; done
+cp "$WORK/runs/detectors.jsonl" "$WORK/runs/bench_detect.jsonl" "$WORK/report/report.json" "$stage/data/"
+[[ -f "$WORK/runs/video/episode.mp4" ]] && cp "$WORK/runs/video/episode.mp4" "$stage/"
+crack_map=$(compgen -G "$WORK/runs/video/*/crack_map/crack_map.png" | LC_ALL=C sort | head -n 1 || true)
+[[ -n "$crack_map" ]] && cp "$crack_map" "$stage/crack_map.png"
+awk -F'\t' '{print "# " $1; print $3}' "$WORK/runs/jobs.tsv" | sed -E "s|$WORK|\$WORK|g; s|$ROOT/||g; s/[[:space:]]+/ /g; s/ $//" \
+  > "$WORK/runs/commands.txt"
+machine="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1), $(getconf _NPROCESSORS_ONLN) cores, \
+$(awk '/^MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo) RAM, $(. /etc/os-release && echo "$PRETTY_NAME")"
 "$PY" "$ROOT/scripts/results_report.py" --runs "$WORK/runs" --report "$WORK/report" --out "$stage" --root "$ROOT" \
-  --episodes "$EPISODES" --random-episodes "$RANDOM_EPISODES" --train-steps "$TRAIN_STEPS" \
-  --eval-seed "$EVAL_SEED" --train-seed "$TRAIN_SEED" --wall-seconds $(( $(date +%s) - start )) --jobs "$JOBS"
+  --train-steps "$TRAIN_STEPS" --train-seed "$TRAIN_SEED" --wall-seconds $(( $(date +%s) - start )) --jobs "$JOBS" \
+  --machine "$machine" --commit "$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')"
 mkdir -p "$OUT"
 for d in tables figures data; do rm -rf "$OUT/$d.old"; [[ -d "$OUT/$d" ]] && mv "$OUT/$d" "$OUT/$d.old"; mv "$stage/$d" "$OUT/$d"; rm -rf "$OUT/$d.old"; done
 for f in "$stage"/*; do [[ -f "$f" ]] && mv "$f" "$OUT/"; done
