@@ -4,7 +4,8 @@
 //   --detectors FILE     shm_detect --dataset lines (Table III accuracy)
 //   --bench FILE         shm_bench lines of the detector figures (Table III timing)
 //   --config PATH        the YAML config the sweeps ran with (its densities' flows, incidents, deck grid)
-//   --out DIR            tables/*.md and report.json (cells, congestion cells, claims with verdicts)
+//   --out DIR            tables/*.md and report.json (cells, congestion cells, claims with verdicts, the
+//                        headline tables and the facts of the runs)
 
 #include "experiment/results_report.hpp"
 #include "experiment/settings.hpp"
