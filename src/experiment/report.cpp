@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/number_text.hpp"
+#include "config/detect.hpp"
 #include "config/traffic.hpp"
 
 #include <algorithm>
@@ -49,14 +50,16 @@ std::string joinLines(const std::vector<std::string>& lines) {
 double truncatedShare(const json& run) { return 1.0 - figure(run, "completed_fraction"); }
 
 const std::vector<std::string>& reportDensities() {
-  static const std::vector<std::string> d = {"none", "low", "medium", "high"};
+  // The free-flow densities: jam is reported in the congestion tables, not as a column of these.
+  static const std::vector<std::string> d = [] {
+    std::vector<std::string> names = config::densityNames();
+    names.erase(names.begin() + int(config::Density::Jam), names.end());
+    return names;
+  }();
   return d;
 }
 
-const std::vector<std::string>& reportDetectors() {
-  static const std::vector<std::string> d = {"canny", "cnn"};
-  return d;
-}
+const std::vector<std::string>& reportDetectors() { return config::detectorNames(); }
 
 std::string pairedMarkdownHeader() {
   return "| density | incidents | cars | false cracks | detector | policy | episodes | reference | time / reference "
