@@ -7,6 +7,7 @@
 #include "deck/crack.hpp"
 #include "deck/false_crack.hpp"
 #include "deck/paint.hpp"
+#include "detect/concrete_texture.hpp"
 #include "detect/dataset.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -24,37 +25,13 @@ namespace {
 
 constexpr double kRes = kCloseUpMetres / kCloseUpPx;  // m per pixel
 
-// Adds smooth value noise of lattice spacing `cell` pixels and amplitude `amp` to `v`.
-void addNoise(std::vector<float>& v, int side, double cell, double amp, core::Rng& rng) {
-  const int g = int(std::ceil(side / cell)) + 2;
-  std::vector<float> lat(size_t(g) * g);
-  for (float& x : lat) x = float(amp * rng.uniform(-1.0, 1.0));
-  const double ox = rng.uniform(0.0, 1.0), oy = rng.uniform(0.0, 1.0);  // lattice phase
-  for (int r = 0; r < side; ++r) {
-    const double u = r / cell + oy;
-    const int iy = int(u);
-    double fy = u - iy;
-    fy = fy * fy * (3 - 2 * fy);
-    for (int c = 0; c < side; ++c) {
-      const double w = c / cell + ox;
-      const int ix = int(w);
-      double fx = w - ix;
-      fx = fx * fx * (3 - 2 * fx);
-      const float* a = &lat[size_t(iy) * g + ix];
-      const float* b = a + g;
-      const double top = a[0] + fx * (a[1] - a[0]), bot = b[0] + fx * (b[1] - b[0]);
-      v[size_t(r) * side + c] += float(top + fy * (bot - top));
-    }
-  }
-}
-
 // The concrete under everything, as grey levels (0-255), before tinting.
 core::Raster<std::uint8_t> concrete(core::Rng& rng) {
   const int n = kCloseUpPx;
   std::vector<float> v(size_t(n) * n, float(rng.uniform(115.0, 195.0)));
-  addNoise(v, n, rng.uniform(60.0, 160.0), rng.uniform(4.0, 16.0), rng);  // blotches
-  addNoise(v, n, rng.uniform(12.0, 30.0), rng.uniform(2.0, 8.0), rng);    // trowel marks
-  addNoise(v, n, rng.uniform(2.0, 4.0), rng.uniform(2.0, 6.0), rng);      // grain
+  addValueNoise(v, n, rng.uniform(60.0, 160.0), rng.uniform(4.0, 16.0), rng);  // blotches
+  addValueNoise(v, n, rng.uniform(12.0, 30.0), rng.uniform(2.0, 8.0), rng);    // trowel marks
+  addValueNoise(v, n, rng.uniform(2.0, 4.0), rng.uniform(2.0, 6.0), rng);      // grain
   // Light falling off across the patch (a hand-held photo, a low sun).
   const Vec2 dir = core::direction(rng.uniform(0.0, 2 * M_PI));
   const double slope = rng.uniform(0.0, 0.25) / n;
@@ -136,7 +113,7 @@ deck::Image makeCloseUp(bool crack, std::uint64_t seed, std::uint64_t index) {
   return tint(grey, rng);
 }
 
-void writeSyntheticDataset(const std::string& dir, int images, std::uint64_t seed, bool quiet) {
+void writeSyntheticDataset(const std::string& dir, int images, std::uint64_t seed, bool quiet, const PatchMaker& make) {
   namespace fs = std::filesystem;
   if (images < 2) throw core::Error("dataset", "--images must be at least 2 (one per class), got " + std::to_string(images));
   createClassFolders(dir);
@@ -147,7 +124,7 @@ void writeSyntheticDataset(const std::string& dir, int images, std::uint64_t see
     const int k = crack ? i : i - positives;
     char name[32];
     std::snprintf(name, sizeof name, "%05d.png", k + 1);
-    deck::writePng((fs::path(dir) / (crack ? "Positive" : "Negative") / name).string(), makeCloseUp(crack, seed, std::uint64_t(k)));
+    deck::writePng((fs::path(dir) / (crack ? "Positive" : "Negative") / name).string(), make(crack, seed, std::uint64_t(k)));
     if ((i + 1) % 100 == 0 || i + 1 == images) progress.update(i + 1);
   }
   progress.finish();

@@ -13,6 +13,7 @@
 #include "deck/image.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace shm::detect {
@@ -24,9 +25,13 @@ inline constexpr double kCloseUpMetres = 4.54;  ///< side of a close-up on the c
 /// same (seed, index, crack) always gives the same image.
 deck::Image makeCloseUp(bool crack, std::uint64_t seed, std::uint64_t index);
 
-/// Writes `images` close-ups (half Positive, half Negative, the odd one Positive) as
-/// DIR/Positive/NNNNN.png and DIR/Negative/NNNNN.png, creating the folders. Throws
-/// core::Error("dataset", ...) naming the path when a folder or file cannot be written.
-void writeSyntheticDataset(const std::string& dir, int images, std::uint64_t seed, bool quiet = true);
+/// A generator of labelled images: (crack, seed, index) -> image.
+using PatchMaker = std::function<deck::Image(bool crack, std::uint64_t seed, std::uint64_t index)>;
+
+/// Writes `images` images of `make` (close-ups by default; half Positive, half Negative, the odd
+/// one Positive) as DIR/Positive/NNNNN.png and DIR/Negative/NNNNN.png, creating the folders.
+/// Throws core::Error("dataset", ...) naming the path when a folder or file cannot be written.
+void writeSyntheticDataset(const std::string& dir, int images, std::uint64_t seed, bool quiet = true,
+                           const PatchMaker& make = makeCloseUp);
 
 }  // namespace shm::detect
