@@ -204,4 +204,41 @@ std::vector<Sample> splitRest(const std::vector<Sample>& all, int stride, int of
   return out;
 }
 
+long fileNumber(const std::string& path) {
+  const std::string name = fs::path(path).filename().string();
+  size_t k = 0;
+  long n = 0;
+  for (; k < name.size() && k < 15 && std::isdigit(static_cast<unsigned char>(name[k])); ++k) n = 10 * n + (name[k] - '0');
+  return k > 0 ? n : -1;
+}
+
+NumberBlocks splitByNumber(const std::vector<Sample>& all, long validation_from, long test_from) {
+  if (validation_from <= 0 || test_from < validation_from)
+    throw core::Error("dataset", "number blocks need 0 < validation_from <= test_from, got " + std::to_string(validation_from) +
+                                     " and " + std::to_string(test_from));
+  NumberBlocks b;
+  for (const Sample& s : all) {
+    const long n = fileNumber(s.path);
+    if (n < 0) throw core::Error("dataset", s.path + ": the file name starts with no number to split the set by");
+    (n < validation_from ? b.train : n < test_from ? b.validation : b.test).push_back(s);
+  }
+  return b;
+}
+
+NumberBlocks writeNumberBlocks(const std::string& dir, const std::string& out, long validation_from, long test_from) {
+  NumberBlocks b = splitByNumber(listDataset(dir), validation_from, test_from);
+  for (auto [part, samples] : {std::pair{"train", &b.train}, {"validation", &b.validation}, {"test", &b.test}}) {
+    const fs::path root = fs::path(out) / part;
+    createClassFolders(root.string());
+    for (Sample& s : *samples) {
+      const fs::path to = root / (s.crack ? "Positive" : "Negative") / fs::path(s.path).filename();
+      std::error_code ec;
+      fs::copy_file(s.path, to, fs::copy_options::overwrite_existing, ec);
+      if (ec) throw core::Error("dataset", "cannot copy " + s.path + " to " + to.string() + ": " + ec.message());
+      s.path = to.string();
+    }
+  }
+  return b;
+}
+
 }  // namespace shm::detect

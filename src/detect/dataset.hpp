@@ -43,4 +43,27 @@ std::vector<Sample> splitEvery(const std::vector<Sample>& all, int stride, int o
 /// The complement of splitEvery(all, stride, offset).
 std::vector<Sample> splitRest(const std::vector<Sample>& all, int stride, int offset);
 
+/// The number a file name starts with (00123.jpg and 00123_1.jpg: 123), or -1 when it does not
+/// start with a digit.
+long fileNumber(const std::string& path);
+
+/// A set split by blocks of file numbers, for sets whose patches are numbered in the order they
+/// were cut from their photos (concrete-metu): neighbouring numbers may show the same wall, so an
+/// interleaved split would leak views of one wall into the held-out part.
+struct NumberBlocks {
+  std::vector<Sample> train;       ///< numbers below validation_from
+  std::vector<Sample> validation;  ///< numbers from validation_from to test_from - 1
+  std::vector<Sample> test;        ///< numbers from test_from on
+};
+
+/// The blocks of `all`. Throws core::Error("dataset", ...) naming the file when a name carries no
+/// number, and naming both bounds unless 0 < validation_from <= test_from.
+NumberBlocks splitByNumber(const std::vector<Sample>& all, long validation_from, long test_from);
+
+/// Copies the blocks of the set DIR into OUT/train, OUT/validation and OUT/test (each with
+/// Positive/ and Negative/, file names kept) for the tools that read a folder, and returns them
+/// as they lie in OUT. Throws core::Error("dataset", ...) as listDataset and splitByNumber do, and
+/// naming a file it cannot copy.
+NumberBlocks writeNumberBlocks(const std::string& dir, const std::string& out, long validation_from, long test_from);
+
 }  // namespace shm::detect

@@ -49,6 +49,8 @@ Evaluation scores(int tp, int fp, int tn, int fn, double ms_per_image) {
   e.accuracy = e.images > 0 ? double(tp + tn) / e.images : 0.0;
   e.precision = tp + fp > 0 ? double(tp) / (tp + fp) : 0.0;
   e.recall = tp + fn > 0 ? double(tp) / (tp + fn) : 0.0;
+  e.negative_precision = tn + fn > 0 ? double(tn) / (tn + fn) : 0.0;
+  e.negative_recall = tn + fp > 0 ? double(tn) / (tn + fp) : 0.0;
   e.f1 = e.precision + e.recall > 0.0 ? 2.0 * e.precision * e.recall / (e.precision + e.recall) : 0.0;
   e.ms_per_image = ms_per_image;
   return e;
@@ -74,9 +76,10 @@ Evaluation evaluate(const Detector& detector, const std::vector<Sample>& samples
 std::string toJson(const Evaluation& e) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "{\"accuracy\":%.6g,\"precision\":%.6g,\"recall\":%.6g,\"f1\":%.6g,\"ms_per_image\":%.6g,\"images\":%d,"
+                "{\"accuracy\":%.6g,\"precision\":%.6g,\"recall\":%.6g,\"f1\":%.6g,\"negative_precision\":%.6g,"
+                "\"negative_recall\":%.6g,\"ms_per_image\":%.6g,\"images\":%d,"
                 "\"tp\":%d,\"fp\":%d,\"tn\":%d,\"fn\":%d}",
-                e.accuracy, e.precision, e.recall, e.f1, e.ms_per_image, e.images, e.tp, e.fp, e.tn, e.fn);
+                e.accuracy, e.precision, e.recall, e.f1, e.negative_precision, e.negative_recall, e.ms_per_image, e.images, e.tp, e.fp, e.tn, e.fn);
   return buf;
 }
 

@@ -18,6 +18,8 @@ struct Evaluation {
   double precision = 0.0;     ///< tp / (tp + fp); 0 when nothing was called a crack
   double recall = 0.0;        ///< tp / (tp + fn)
   double f1 = 0.0;            ///< harmonic mean of precision and recall
+  double negative_precision = 0.0;  ///< the "no crack" class's precision: tn / (tn + fn); 0 when nothing was called clean
+  double negative_recall = 0.0;     ///< the "no crack" class's recall (specificity): tn / (tn + fp)
   double ms_per_image = 0.0;  ///< classification time per image (decoding excluded), ms
 };
 
@@ -43,7 +45,8 @@ Evaluation scores(int tp, int fp, int tn, int fn, double ms_per_image);
 Evaluation evaluate(const Detector& detector, const std::vector<Sample>& samples, bool quiet = true,
                     const ClassifyOptions& how = {});
 
-/// One JSON object on one line: accuracy, precision, recall, f1, ms_per_image, images and the
+/// One JSON object on one line: accuracy, precision, recall, f1 (of the crack class),
+/// negative_precision and negative_recall (of the no-crack class), ms_per_image, images and the
 /// confusion counts.
 std::string toJson(const Evaluation& e);
 

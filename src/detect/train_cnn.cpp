@@ -112,4 +112,15 @@ double tileAccuracy(const nn::Sequential<float>& net, const TileSet& tiles) {
   return nn::evaluate(net, tileDataset(tiles, nullptr)).accuracy;
 }
 
+Evaluation tileEvaluation(const nn::Sequential<float>& net, const TileSet& tiles) {
+  int tp = 0, fp = 0, tn = 0, fn = 0;
+  if (tiles.size() > 0) {
+    const std::vector<int> said = nn::evaluate(net, tileDataset(tiles, nullptr)).predictions;
+    for (size_t i = 0; i < tiles.size(); ++i)
+      if (tiles.labels[i] == 1) (said[i] == 1 ? tp : fn)++;
+      else (said[i] == 1 ? fp : tn)++;
+  }
+  return scores(tp, fp, tn, fn, 0.0);
+}
+
 }  // namespace shm::detect

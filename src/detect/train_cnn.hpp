@@ -6,6 +6,7 @@
 // quarter turns, which leave "crack or not" unchanged.
 
 #include "detect/dataset.hpp"
+#include "detect/evaluate.hpp"
 #include "nn/sequential.hpp"
 #include "nn/train.hpp"
 
@@ -60,5 +61,9 @@ TileSet concat(const TileSet& a, const TileSet& b);
 
 /// Accuracy of the net on tiles (no augmentation), in [0, 1].
 double tileAccuracy(const nn::Sequential<float>& net, const TileSet& tiles);
+
+/// The net's scores on tiles (no augmentation; crack when its logit wins, as the close-up
+/// threshold 0.5 decides), per class from the confusion counts; ms_per_image is 0.
+Evaluation tileEvaluation(const nn::Sequential<float>& net, const TileSet& tiles);
 
 }  // namespace shm::detect

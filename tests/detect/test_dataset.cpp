@@ -224,3 +224,44 @@ TEST_CASE("class folders are created for a set to be written, and a blocked one 
              Catch::Contains("cannot create " + (d / "blocked" / "Positive").string()));
   fs::remove_all(d);
 }
+
+TEST_CASE("file numbers are the digits a name starts with", "[detect]") {
+  CHECK(detect::fileNumber("set/Positive/00123.jpg") == 123);
+  CHECK(detect::fileNumber("00123_1.jpg") == 123);
+  CHECK(detect::fileNumber("20000.png") == 20000);
+  CHECK(detect::fileNumber("set/Negative/img_7.png") == -1);
+}
+
+TEST_CASE("number blocks split by file number, not by position, and refuse unnumbered names", "[detect]") {
+  std::vector<detect::Sample> all;
+  for (const char* p : {"P/00001.jpg", "P/00011_1.jpg", "P/00012.jpg", "P/00020.jpg"}) all.push_back({p, true});
+  for (const char* n : {"N/00003.jpg", "N/00015.jpg", "N/00030.jpg"}) all.push_back({n, false});
+  const detect::NumberBlocks b = detect::splitByNumber(all, 12, 20);
+  REQUIRE(b.train.size() == 3);  // 1, 11_1 and 3
+  REQUIRE(b.validation.size() == 2);
+  REQUIRE(b.test.size() == 2);   // 20 and 30
+  CHECK(b.train[1].path == "P/00011_1.jpg");
+  CHECK(b.validation[0].path == "P/00012.jpg");
+  CHECK(b.validation[1].path == "N/00015.jpg");
+  CHECK(b.test[0].path == "P/00020.jpg");
+  CHECK_FALSE(b.test[1].crack);
+  all.push_back({"N/extra.jpg", false});
+  CHECK_THAT(errorOf([&] { detect::splitByNumber(all, 12, 20); }), Catch::Contains("N/extra.jpg"));
+  CHECK_THAT(errorOf([&] { detect::splitByNumber({}, 20, 12); }), Catch::Contains("got 20 and 12"));
+}
+
+TEST_CASE("number blocks are copied into train, validation and test folders that read back", "[detect]") {
+  const fs::path d = freshDir("shm_detect_ds_blocks");
+  detect::createClassFolders((d / "set").string());
+  for (int n : {1, 5, 9}) deck::writePng((d / "set" / "Positive" / ("0000" + std::to_string(n) + ".png")).string(), deck::Image(8, 8, 1, 50));
+  for (int n : {2, 6}) deck::writePng((d / "set" / "Negative" / ("0000" + std::to_string(n) + ".png")).string(), deck::Image(8, 8, 1, 200));
+  const detect::NumberBlocks b = detect::writeNumberBlocks((d / "set").string(), (d / "out").string(), 5, 9);
+  CHECK(b.train.size() == 2);
+  CHECK(detect::listDataset((d / "out" / "train").string()).size() == 2);
+  CHECK(detect::listDataset((d / "out" / "validation").string()).size() == 2);  // 5 and 6
+  CHECK(fs::exists(d / "out" / "test" / "Positive" / "00009.png"));
+  CHECK(b.test[0].path == (d / "out" / "test" / "Positive" / "00009.png").string());
+  // The test block has no negative, and a set without one is refused when read.
+  CHECK_THAT(errorOf([&] { detect::listDataset((d / "out" / "test").string()); }), Catch::Contains("no png or jpg images"));
+  fs::remove_all(d);
+}

@@ -18,8 +18,13 @@ TEST_CASE("scores follow the confusion counts", "[detect]") {
   CHECK(e.precision == Approx(0.8));
   CHECK(e.recall == Approx(8.0 / 12));
   CHECK(e.f1 == Approx(2 * 0.8 * (8.0 / 12) / (0.8 + 8.0 / 12)));
+  // The no-crack class's own figures: 6 of the 10 called clean are clean, 6 of the 8 clean found.
+  CHECK(e.negative_precision == Approx(0.6));
+  CHECK(e.negative_recall == Approx(0.75));
   CHECK(detect::scores(0, 0, 5, 5, 0).precision == 0.0);
+  CHECK(detect::scores(5, 5, 0, 0, 0).negative_precision == 0.0);
   CHECK(detect::toJson(e).find("\"images\":20") != std::string::npos);
+  CHECK(detect::toJson(e).find("\"negative_recall\":0.75") != std::string::npos);
 }
 
 TEST_CASE("Canny as a classifier beats chance on a synthetic set", "[detect]") {
