@@ -125,9 +125,11 @@ detect:
     tile_px: 64                # input tile side, pixels
     threshold: 0.5             # crack probability to call a whole image (a close-up, a photo) a crack
     frame_threshold: 0.8       # crack probability to report a tile of a flight frame: calibrated on
-                               # surveys (scripts/calibrate_cnn.sh, models/crack_cnn_threshold.md):
+                               # surveys (scripts/calibrate_cnn.sh) of seed 77, 3 episodes per cell:
                                # 0.8 and 0.85 tie on F2 (0.980), the lower chosen; at 0.5 tiles on lane
-                               # paint at high density gave 3.7-4.0 false reports per survey
+                               # paint at high density gave 3.7-4.0 false reports per survey. Re-checked
+                               # on validation seed 3077, 2 episodes (models/crack_cnn_threshold.md):
+                               # 0.7 and 0.8 tie (F2 0.867, 0.9: 0.803), so 0.8 is kept
     backend: opencv_dnn        # opencv_dnn (measured 1.5x faster) | eigen: same probabilities
 
 ppo:                           # Table II; unnamed pieces follow Stable-Baselines3 / CleanRL

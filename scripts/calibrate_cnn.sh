@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Calibrates the CNN's report threshold on flight frames (detect.cnn.frame_threshold) on what it sees in flight: lawnmower
 # surveys of the shipped bridge, 10 real cracks, densities none and high, 0 and 5 false cracks,
-# EPISODES episodes each, for every threshold in THRESHOLDS. The seed (SEED, default 77) is one the
-# evaluations in scripts/make_results.sh (1001) never use, so the threshold is not tuned on the
-# surveys it is judged by. It picks the threshold with the best F2 score over all these surveys
+# EPISODES episodes each, for every threshold in THRESHOLDS. The seed (SEED, default 3077) is a
+# validation seed (src/rl/seeds.hpp; shm_cosim --split validation refuses any other) that the
+# evaluations in scripts/make_results.sh (1001) never use, so the threshold is chosen on validation
+# surveys and not on the surveys it is judged by. It picks the threshold with the best F2 score over all these surveys
 # (recall weighted 4x over precision: a missed crack costs an inspection more than a false report,
 # which its crop dismisses), and says for each threshold whether its false reports per survey stay
 # within the targets (<= 1 with no false cracks, <= 2 with 5, at both densities). Recall is not
@@ -16,7 +17,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"
 MODEL="${2:-$ROOT/models/crack_cnn.shmnn}"
-SEED="${SEED:-77}"
+SEED="${SEED:-3077}"
 EPISODES="${EPISODES:-3}"
 THRESHOLDS="${THRESHOLDS:-0.5 0.6 0.7 0.8 0.85 0.9 0.93 0.95 0.97}"
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
@@ -29,7 +30,7 @@ for t in $THRESHOLDS; do
   printf 'detect:\n  detector: cnn\n  cnn:\n    model: %s\n    frame_threshold: %s\n' "$MODEL" "$t" > "$WORK/t.yaml"
   echo "calibrate_cnn.sh: threshold $t" >&2
   "$BIN" --quiet --config "$WORK/t.yaml" --density none,high --false-cracks 0,5 --cracks 10 --policy lawnmower \
-    --detector cnn --episodes "$EPISODES" --seed "$SEED" --out "$WORK/t$t"
+    --detector cnn --episodes "$EPISODES" --split validation --seed "$SEED" --out "$WORK/t$t"
 done
 
 /usr/bin/python3 - "$WORK" "$ROOT/models/crack_cnn_threshold.md" "$MODEL" "$SEED" "$EPISODES" $THRESHOLDS <<'PY'
