@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 using namespace shm;
@@ -44,6 +45,23 @@ TEST_CASE("the crack net learns a tiny tile set to 100 %", "[detect]") {
   o.seed = 4;
   const auto net = detect::trainCrackNet(tiles, o);
   CHECK(detect::tileAccuracy(net, tiles) == 1.0);
+  // Per class: every crack tile found, every clean tile called clean.
+  const detect::Evaluation e = detect::tileEvaluation(net, tiles);
+  const int cracks = int(std::count(tiles.labels.begin(), tiles.labels.end(), 1));
+  CHECK(e.images == int(tiles.size()));
+  CHECK(e.tp == cracks);
+  CHECK(e.tn == int(tiles.size()) - cracks);
+  CHECK(e.negative_recall == 1.0);
+}
+
+TEST_CASE("tile scores count an untrained net's calls per class", "[detect]") {
+  const detect::TileSet tiles = tinySet(3);
+  core::Rng rng(9);
+  const auto net = nn::makeCrackNet(detect::crackNetConfig(32), rng);
+  const detect::Evaluation e = detect::tileEvaluation(net, tiles);
+  CHECK(e.tp + e.fn == int(std::count(tiles.labels.begin(), tiles.labels.end(), 1)));
+  CHECK(e.tn + e.fp == int(std::count(tiles.labels.begin(), tiles.labels.end(), 0)));
+  CHECK(e.accuracy == Approx(detect::tileAccuracy(net, tiles)));
 }
 
 TEST_CASE("the same seed trains the same weights", "[detect]") {
