@@ -36,7 +36,8 @@
 #      default because the net it made is not shipped: against the shipped net (step 4), concrete-metu
 #      validation 0.751 -> 0.918 and test 0.698 -> 0.938, but CrackForest held-out 0.894 -> 0.876 and
 #      close-ups (seed 4242) 0.99225 -> 0.9895, below what the shipped net keeps; the synthetic concrete
-#      patches stayed hard for it (0.8365 on seed 4243). Its run (SHM_CNN_BASE=the shipped net) took
+#      patches stayed hard for it (0.8365 on seed 4243). Without the synthetic concrete in the mix:
+#      validation 0.938, test 0.956, close-ups 0.990, CrackForest 0.876 as well. Its run (SHM_CNN_BASE=the shipped net) took
 #      about 40 minutes on 2 cores under a load of 11-16 (the fine-tune itself 1392 s);
 #   6. the threshold: detect.cnn.frame_threshold in configs/default.yaml is calibrated on lawnmower surveys
 #      with seeds the evaluation never uses (scripts/calibrate_cnn.sh), not here.
