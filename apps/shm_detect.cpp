@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> images;
   bool quiet = false;
   detect::ClassifyOptions how;
-  app.add_option("--detector", detector, "detector: canny or cnn")->check(CLI::IsMember({"canny", "cnn"}));
+  app.add_option("--detector", detector, "detector (default canny)")->check(CLI::IsMember(config::detectorNames()));
   app.add_option("--model", model, "CNN weights (default: the shipped models/crack_cnn.shmnn)");
   app.add_option("--dataset", dataset, "folder with Positive/ and Negative/ images (any size, png or jpg)");
   app.add_option("--config", configPath, "YAML config for the detector settings (default: paper defaults)")
