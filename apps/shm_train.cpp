@@ -29,6 +29,7 @@
 #include "detect/detector.hpp"
 #include "dist/communicator.hpp"
 #include "dist/training_group.hpp"
+#include "experiment/teacher.hpp"
 #include "experiment/training_run.hpp"
 
 #include "cli.hpp"
@@ -153,6 +154,11 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     auto seconds = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     experiment::MixBundle mix = experiment::makeEnvMix(run.bridges(), run.envOptions());
+    std::optional<experiment::MixTeacher> teacher;
+    if (!run.settings().ppo.teacher.empty()) {
+      teacher.emplace(run.settings().ppo.teacher, mix);
+      topts.teacher = &*teacher;
+    }
     if (root) run.store();
     const std::string dir = run.dir().string();
     const long long rounded = run.roundedSteps(), buffer = run.updateSteps();
@@ -190,6 +196,12 @@ int main(int argc, char** argv) {
     };
     const rl::TrainResult res = rl::train(*mix.env, run.settings().ppo, topts, callback);
     if (progress) progress->finish();
+    if (res.cloned && !quiet)
+      std::fprintf(stderr, "shm_train: cloned %s on %d of its steps per rank, %d epochs: cross-entropy %s -> %s, "
+                           "agreement %s, value loss %s\n",
+                   run.settings().ppo.teacher.c_str(), res.clone.samples, res.clone.epochs,
+                   fmt(res.clone.first_cross_entropy, 3).c_str(), fmt(res.clone.cross_entropy, 3).c_str(),
+                   fmt(res.clone.agreement, 3).c_str(), fmt(res.clone.value_loss, 3).c_str());
     if (res.stopped) {
       std::fprintf(stderr, "shm_train: stopped at step %lld after %s; continue with: shm_train --resume %s\n",
                    (long long)res.steps, core::formatDuration(seconds()).c_str(), dir.c_str());

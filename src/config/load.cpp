@@ -188,6 +188,7 @@ public:
   void integer(const std::string& key, int& v, int lo, int hi) override { r_.integer(key, v, lo, hi); }
   void integers(const std::string& key, std::vector<int>& v, int lo, int hi) override { r_.integers(key, v, lo, hi); }
   void boolean(const std::string& key, bool& v) override { r_.boolean(key, v); }
+  void string(const std::string& key, std::string& v) override { r_.string(key, v); }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const override { r_.fail(key, what); }
 
 private:

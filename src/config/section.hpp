@@ -22,6 +22,8 @@ public:
   /// A non-empty list of integers, each in [lo, hi], stored if present.
   virtual void integers(const std::string& key, std::vector<int>& v, int lo, int hi) = 0;
   virtual void boolean(const std::string& key, bool& v) = 0;
+  /// A string, stored if present.
+  virtual void string(const std::string& key, std::string& v) = 0;
   /// Error naming the key's origin (file:line or --flag) and its full path.
   [[noreturn]] virtual void fail(const std::string& key, const std::string& what) const = 0;
 };

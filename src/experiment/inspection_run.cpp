@@ -23,11 +23,9 @@ std::unique_ptr<rl::Policy> makePolicy(const CellSpec& spec, env::InspectionEnv&
     case PolicyKind::Random:
       return std::make_unique<rl::RandomPolicy>();
     case PolicyKind::Lawnmower:
-      return std::make_unique<env::LawnmowerPolicy>(env);
     case PolicyKind::Greedy:
-      return std::make_unique<env::GreedyPolicy>(env);
     case PolicyKind::QueueAware:
-      return std::make_unique<env::QueueAwarePolicy>(env);
+      return makeRulePolicy(spec.policy, env);
     case PolicyKind::Oracle:
       return std::make_unique<env::OraclePolicy>(env);
     case PolicyKind::Ppo: {
@@ -76,6 +74,19 @@ std::string policyNames(const std::string& separator) {
   std::string out;
   for (const std::string& p : kPolicies) out += (out.empty() ? "" : separator) + p;
   return out;
+}
+
+std::unique_ptr<rl::Policy> makeRulePolicy(PolicyKind kind, env::InspectionEnv& env) {
+  switch (kind) {
+    case PolicyKind::Lawnmower:
+      return std::make_unique<env::LawnmowerPolicy>(env);
+    case PolicyKind::Greedy:
+      return std::make_unique<env::GreedyPolicy>(env);
+    case PolicyKind::QueueAware:
+      return std::make_unique<env::QueueAwarePolicy>(env);
+    default:
+      throw core::Error("policy", std::string("'") + toString(kind) + "' is no rule policy (lawnmower, greedy, queue-aware)");
+  }
 }
 
 PolicyKind parsePolicy(const std::string& name) {

@@ -22,6 +22,10 @@ PolicyKind parsePolicy(const std::string& name);
 std::string policyNames(const std::string& separator);
 const char* toString(PolicyKind p);
 
+/// A rule policy (lawnmower, greedy or queue-aware) flying `env`, which must outlive it; core::Error
+/// ("policy") for any other kind.
+std::unique_ptr<rl::Policy> makeRulePolicy(PolicyKind kind, env::InspectionEnv& env);
+
 /// The shipped PPO policy file, trained on the shipped bridge (scripts/train_ppo.sh); what --policy
 /// ppo flies without --model, and shm_cosim's default.
 std::string shippedPolicy();

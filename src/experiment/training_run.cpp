@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "experiment/sweep.hpp"
+#include "experiment/teacher.hpp"
 #include "rl/seeds.hpp"
 
 #include <algorithm>
@@ -194,6 +195,7 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   if (!args_.config.empty()) core::checkInputFile(args_.config, "--config");
   const std::vector<std::string> kinds = detectors(args_.detector);
   settings_ = experiment::loadSettings(args_.config, withDetector(o, kinds.front()));
+  checkTeacher(settings_.ppo.teacher);
   net_ = args_.net.empty() ? (settings_.net.empty() ? kDefaultNet : settings_.net) : args_.net;
   core::checkInputFile(net_, "--net");
   bridges_.push_back({net_, perDetector(args_.config, {}, o, kinds)});

@@ -7,6 +7,7 @@ namespace shm::rl {
 
 RolloutBuffer::RolloutBuffer(int capacity, int obs_size, int num_actions)
     : obs_(obs_size, capacity), masks_(num_actions, capacity), actions_(std::size_t(capacity)),
+      teacher_(std::size_t(capacity), -1),
       log_probs_(capacity), values_(capacity), rewards_(capacity), end_values_(capacity),
       ends_(std::size_t(capacity)) {
   if (capacity < 1 || obs_size < 1 || num_actions < 1)
@@ -14,7 +15,7 @@ RolloutBuffer::RolloutBuffer(int capacity, int obs_size, int num_actions)
 }
 
 void RolloutBuffer::add(const Observation& obs, const ActionMask& mask, int action, float log_prob, float value,
-                        float reward, bool episode_end, float end_value) {
+                        float reward, bool episode_end, float end_value, int teacher_action) {
   if (full()) throw core::Error("rl", "buffer: add() on a full buffer of " + std::to_string(capacity()) + " steps");
   if (obs.size() != obs_.rows() || Eigen::Index(mask.size()) != masks_.rows())
     throw core::Error("rl", "buffer: observation of " + std::to_string(obs.size()) + " values / mask of " +
@@ -22,10 +23,14 @@ void RolloutBuffer::add(const Observation& obs, const ActionMask& mask, int acti
                                 " / " + std::to_string(masks_.rows()));
   if (action < 0 || action >= masks_.rows() || !mask[std::size_t(action)])
     throw core::Error("rl", "buffer: action " + std::to_string(action) + " is not valid under its mask");
+  if (teacher_action != -1 &&
+      (teacher_action < 0 || teacher_action >= masks_.rows() || !mask[std::size_t(teacher_action)]))
+    throw core::Error("rl", "buffer: teacher action " + std::to_string(teacher_action) + " is not valid under its mask");
   const Eigen::Index i = size_;
   obs_.col(i) = obs;
   for (std::size_t a = 0; a < mask.size(); ++a) masks_(Eigen::Index(a), i) = mask[a];
   actions_[std::size_t(i)] = action;
+  teacher_[std::size_t(i)] = teacher_action;
   log_probs_[i] = log_prob;
   values_[i] = value;
   rewards_[i] = reward;

@@ -20,10 +20,11 @@ public:
 
   /// Appends one transition taken in state `obs` under `mask`: the action, its log-probability and
   /// V(obs) at collection time, the reward, whether the episode ended with this step and, if so, the
-  /// value to bootstrap from (0 when terminated, V(s_final) when truncated). Throws core::Error("rl")
-  /// when full or on a size mismatch.
+  /// value to bootstrap from (0 when terminated, V(s_final) when truncated), and the teacher's action
+  /// in that state (-1: none). Throws core::Error("rl") when full, on a size mismatch or on an action
+  /// (the teacher's too) that the mask forbids.
   void add(const Observation& obs, const ActionMask& mask, int action, float log_prob, float value, float reward,
-           bool episode_end, float end_value);
+           bool episode_end, float end_value, int teacher_action = -1);
   /// Fills advantages() and returns() by GAE; `last_value` is V of the state after the last step.
   void finish(float last_value, double gamma, double lambda);
   /// Empties the buffer for the next rollout (storage is kept).
@@ -38,6 +39,7 @@ public:
   const Eigen::MatrixXf& observations() const { return obs_; }  ///< obs_size x capacity
   const MaskMatrix& masks() const { return masks_; }             ///< num_actions x capacity
   const std::vector<int>& actions() const { return actions_; }
+  const std::vector<int>& teacherActions() const { return teacher_; }  ///< -1 where no teacher acted
   const Eigen::VectorXf& logProbs() const { return log_probs_; }
   const Eigen::VectorXf& values() const { return values_; }
   const Eigen::VectorXf& rewards() const { return rewards_; }
@@ -48,7 +50,7 @@ public:
 private:
   Eigen::MatrixXf obs_;
   MaskMatrix masks_;
-  std::vector<int> actions_;
+  std::vector<int> actions_, teacher_;
   Eigen::VectorXf log_probs_, values_, rewards_, end_values_, advantages_, returns_;
   std::vector<bool> ends_;
   int size_ = 0;

@@ -21,19 +21,27 @@ void Collector::restore(Env& env) {
 }
 
 void Collector::collect(Env& env, const ActorCritic<float>& model, RolloutBuffer& buf, const PpoConfig& cfg,
-                        core::Rng& rng) {
+                        core::Rng& rng, Policy* teacher, bool teacher_acts) {
   if (!live_) throw core::Error("rl", "collector: restore() the environment before collecting");
+  if (teacher_acts && !teacher) throw core::Error("rl", "collector: the teacher is to act, but none is given");
   buf.clear();
   while (!buf.full()) {
     const ActionMask mask = env.actionMask();
-    const ActStep s = model.act(obs_, mask, rng, false);
+    const int taught = teacher ? teacher->act(obs_, mask, rng) : -1;
+    ActStep s;
+    if (teacher_acts) {  // cloning reads no log-probability of the taken action
+      s.action = taught;
+      s.value = model.value(obs_);
+    } else {
+      s = model.act(obs_, mask, rng, false);
+    }
     StepResult r = env.step(s.action);
     actions_.push_back(s.action);
     reward_ += r.reward;
     ++steps_;
     const bool end = r.terminated || r.truncated;
     const float end_value = r.truncated && !r.terminated ? model.value(r.observation) : 0.0f;
-    buf.add(obs_, mask, s.action, s.log_prob, s.value, float(r.reward), end, end_value);
+    buf.add(obs_, mask, s.action, s.log_prob, s.value, float(r.reward), end, end_value, taught);
     if (end) {
       recent_.push_back({reward_, int(actions_.size()), std::move(r.info)});
       if (recent_.size() > kWindow) recent_.pop_front();

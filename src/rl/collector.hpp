@@ -11,6 +11,7 @@
 #include "rl/buffer.hpp"
 #include "rl/env.hpp"
 #include "rl/evaluate.hpp"
+#include "rl/policy.hpp"
 
 #include <cstdint>
 #include <deque>
@@ -32,9 +33,11 @@ public:
   /// Fills `buf` (cleared first) with buf.capacity() steps sampled from `model` on `env`, starting
   /// episodes as needed, then finishes it by GAE with cfg.gamma and cfg.gae_lambda. A truncated
   /// episode's last step bootstraps from V(s_final). restore() must have run since `env` was last used
-  /// elsewhere; `rng` drives the action sampling.
+  /// elsewhere; `rng` drives the action sampling. With a `teacher` (a policy reading the same env's
+  /// state) every step also stores the teacher's action in that state; with `teacher_acts` that
+  /// action is the one taken (the teacher's own surveys, for behaviour cloning), else the model's.
   void collect(Env& env, const ActorCritic<float>& model, RolloutBuffer& buf, const PpoConfig& cfg,
-               core::Rng& rng);
+               core::Rng& rng, Policy* teacher = nullptr, bool teacher_acts = false);
 
   /// The last kWindow finished episodes, oldest first.
   const std::deque<EpisodeRecord>& recent() const { return recent_; }

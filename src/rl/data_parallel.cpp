@@ -33,8 +33,8 @@ void groupMeans(const Collective& group, const Collector& col, const std::vector
 
 // The update's losses and diagnostics averaged over the ranks (grad_norm is already common to all).
 void groupStats(const Collective& group, UpdateStats& st) {
-  std::array<double, 6> v{st.policy_loss, st.value_loss, st.entropy_loss, st.approx_kl, st.clip_fraction,
-                          st.explained_variance};
+  std::array<double, 7> v{st.policy_loss, st.value_loss, st.entropy_loss, st.approx_kl, st.clip_fraction,
+                          st.explained_variance, st.kickstart_loss};
   group.allreduceSum(v);
   for (double& x : v) x /= group.size();
   st.policy_loss = v[0];
@@ -43,6 +43,7 @@ void groupStats(const Collective& group, UpdateStats& st) {
   st.approx_kl = v[3];
   st.clip_fraction = v[4];
   st.explained_variance = v[5];
+  st.kickstart_loss = v[6];
 }
 
 }  // namespace

@@ -56,11 +56,17 @@ double Ppo::learningRate(std::int64_t index, std::int64_t total) const {
   return frac * cfg_.learning_rate;
 }
 
-UpdateStats Ppo::update(const RolloutBuffer& buf, std::int64_t index, double lr) {
+double Ppo::kickstartCoef(std::int64_t steps) const {
+  if (cfg_.kickstart_coef <= 0 || cfg_.kickstart_steps <= 0 || steps >= cfg_.kickstart_steps) return 0.0;
+  return cfg_.kickstart_coef * (1.0 - double(steps) / double(cfg_.kickstart_steps));
+}
+
+UpdateStats Ppo::update(const RolloutBuffer& buf, std::int64_t index, double lr, double kickstart_coef) {
   if (!buf.finished()) throw core::Error("rl", "ppo: update() on a buffer without advantages (finish() it first)");
   adam_.setLearningRate(lr);
   UpdateStats st;
   st.learning_rate = lr;
+  st.kickstart_coef = kickstart_coef;
   st.explained_variance = explainedVariance(buf.values().head(buf.size()), buf.returns());
   core::Rng rng(deriveSeed(seed_, Stream::Minibatch, std::uint64_t(index)));
   std::vector<int> order(std::size_t(buf.size()));
@@ -75,8 +81,9 @@ UpdateStats Ppo::update(const RolloutBuffer& buf, std::int64_t index, double lr)
       const std::size_t end = std::min(order.size(), start + std::size_t(cfg_.minibatch));
       const Minibatch<float> mb = gatherMinibatch<float>(buf, {order.begin() + long(start), order.begin() + long(end)});
       model_.zeroGrads();
-      LossParts l = ppoLoss(model_, mb, cfg_, true, shared ? std::optional(groupAdvantageStats(*group_, mb.advantages))
-                                                          : std::nullopt);
+      LossParts l = ppoLoss(model_, mb, cfg_, true,
+                            shared ? std::optional(groupAdvantageStats(*group_, mb.advantages)) : std::nullopt,
+                            kickstart_coef);
       if (shared) {
         std::array<double, 1> kl{l.approx_kl};
         group_->allreduceSum(kl);
@@ -99,6 +106,7 @@ UpdateStats Ppo::update(const RolloutBuffer& buf, std::int64_t index, double lr)
       st.value_loss += l.value;
       st.entropy_loss += l.entropy;
       st.clip_fraction += l.clip_fraction;
+      st.kickstart_loss += l.kickstart;
       ++st.minibatches;
     }
     ++st.epochs;
@@ -110,8 +118,50 @@ UpdateStats Ppo::update(const RolloutBuffer& buf, std::int64_t index, double lr)
     st.entropy_loss /= n;
     st.clip_fraction /= n;
     st.grad_norm /= n;
+    st.kickstart_loss /= n;
   }
   st.approx_kl = kl_count > 0 ? kl_sum / kl_count : 0.0;
+  return st;
+}
+
+CloneStats Ppo::clone(const RolloutBuffer& buf) {
+  if (!buf.finished()) throw core::Error("rl", "ppo: clone() on a buffer without returns (finish() it first)");
+  nn::Adam<float> adam(adamConfig(cfg_));
+  core::Rng rng(deriveSeed(seed_, Stream::Teacher, 0));
+  std::vector<int> order(std::size_t(buf.size()));
+  std::vector<nn::ParamRef<float>> params = model_.params();
+  const bool shared = group_ && group_->size() > 1;
+  CloneStats st;
+  st.samples = buf.size();
+  for (int epoch = 0; epoch < cfg_.bc_epochs; ++epoch) {
+    std::iota(order.begin(), order.end(), 0);
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[std::size_t(rng.index(i))]);
+    std::array<double, 4> sums{};  // cross-entropy, value loss, agreement, minibatches
+    for (std::size_t start = 0; start < order.size(); start += std::size_t(cfg_.minibatch)) {
+      const std::size_t end = std::min(order.size(), start + std::size_t(cfg_.minibatch));
+      const Minibatch<float> mb = gatherMinibatch<float>(buf, {order.begin() + long(start), order.begin() + long(end)});
+      model_.zeroGrads();
+      const CloneParts l = cloneLoss(model_, mb, cfg_, true);
+      if (hook_) {
+        Eigen::VectorXf g = model_.flatGrads();
+        hook_(g);
+        model_.setFlatGrads(g);
+      }
+      if (cfg_.max_grad_norm > 0) nn::clipGradNorm(params, cfg_.max_grad_norm);
+      adam.step(params);
+      sums[0] += l.cross_entropy;
+      sums[1] += l.value;
+      sums[2] += l.agreement;
+      sums[3] += 1;
+      ++st.minibatches;
+    }
+    if (shared) group_->allreduceSum(sums);
+    if (epoch == 0) st.first_cross_entropy = sums[0] / sums[3];
+    st.cross_entropy = sums[0] / sums[3];
+    st.value_loss = sums[1] / sums[3];
+    st.agreement = sums[2] / sums[3];
+    ++st.epochs;
+  }
   return st;
 }
 

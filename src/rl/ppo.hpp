@@ -30,9 +30,21 @@ struct UpdateStats {
   double explained_variance = 0;  ///< of the rollout's values against its returns
   double learning_rate = 0;       ///< the rate this update used
   double grad_norm = 0;           ///< mean global gradient norm before clipping
+  double kickstart_coef = 0;      ///< the teacher cross-entropy's weight this update used
+  double kickstart_loss = 0;      ///< mean teacher cross-entropy -log pi(a_T|s) (0 with no teacher)
   int epochs = 0;                 ///< epochs run (fewer than configured after a KL early stop)
   int minibatches = 0;            ///< Adam steps taken
   bool early_stopped = false;
+};
+
+/// What behaviour cloning did: the figures of its first and last epoch, over all ranks.
+struct CloneStats {
+  int samples = 0;                ///< teacher steps cloned on this rank
+  int epochs = 0, minibatches = 0;
+  double first_cross_entropy = 0;  ///< mean -log pi(a_T|s) in the first epoch
+  double cross_entropy = 0;        ///< ... in the last epoch
+  double agreement = 0;            ///< share of the last epoch's samples whose likeliest action is a_T
+  double value_loss = 0;           ///< mean (R - V)^2 in the last epoch
 };
 
 class Ppo {
@@ -45,8 +57,20 @@ public:
   /// anneal_lr decayed linearly from learning_rate to learning_rate / total (CleanRL's schedule).
   double learningRate(std::int64_t index, std::int64_t total) const;
 
-  /// Runs one update on a finished buffer at learning rate `lr`; `index` seeds its minibatch shuffles.
-  UpdateStats update(const RolloutBuffer& buf, std::int64_t index, double lr);
+  /// The teacher cross-entropy's weight for an update whose rollout starts after `steps` PPO steps
+  /// (all ranks): kickstart_coef falling linearly to 0 at kickstart_steps, 0 from there on.
+  double kickstartCoef(std::int64_t steps) const;
+
+  /// Runs one update on a finished buffer at learning rate `lr`, with the teacher cross-entropy
+  /// weighed by `kickstart_coef` on the samples that carry a teacher action; `index` seeds its
+  /// minibatch shuffles.
+  UpdateStats update(const RolloutBuffer& buf, std::int64_t index, double lr, double kickstart_coef = 0.0);
+
+  /// Behaviour cloning: bc_epochs passes over `buf` (the teacher's own surveys, a teacher action on
+  /// every sample, returns by finish()) in shuffled minibatches of `minibatch`, each one step of an
+  /// Adam of its own at learning_rate on cloneLoss, through the gradient hook and the grad-norm clip
+  /// as PPO's steps. The networks change; PPO's Adam state does not.
+  CloneStats clone(const RolloutBuffer& buf);
 
   /// Installs (or with an empty function removes) the gradient hook.
   void setGradientHook(GradientHook hook) { hook_ = std::move(hook); }

@@ -27,6 +27,15 @@ struct PpoConfig {
   double adam_eps = 1e-5;                ///< (CleanRL)
   double target_kl = 0.0;                ///< early stop of an update's epochs; 0 = off
   double total_episodes = 5e5;           ///< the paper's training length (Table II)
+  // Learning from a teacher policy first (kickstarting, Schmitt et al. 2018): behaviour cloning on
+  // the teacher's own surveys, then PPO with a cross-entropy to the teacher's action whose weight
+  // decays linearly to 0. The teacher is named here and built by whoever builds the env (rl knows
+  // no rule); the trainer is handed it.
+  std::string teacher;                   ///< the teacher policy's name ("" = none: plain PPO)
+  int bc_steps = 0;                      ///< env steps of the teacher's surveys cloned before PPO
+  int bc_epochs = 10;                    ///< passes over those steps, in minibatches of `minibatch`
+  double kickstart_coef = 0.0;           ///< weight of the teacher cross-entropy at PPO's first step
+  int kickstart_steps = 0;               ///< PPO steps (all ranks) over which that weight falls to 0
 };
 
 /// Every field of `p` with its key and allowed range, through `r` (which may store a new value).
@@ -51,6 +60,15 @@ void visitFields(Reader& r, PpoConfig& p) {
   r.number("adam_eps", p.adam_eps, 0.0, 1.0, true);
   r.number("target_kl", p.target_kl, 0.0, inf);
   r.number("total_episodes", p.total_episodes, 0.0, inf, true);
+  r.string("teacher", p.teacher);
+  r.integer("bc_steps", p.bc_steps, 0, 100000000);
+  r.integer("bc_epochs", p.bc_epochs, 1, 10000);
+  r.number("kickstart_coef", p.kickstart_coef, 0.0, 100.0);
+  r.integer("kickstart_steps", p.kickstart_steps, 0, maxInt);
+  if (p.teacher.empty() && (p.bc_steps > 0 || p.kickstart_coef > 0))
+    r.fail("teacher", "is empty, but ppo.bc_steps or ppo.kickstart_coef asks for one (name a teacher, e.g. queue-aware)");
+  if (p.kickstart_coef > 0 && p.kickstart_steps == 0)
+    r.fail("kickstart_steps", "= 0 with ppo.kickstart_coef > 0: give the steps over which it decays (>= 1)");
 }
 
 /// The rules of visitFields applied to settings built in code: throws core::Error("config",

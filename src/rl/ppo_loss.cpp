@@ -16,6 +16,7 @@ Minibatch<T> gatherMinibatch(const RolloutBuffer& buf, const std::vector<int>& i
   mb.obs.resize(buf.observations().rows(), n);
   mb.masks.resize(buf.masks().rows(), n);
   mb.actions.resize(idx.size());
+  mb.teacher_actions.resize(idx.size());
   mb.old_log_probs.resize(n);
   mb.old_values.resize(n);
   mb.advantages.resize(n);
@@ -26,6 +27,7 @@ Minibatch<T> gatherMinibatch(const RolloutBuffer& buf, const std::vector<int>& i
     mb.obs.col(j) = buf.observations().col(i).cast<T>();
     mb.masks.col(j) = buf.masks().col(i);
     mb.actions[std::size_t(j)] = buf.actions()[std::size_t(i)];
+    mb.teacher_actions[std::size_t(j)] = buf.teacherActions()[std::size_t(i)];
     mb.old_log_probs[j] = T(buf.logProbs()[i]);
     mb.old_values[j] = T(buf.values()[i]);
     mb.advantages[j] = T(buf.advantages()[i]);
@@ -36,7 +38,7 @@ Minibatch<T> gatherMinibatch(const RolloutBuffer& buf, const std::vector<int>& i
 
 template <class T>
 LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& cfg, bool gradients,
-                  const std::optional<AdvantageStats>& adv_stats) {
+                  const std::optional<AdvantageStats>& adv_stats, double kickstart_coef) {
   const Eigen::Index n = mb.obs.cols();
   if (n == 0) throw core::Error("rl", "ppo loss: empty minibatch");
   const nn::Mat<T>& logits = ac.actor().forward(mb.obs);
@@ -56,6 +58,7 @@ LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& c
 
   const T clip = T(cfg.clip), vclip = T(cfg.value_clip), inv_n = T(1) / T(n);
   LossParts out;
+  int taught = 0;
   nn::Mat<T> dlogits = nn::Mat<T>::Zero(logits.rows(), n);
   nn::Mat<T> dvalues(1, n);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -68,6 +71,11 @@ LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& c
     out.approx_kl += double((ratio - T(1)) - log_ratio);
     out.clip_fraction += std::abs(ratio - T(1)) > clip ? 1.0 : 0.0;
     out.entropy -= double(entropy[j]);
+    const int teacher = mb.teacher_actions.empty() ? -1 : mb.teacher_actions[std::size_t(j)];
+    if (teacher >= 0) {
+      out.kickstart -= double(logp(teacher, j));
+      ++taught;
+    }
 
     T v = values(0, j);
     bool v_passes = true;  // whether dV'/dV is 1 (torch.clamp passes the gradient inside [lo, hi])
@@ -88,6 +96,8 @@ LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& c
       if (!mb.masks(k, j)) continue;
       const T p = std::exp(logp(k, j));
       dlogits(k, j) = g_logp * ((k == a ? T(1) : T(0)) - p) + g_ent * p * (logp(k, j) + entropy[j]);
+      // d(-log p_t)/dz_k = p_k - [k == t]
+      if (teacher >= 0) dlogits(k, j) += T(kickstart_coef) * inv_n * (p - (k == teacher ? T(1) : T(0)));
     }
     dvalues(0, j) = v_passes ? T(cfg.value_coef) * T(2) * verr * inv_n : T(0);
   }
@@ -96,7 +106,49 @@ LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& c
   out.entropy /= double(n);
   out.approx_kl /= double(n);
   out.clip_fraction /= double(n);
-  out.total = out.policy + cfg.entropy_coef * out.entropy + cfg.value_coef * out.value;
+  // The gradient above weighs each sample by 1/n, so the loss does too; the logged figure is the
+  // mean over the taught samples.
+  out.total = out.policy + cfg.entropy_coef * out.entropy + cfg.value_coef * out.value +
+              kickstart_coef * out.kickstart / double(n);
+  out.kickstart = taught > 0 ? out.kickstart / taught : 0.0;
+  if (gradients) {
+    ac.actor().backward(dlogits);
+    ac.critic().backward(dvalues);
+  }
+  return out;
+}
+
+template <class T>
+CloneParts cloneLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& cfg, bool gradients) {
+  const Eigen::Index n = mb.obs.cols();
+  const int taught = int(std::count_if(mb.teacher_actions.begin(), mb.teacher_actions.end(), [](int a) { return a >= 0; }));
+  if (n == 0 || taught == 0) throw core::Error("rl", "clone loss: no sample carries a teacher action");
+  const nn::Mat<T>& logits = ac.actor().forward(mb.obs);
+  const nn::Mat<T>& values = ac.critic().forward(mb.obs);
+  const nn::Mat<T> logp = maskedLogSoftmax<T>(logits, mb.masks);
+  const T inv_n = T(1) / T(taught);
+  CloneParts out;
+  nn::Mat<T> dlogits = nn::Mat<T>::Zero(logits.rows(), n);
+  nn::Mat<T> dvalues = nn::Mat<T>::Zero(1, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const int t = mb.teacher_actions[std::size_t(j)];
+    if (t < 0) continue;
+    out.cross_entropy -= double(logp(t, j));
+    Eigen::Index best = -1;
+    for (Eigen::Index k = 0; k < logits.rows(); ++k)
+      if (mb.masks(k, j) && (best < 0 || logp(k, j) > logp(best, j))) best = k;
+    out.agreement += best == t ? 1.0 : 0.0;
+    const T verr = values(0, j) - mb.returns[j];
+    out.value += double(verr * verr);
+    if (!gradients) continue;
+    for (Eigen::Index k = 0; k < logits.rows(); ++k)
+      if (mb.masks(k, j)) dlogits(k, j) = inv_n * (std::exp(logp(k, j)) - (k == t ? T(1) : T(0)));
+    dvalues(0, j) = T(cfg.value_coef) * T(2) * verr * inv_n;
+  }
+  out.cross_entropy /= taught;
+  out.value /= taught;
+  out.agreement /= taught;
+  out.total = out.cross_entropy + cfg.value_coef * out.value;
   if (gradients) {
     ac.actor().backward(dlogits);
     ac.critic().backward(dvalues);
@@ -107,8 +159,10 @@ LossParts ppoLoss(ActorCritic<T>& ac, const Minibatch<T>& mb, const PpoConfig& c
 template Minibatch<float> gatherMinibatch<float>(const RolloutBuffer&, const std::vector<int>&);
 template Minibatch<double> gatherMinibatch<double>(const RolloutBuffer&, const std::vector<int>&);
 template LossParts ppoLoss<float>(ActorCritic<float>&, const Minibatch<float>&, const PpoConfig&, bool,
-                                  const std::optional<AdvantageStats>&);
+                                  const std::optional<AdvantageStats>&, double);
 template LossParts ppoLoss<double>(ActorCritic<double>&, const Minibatch<double>&, const PpoConfig&, bool,
-                                   const std::optional<AdvantageStats>&);
+                                   const std::optional<AdvantageStats>&, double);
+template CloneParts cloneLoss<float>(ActorCritic<float>&, const Minibatch<float>&, const PpoConfig&, bool);
+template CloneParts cloneLoss<double>(ActorCritic<double>&, const Minibatch<double>&, const PpoConfig&, bool);
 
 }  // namespace shm::rl

@@ -19,7 +19,8 @@
 namespace shm::rl {
 
 /// Named random streams, so two uses of the same index never share numbers.
-enum class Stream : std::uint64_t { Init = 1, Episode = 2, Rollout = 3, Minibatch = 4, Eval = 5, Rank = 6 };
+enum class Stream : std::uint64_t { Init = 1, Episode = 2, Rollout = 3, Minibatch = 4, Eval = 5, Rank = 6,
+                                  Teacher = 7 };
 
 /// The seed of item `index` of `stream` under run seed `base`.
 inline std::uint64_t deriveSeed(std::uint64_t base, Stream stream, std::uint64_t index) {

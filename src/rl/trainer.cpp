@@ -87,6 +87,8 @@ TrainResult train(Env& env, const PpoConfig& cfg, const TrainOptions& opts, cons
   if (opts.steps <= 0) throw core::Error("train", "steps must be >= 1 (got " + std::to_string(opts.steps) + ")");
   if (opts.out_dir.empty()) throw core::Error("train", "no output directory given");
   if (opts.eval_episodes < 0) throw core::Error("train", "eval episodes must be >= 0");
+  if (!cfg.teacher.empty() && !opts.teacher)
+    throw core::Error("train", "ppo.teacher = '" + cfg.teacher + "', but no teacher policy was built for it");
   const DataParallel ranks(opts.group);
   const bool root = ranks.root();
   const fs::path dir(opts.out_dir);
@@ -122,6 +124,19 @@ TrainResult train(Env& env, const PpoConfig& cfg, const TrainOptions& opts, cons
     last_checkpoint_s = clock();
   };
 
+  if (!opts.resume && cfg.bc_steps > 0) {
+    const int per_rank = (cfg.bc_steps + ranks.size() - 1) / ranks.size();
+    RolloutBuffer demos(per_rank, env.observationSize(), env.numActions());
+    Collector teacher(deriveSeed(seed, Stream::Teacher, 0));
+    teacher.restore(env);
+    core::Rng rng(deriveSeed(seed, Stream::Teacher, 1));
+    PpoConfig returns = cfg;
+    returns.gae_lambda = 1.0;  // the critic learns the teacher's discounted returns, not its own guesses
+    teacher.collect(env, ppo.model(), demos, returns, rng, opts.teacher, true);
+    res.clone = ppo.clone(demos);
+    res.cloned = true;
+  }
+
   RolloutBuffer buf(cfg.buffer, env.observationSize(), env.numActions());
   collector.restore(env);
   while (updates < total) {
@@ -129,7 +144,8 @@ TrainResult train(Env& env, const PpoConfig& cfg, const TrainOptions& opts, cons
     const std::int64_t steps_before = collector.steps() * ranks.size();
     const Collector before = collector;  // what a checkpoint holds if an interrupt ends this rollout
     core::Rng rng(deriveSeed(seed, Stream::Rollout, std::uint64_t(updates)));
-    collector.collect(env, ppo.model(), buf, cfg, rng);
+    const double kickstart = ppo.kickstartCoef(steps_before);
+    collector.collect(env, ppo.model(), buf, cfg, rng, kickstart > 0 ? opts.teacher : nullptr);
     if (ranks.rootFlags<1>({root && interrupted()})[0]) {
       collector = before;
       if (updates > 0) checkpoint(collector);  // before the first update there is nothing to keep
@@ -137,7 +153,7 @@ TrainResult train(Env& env, const PpoConfig& cfg, const TrainOptions& opts, cons
       break;
     }
     UpdateLog log;
-    log.stats = ppo.update(buf, updates, ppo.learningRate(updates, total));
+    log.stats = ppo.update(buf, updates, ppo.learningRate(updates, total), kickstart);
     log.update = ++updates;
     log.total_updates = total;
     log.steps = collector.steps() * ranks.size();

@@ -23,6 +23,12 @@
 // same parameters. opts.steps counts the steps of all ranks together. The logged figures are over
 // all ranks; only rank 0 evaluates, calls the callback, writes files and returns the paths. With one
 // rank (or no group) training is exactly the plain run.
+//
+// With a teacher (PpoConfig::teacher, TrainOptions::teacher): a fresh run first collects bc_steps of
+// the teacher's own surveys (over all ranks; episodes of their own seed stream, so PPO's episodes
+// are those of a run without cloning) and clones them (Ppo::clone), then every PPO rollout while
+// kickstartCoef is above 0 carries the teacher's action per state for the loss's cross-entropy. A
+// resumed run finds the cloned networks in its checkpoint and does not clone again.
 
 #include "rl/ppo_config.hpp"
 #include "rl/actor_critic.hpp"
@@ -56,6 +62,8 @@ struct TrainOptions {
                                           ///< (e.g. "completion_time_s")
   long eval_max_steps = 1000000;          ///< an evaluation episode longer than this is an error
   const Collective* group = nullptr;      ///< the ranks of a data-parallel run; null = this process alone
+  Policy* teacher = nullptr;              ///< the policy cfg.teacher names, reading `env`'s state; required
+                                          ///< when cfg.teacher is set
 };
 
 /// Return false to stop training after this update (a checkpoint is written first).
@@ -67,6 +75,8 @@ struct TrainResult {
   EvalResult last_eval;        ///< the final evaluation (empty when eval_episodes is 0 or stopped early)
   std::string policy_path, checkpoint_path, curve_path;
   nn::Vec<float> final_params;  ///< flatParams() of the trained networks (the same on every rank)
+  bool cloned = false;          ///< behaviour cloning ran in this invocation (a fresh run with bc_steps > 0)
+  CloneStats clone;             ///< what it did
 };
 
 /// Trains a PPO actor-critic on `env` for opts.steps steps; on a stop, `updates` and `steps` are those

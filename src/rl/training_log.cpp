@@ -43,7 +43,8 @@ TrainingLog::TrainingLog(const fs::path& dir, const std::vector<std::string>& in
     : curve_(curvePath(dir)), eval_(evalPath(dir)), info_columns_(info_columns) {
   std::string header = "update,steps,mean_reward,mean_length";
   for (const std::string& k : info_columns_) header += ",mean_" + k;
-  header += ",policy_loss,value_loss,entropy_loss,approx_kl,clip_frac,explained_var,learning_rate,epochs,sps";
+  header += ",policy_loss,value_loss,entropy_loss,approx_kl,clip_frac,explained_var,learning_rate,epochs,"
+            "kickstart_coef,kickstart_loss,sps";
   start(curve_, header, resume, keep_upto);
   start(eval_, "update,steps,episodes,mean_reward,mean_length", resume, keep_upto);
 }
@@ -56,7 +57,8 @@ void TrainingLog::update(const UpdateLog& log) {
   for (double v : {s.policy_loss, s.value_loss, s.entropy_loss, s.approx_kl, s.clip_fraction, s.explained_variance,
                    s.learning_rate})
     row << ',' << num(v);
-  row << ',' << s.epochs << ',' << num(log.steps_per_second);
+  row << ',' << s.epochs << ',' << num(s.kickstart_coef) << ',' << num(s.kickstart_loss) << ','
+      << num(log.steps_per_second);
   append(curve_, row.str());
 }
 

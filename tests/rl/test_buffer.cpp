@@ -39,8 +39,11 @@ TEST_CASE("the rollout buffer rejects overflow, bad sizes and masked actions", "
   CHECK_THROWS_AS(buf.add(Observation::Zero(3), {true, true}, 0, 0, 0, 0, false, 0), shm::core::Error);
   CHECK_THROWS_AS(buf.add(o, {true}, 0, 0, 0, 0, false, 0), shm::core::Error);
   CHECK_THROWS_AS(buf.add(o, {false, true}, 0, 0, 0, 0, false, 0), shm::core::Error);
+  CHECK_THROWS_WITH(buf.add(o, {true, false}, 0, 0, 0, 0, false, 0, 1), Catch::Contains("teacher action 1 is not valid"));
+  CHECK_THROWS_AS(buf.add(o, {true, true}, 0, 0, 0, 0, false, 0, 2), shm::core::Error);
   CHECK_THROWS_AS(buf.finish(0, 0.9, 0.9), shm::core::Error);
-  buf.add(o, {true, true}, 1, 0, 0, 0, false, 0);
+  buf.add(o, {true, true}, 1, 0, 0, 0, false, 0, 0);
+  CHECK(buf.teacherActions()[0] == 0);
   CHECK_THROWS_AS(buf.add(o, {true, true}, 1, 0, 0, 0, false, 0), shm::core::Error);
   CHECK_THROWS_AS(RolloutBuffer(0, 2, 2), shm::core::Error);
 }

@@ -28,6 +28,10 @@ Minibatch<double> randomBatch(ActorCritic<double>& ac, int n, core::Rng& rng) {
     do a = int(rng.index(std::uint64_t(A)));
     while (!mb.masks(a, j));
     mb.actions[std::size_t(j)] = a;
+    int t;  // a teacher action on two samples in three, valid under the mask
+    do t = int(rng.index(std::uint64_t(A)));
+    while (!mb.masks(t, j));
+    mb.teacher_actions.push_back(j % 3 == 2 ? -1 : t);
   }
   const nn::Mat<double> logp = maskedLogSoftmax<double>(ac.actor().predict(mb.obs), mb.masks);
   const nn::Mat<double> v = ac.critic().predict(mb.obs);
@@ -46,12 +50,14 @@ Minibatch<double> randomBatch(ActorCritic<double>& ac, int n, core::Rng& rng) {
 
 // Worst relative error of the analytic gradient against central differences over every parameter,
 // floored at 1e-4 so entries near zero (where rounding of the loss dominates) compare absolutely.
-double worstGradError(const rl::PpoConfig& cfg, std::uint64_t seed) {
+// `loss(ac, mb, gradients)` is the total loss; with gradients it adds them to the networks'.
+template <typename Loss>
+double worstGradError(std::uint64_t seed, Loss loss) {
   core::Rng rng(seed);
   ActorCritic<double> ac(6, 4, {12, 10}, rng);
   const Minibatch<double> mb = randomBatch(ac, 16, rng);
   ac.zeroGrads();
-  ppoLoss(ac, mb, cfg, true);
+  loss(ac, mb, true);
   const nn::Vec<double> analytic = ac.flatGrads();
   nn::Vec<double> p = ac.flatParams();
   const double h = 1e-6;
@@ -60,15 +66,21 @@ double worstGradError(const rl::PpoConfig& cfg, std::uint64_t seed) {
     const double keep = p[i];
     p[i] = keep + h;
     ac.setFlatParams(p);
-    const double up = ppoLoss(ac, mb, cfg, false).total;
+    const double up = loss(ac, mb, false);
     p[i] = keep - h;
     ac.setFlatParams(p);
-    const double down = ppoLoss(ac, mb, cfg, false).total;
+    const double down = loss(ac, mb, false);
     p[i] = keep;
     const double numeric = (up - down) / (2 * h);
     worst = std::max(worst, std::abs(numeric - analytic[i]) / std::max(1e-4, std::abs(numeric) + std::abs(analytic[i])));
   }
   return worst;
+}
+
+double worstGradError(const rl::PpoConfig& cfg, std::uint64_t seed, double kickstart_coef = 0.0) {
+  return worstGradError(seed, [&](ActorCritic<double>& ac, const Minibatch<double>& mb, bool g) {
+    return ppoLoss(ac, mb, cfg, g, std::nullopt, kickstart_coef).total;
+  });
 }
 
 }  // namespace
@@ -88,6 +100,55 @@ TEST_CASE("the PPO loss gradient matches finite differences (double precision)",
     cfg.clip = 0.05;
     CHECK(worstGradError(cfg, 13) < 1e-5);
   }
+  SECTION("with the kickstarting cross-entropy to a teacher") {
+    CHECK(worstGradError(cfg, 15, 0.7) < 1e-5);
+  }
+}
+
+TEST_CASE("the behaviour-cloning loss gradient matches finite differences (double precision)", "[rl]") {
+  const rl::PpoConfig cfg;
+  CHECK(worstGradError(16, [&](ActorCritic<double>& ac, const Minibatch<double>& mb, bool g) {
+          return cloneLoss(ac, mb, cfg, g).total;
+        }) < 1e-5);
+}
+
+TEST_CASE("the teacher terms are the cross-entropy to the teacher's action over the taught samples", "[rl]") {
+  core::Rng rng(17);
+  ActorCritic<double> ac(3, 3, {5}, rng);
+  Minibatch<double> mb = randomBatch(ac, 9, rng);
+  const nn::Mat<double> logp = maskedLogSoftmax<double>(ac.actor().predict(mb.obs), mb.masks);
+  const nn::Mat<double> v = ac.critic().predict(mb.obs);
+  double ce = 0, value = 0, agree = 0;
+  int taught = 0;
+  for (int j = 0; j < 9; ++j) {
+    const int t = mb.teacher_actions[std::size_t(j)];
+    if (t < 0) continue;
+    ++taught;
+    ce -= logp(t, j);
+    value += (v(0, j) - mb.returns[j]) * (v(0, j) - mb.returns[j]);
+    Eigen::Index best = 0;
+    for (Eigen::Index k = 0; k < 3; ++k)
+      if (mb.masks(k, j) && (!mb.masks(best, j) || logp(k, j) > logp(best, j))) best = k;
+    agree += best == t;
+  }
+  REQUIRE(taught == 6);
+  const rl::PpoConfig cfg;
+  const CloneParts c = cloneLoss(ac, mb, cfg, false);
+  CHECK(c.cross_entropy == Approx(ce / taught));
+  CHECK(c.value == Approx(value / taught));
+  CHECK(c.agreement == Approx(agree / taught));
+  CHECK(c.total == Approx(c.cross_entropy + cfg.value_coef * c.value));
+
+  // In the PPO loss the term is weighed by its coefficient and adds to the plain loss.
+  const LossParts plain = ppoLoss(ac, mb, cfg, false);
+  const LossParts kick = ppoLoss(ac, mb, cfg, false, std::nullopt, 0.5);
+  CHECK(plain.kickstart == Approx(ce / taught));
+  CHECK(kick.total == Approx(plain.total + 0.5 * ce / 9));  // per sample of the minibatch, as the gradient
+  for (int& t : mb.teacher_actions) t = -1;
+  CHECK_THROWS_WITH(cloneLoss(ac, mb, cfg, false), Catch::Contains("no sample carries a teacher action"));
+  const LossParts untaught = ppoLoss(ac, mb, cfg, false, std::nullopt, 0.5);
+  CHECK(untaught.kickstart == 0);
+  CHECK(untaught.total == Approx(plain.policy + cfg.entropy_coef * plain.entropy + cfg.value_coef * plain.value));
 }
 
 TEST_CASE("the PPO loss parts follow their definitions at ratio 1", "[rl]") {

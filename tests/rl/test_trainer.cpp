@@ -98,7 +98,7 @@ TEST_CASE("training writes the curve, evaluations, checkpoint and policy; the sa
   const auto curve = rowsWithoutTiming(a / "learning_curve.csv");
   REQUIRE(curve.size() == 6);
   CHECK(curve[0] == "update,steps,mean_reward,mean_length,mean_steps,policy_loss,value_loss,entropy_loss,approx_kl,"
-                    "clip_frac,explained_var,learning_rate,epochs");
+                    "clip_frac,explained_var,learning_rate,epochs,kickstart_coef,kickstart_loss");
   CHECK(curve == rowsWithoutTiming(b / "learning_curve.csv"));
   CHECK(slurp(a / "eval.csv") == slurp(b / "eval.csv"));
   CHECK(rowsWithoutTiming(a / "eval.csv").size() == 1 + 3);  // after 192 and 384 steps, and at the end
@@ -306,5 +306,106 @@ TEST_CASE("a group counts every rank's steps, writes a checkpoint per rank and s
   const TwinGroup drifting(true);
   o.group = &drifting;
   CHECK_THROWS_WITH(train(env, smallConfig(), o), Catch::Contains("ranks diverged"));
+  fs::remove_all(d);
+}
+
+namespace {
+
+rl::PpoConfig kickstartConfig() {
+  rl::PpoConfig cfg = smallConfig();
+  cfg.teacher = "scripted";
+  cfg.bc_steps = 288;
+  cfg.bc_epochs = 20;
+  cfg.kickstart_coef = 1.0;
+  cfg.kickstart_steps = 192;
+  return cfg;
+}
+
+// The kickstart columns (kickstart_coef, kickstart_loss) of each curve row, the header aside.
+std::vector<std::pair<double, double>> kickstartColumns(const fs::path& curve) {
+  std::vector<std::pair<double, double>> out;
+  const std::vector<std::string> rows = rowsWithoutTiming(curve);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::string& r = rows[i];
+    const std::size_t loss = r.rfind(','), coef = r.rfind(',', loss - 1);
+    out.emplace_back(std::stod(r.substr(coef + 1, loss - coef - 1)), std::stod(r.substr(loss + 1)));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a run with a teacher clones it first, then kickstarts PPO with a weight that decays to 0", "[rl]") {
+  test::Gridworld env;
+  test::GridTeacher teacher;
+  const fs::path d = freshDir("kickstart");
+  TrainOptions o = options(d, 96 * 4);
+  CHECK_THROWS_WITH(train(env, kickstartConfig(), o), Catch::Contains("ppo.teacher = 'scripted', but no teacher"));
+  o.teacher = &teacher;
+  const TrainResult r = train(env, kickstartConfig(), o);
+  CHECK(r.cloned);
+  CHECK(r.clone.samples == 288);
+  CHECK(r.clone.cross_entropy < r.clone.first_cross_entropy);
+  CHECK(r.clone.agreement > 0.9);
+  // Teacher surveys, then the teacher labels the rollouts of the first two updates (steps 0 and 96 of 192).
+  CHECK(teacher.calls == 288 + 2 * 96);
+  const auto ks = kickstartColumns(d / "learning_curve.csv");
+  REQUIRE(ks.size() == 4);
+  CHECK(ks[0].first == 1.0);
+  CHECK(ks[1].first == 0.5);
+  CHECK(ks[2].first == 0);
+  CHECK(ks[3].first == 0);
+  CHECK(ks[0].second > 0);
+  CHECK(ks[2].second == 0);
+  // The cloned start flies the teacher's shortest paths from the first evaluation on.
+  const std::vector<std::string> evals = rowsWithoutTiming(d / "eval.csv");
+  REQUIRE(evals.size() >= 2);
+  double optimum = 0;
+  for (int i = 0; i < o.eval_episodes; ++i) optimum += env.optimalReturn(deriveSeed(o.seed, Stream::Eval, std::uint64_t(i)));
+  optimum /= o.eval_episodes;
+  INFO("greedy mean return " << r.last_eval.mean_reward << ", optimum " << optimum);
+  CHECK(r.last_eval.mean_reward >= 0.95 * optimum);
+  fs::remove_all(d);
+}
+
+TEST_CASE("a kickstarted run stopped and resumed ends bit for bit where the uninterrupted run ends", "[rl]") {
+  test::Gridworld env;
+  test::GridTeacher teacher;
+  const fs::path whole = freshDir("ks_whole"), split = freshDir("ks_split");
+  TrainOptions w = options(whole, 96 * 5);
+  w.teacher = &teacher;
+  train(env, kickstartConfig(), w);
+  TrainOptions o = options(split, 96 * 5);
+  o.teacher = &teacher;
+  o.checkpoint_every = 96;
+  const TrainResult first = train(env, kickstartConfig(), o, [](const UpdateLog& log) { return log.update < 1; });
+  CHECK(first.cloned);
+  REQUIRE(first.updates == 1);  // stopped inside the decay
+  o.resume = true;
+  test::Gridworld other;
+  const int calls = teacher.calls;
+  const TrainResult second = train(other, kickstartConfig(), o);
+  CHECK_FALSE(second.cloned);  // the checkpoint holds the cloned networks
+  CHECK(teacher.calls - calls == 96);  // only the second update's rollout is still kickstarted
+  CHECK(slurp(whole / "checkpoint.shmnn") == slurp(split / "checkpoint.shmnn"));
+  CHECK(slurp(whole / "policy.shmnn") == slurp(split / "policy.shmnn"));
+  CHECK(rowsWithoutTiming(whole / "learning_curve.csv") == rowsWithoutTiming(split / "learning_curve.csv"));
+  fs::remove_all(whole);
+  fs::remove_all(split);
+}
+
+TEST_CASE("in a group every rank clones its share of the teacher's steps with the summed gradient", "[rl]") {
+  test::Gridworld env;
+  test::GridTeacher teacher;
+  const fs::path d = freshDir("ks_group");
+  const TwinGroup twins(false);
+  TrainOptions o = options(d, 96 * 2);
+  o.group = &twins;
+  o.teacher = &teacher;
+  const TrainResult r = train(env, kickstartConfig(), o);
+  CHECK(r.cloned);
+  CHECK(r.clone.samples == 144);  // 288 over 2 ranks
+  CHECK(r.clone.agreement > 0.8);
+  CHECK(r.updates == 1);
   fs::remove_all(d);
 }

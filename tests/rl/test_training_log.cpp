@@ -41,9 +41,9 @@ TEST_CASE("the training log lays out one curve row per update and one evaluation
   }
   CHECK(test::slurp(TrainingLog::curvePath(d)) ==
         "update,steps,mean_reward,mean_length,mean_steps,policy_loss,value_loss,entropy_loss,approx_kl,clip_frac,"
-        "explained_var,learning_rate,epochs,sps\n"
-        "1,96,nan,12,12.5,-0.25,0,0,0,0,0,0,2,1000\n"
-        "2,192,0.333333333,12,12.5,-0.25,0,0,0,0,0,0,2,1000\n");
+        "explained_var,learning_rate,epochs,kickstart_coef,kickstart_loss,sps\n"
+        "1,96,nan,12,12.5,-0.25,0,0,0,0,0,0,2,0,0,1000\n"
+        "2,192,0.333333333,12,12.5,-0.25,0,0,0,0,0,0,2,0,0,1000\n");
   CHECK(test::slurp(TrainingLog::evalPath(d)) == "update,steps,episodes,mean_reward,mean_length\n2,192,3,2,7\n");
 
   // On resume only the rows the checkpoint covers stay; a half-written line goes too.
