@@ -147,6 +147,14 @@ ppo:                           # Table II; unnamed pieces follow Stable-Baseline
   adam_eps: 1.0e-5             # CleanRL
   target_kl: 0.0               # early stop of an update; 0 = off
   total_episodes: 5.0e5        # Table II
+  # Learning from a teacher first (project choice; kickstarting, Schmitt et al. 2018): behaviour cloning
+  # on the teacher's own surveys, then PPO with a cross-entropy to the teacher's action whose weight
+  # falls linearly to 0. Off by default: the paper trains PPO from a random start.
+  teacher: ""                  # the rule policy to learn from: "" (none), lawnmower, greedy or queue-aware
+  bc_steps: 0                  # env steps of the teacher's surveys cloned before PPO, all ranks; 0 = no cloning
+  bc_epochs: 10                # passes over them, in minibatches of `minibatch`
+  kickstart_coef: 0.0          # weight of the teacher cross-entropy at PPO's first step; 0 = none
+  kickstart_steps: 0           # PPO steps (all ranks) over which that weight falls to 0
 
 limits:                        # largest size a setting may produce; each is an extent divided by a step, so a
                                # typo (1e-6 for 1e-2) would otherwise ask for terabytes. Checked where derived.

@@ -29,6 +29,11 @@ TEST_CASE("the shipped default config equals the built-in defaults", "[experimen
   CHECK(file.ppo.hidden == std::vector<int>{256, 256});
   CHECK(file.ppo.learning_rate == 1e-4);
   CHECK(file.ppo.buffer == builtin.ppo.buffer);
+  CHECK(file.ppo.teacher.empty());
+  CHECK(file.ppo.bc_steps == builtin.ppo.bc_steps);
+  CHECK(file.ppo.bc_epochs == builtin.ppo.bc_epochs);
+  CHECK(file.ppo.kickstart_coef == builtin.ppo.kickstart_coef);
+  CHECK(file.ppo.kickstart_steps == builtin.ppo.kickstart_steps);
   CHECK(file.traffic.flow_per_lane_vph == builtin.traffic.flow_per_lane_vph);
   CHECK(file.traffic.density == config::Density::High);
   CHECK(file.detect.canny.score_threshold == 0.6);
@@ -58,7 +63,7 @@ TEST_CASE("the twin section is read by twin's rules, named by file line or flag"
 }
 
 TEST_CASE("every key of the shipped configs is known", "[experiment]") {
-  for (const char* f : {"default.yaml", "highway_bridge.yaml", "ppo_train.yaml"})
+  for (const char* f : {"default.yaml", "highway_bridge.yaml", "ppo_train.yaml", "ppo_kickstart.yaml"})
     CHECK_NOTHROW(experiment::loadSettings(std::string(SHM_SOURCE_DIR) + "/configs/" + f));
 }
 
@@ -72,4 +77,9 @@ TEST_CASE("the ppo section is read over its defaults by rl's rules, named by fil
   CHECK_THAT(errorOf("ppo:\n  minibatch: 4000\n"), Contains("ppo.minibatch = 4000 must not exceed ppo.buffer"));
   CHECK_THAT(errorOf("", {{"ppo.epochs", "0", "--epochs"}}), Contains("--epochs: ppo.epochs = 0 is out of range [1, 10000]"));
   CHECK_THAT(errorOf("ppo:\n  epoch: 3\n"), Contains("did you mean 'ppo.epochs'"));
+  const experiment::Settings t = experiment::parseSettings("ppo:\n  teacher: queue-aware\n  bc_steps: 3072\n");
+  CHECK(t.ppo.teacher == "queue-aware");
+  CHECK(t.ppo.bc_steps == 3072);
+  CHECK_THAT(errorOf("ppo:\n  teacher: greedy\n  kickstart_coef: 0.5\n"),
+             Contains("ppo.kickstart_steps = 0 with ppo.kickstart_coef > 0"));
 }

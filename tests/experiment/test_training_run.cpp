@@ -135,6 +135,12 @@ TEST_CASE("bad training arguments name their flag", "[experiment]") {
   b = a;
   b.eval_episodes = "-1";
   CHECK(where(b) == "--eval-episodes");
+  b = a;
+  b.set = {"ppo.teacher=oracle", "ppo.bc_steps=64"};
+  CHECK_THROWS_WITH(TrainingRun(b, {(d / "out").string(), ""}, 300, 1, 0),
+                    Catch::Contains("ppo.teacher = 'oracle' must be empty (no teacher) or one of lawnmower, greedy, queue-aware"));
+  b.set = {"ppo.teacher=queue-aware", "ppo.bc_steps=64"};
+  CHECK(where(b) == "none");
   CHECK_THROWS_WITH(parseSeconds("inf", "--checkpoint-every-s", true), Catch::Contains(">= 0"));
   CHECK(parseSeconds("0", "--checkpoint-every-s", true) == 0);
   CHECK_THROWS_AS(parseSeconds("0", "--traffic-record", false), core::Error);
