@@ -2,7 +2,8 @@
 # cloning on the rule's own surveys, then PPO with a cross-entropy to the rule's action whose weight
 # falls to 0 (ppo.teacher .. ppo.kickstart_steps, docs/configuration.md; rl/trainer.hpp). The other
 # keys are those of configs/ppo_train.yaml, the shipped policy's training settings, for the reasons
-# given there. Trained as docs/evaluation.md ("Learning from the rule") says; not the shipped policy.
+# given there. The shipped policy's training settings (scripts/train_ppo.sh; docs/evaluation.md,
+# "Learning from the rule").
 
 env:
   reward:
@@ -25,4 +26,5 @@ ppo:
   bc_epochs: 40                # 640 Adam steps: 10 epochs of 2 rollouts left 7 % of the rule's actions
                                # unmatched (cross-entropy 0.28 on a 9-variant, two-bridge mix)
   kickstart_coef: 1.0          # the teacher term about as large as the clipped surrogate at the start
-  kickstart_steps: 12288       # falls to 0 over the run's 12,288 PPO steps
+  kickstart_steps: 12288       # falls to 0 at 12,288 PPO steps; scripts/train_ppo.sh's one update of
+                               # 3,072 steps has weight 1

@@ -1,6 +1,7 @@
-# PPO training settings of the shipped policy (scripts/train_ppo.sh) and of the reward-convergence
-# runs of scripts/make_results.sh. Only the keys that differ from configs/default.yaml (the paper's
-# Table II) are here, each with the reason.
+# PPO training settings of the reward-convergence runs of scripts/make_results.sh and of the plain-PPO
+# policy shipped before the current one (configs/ppo_kickstart.yaml adds learning from the rule).
+# Only the keys that differ from configs/default.yaml (the paper's Table II) are here, each with the
+# reason.
 
 env:
   reward:
