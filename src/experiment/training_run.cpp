@@ -5,6 +5,7 @@
 #include "core/input_file.hpp"
 #include "experiment/run_spec.hpp"
 #include "experiment/sweep.hpp"
+#include "experiment/teacher.hpp"
 #include "rl/seeds.hpp"
 
 #include <algorithm>
@@ -198,6 +199,7 @@ TrainingRun::TrainingRun(const TrainingArgs& given, const RunPlace& place, doubl
   if (!args_.config.empty()) core::checkInputFile(args_.config, "--config");
   const std::vector<std::string> kinds = detectors(args_.detector);
   settings_ = experiment::loadSettings(args_.config, withDetector(o, kinds.front()));
+  checkTeacher(settings_.ppo.teacher);
   net_ = resolveNet(args_.net, settings_, "--net");
   bridges_.push_back({net_, perDetector(args_.config, {}, o, kinds)});
   for (const std::string& file : args_.bridges) {
