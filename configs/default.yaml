@@ -66,6 +66,19 @@ camera:
   motion_blur_px: 0            # blur along the flight direction, pixels; 0 = off
   fov_deg: 0                   # full field of view, deg; 0 = from scan range and altitude (Table I: 90 deg)
 
+closeup:                       # the second look: a close-up of each spot a frame is in doubt about (the band is
+                               # detect.canny.doubt_band / detect.cnn.doubt_band); only what it confirms is reported
+  method: zoom                 # zoom (the camera zooms in from the survey altitude, its gimbal aimed at the
+                               # spot) | descend (the UAV flies over the spot and down, then back)
+  zoom: 3                      # close-up GSD = the frame's / zoom (0.065 m at the paper camera, a 0.1 m crack
+                               # 1.5 px wide); descend: the altitude / zoom (50 m -> 16.7 m), same lens
+  margin_m: 1.0                # deck shown round the doubtful region, m
+  zoom_rate_per_s: 4           # zoom factor change per second, each way (a motorised zoom lens; project choice)
+  vertical_speed_mps: 3        # descend: climb and descent, m/s (a typical inspection UAV's 3-5 m/s)
+  settle_s: 0.5                # hover until the close-up is sharp, s
+  max_per_frame: 2             # close-ups at most per frame, the most doubtful first; time counts in the survey:
+                               # with zoom, one takes 1.5 s (1 s in, 0.5 s out, whole 0.5 s traffic steps)
+
 cracks:
   count: 5                     # Sec. V-A: 5 real cracks by default (Tables IV/V use 10)
   max_length_m: 20             # Table I: maximum crack length ("height"), m
@@ -110,6 +123,8 @@ detect:
     close_px: 3                # morphological closing kernel, pixels
     min_area_px: 30            # smallest component kept, pixels
     score_threshold: 0.6       # Sec. III-B-1: edge evaluation threshold >= 0.6
+    doubt_band: 0.1            # a candidate scoring in [score_threshold - doubt_band, score_threshold) gets a
+                               # close-up (section closeup); 0 = no second look. In [0, score_threshold]
     # Edge evaluation (project choices; the paper names only the threshold): a weighted geometric
     # mean of elongation, length, contrast and continuity, each in [0, 1].
     blackhat_px: 15            # black-hat window, pixels: dark structures narrower than this are contrast
@@ -129,6 +144,9 @@ detect:
                                # 0.8 and 0.85 tie on F2 (0.980), the lower chosen; at 0.5 tiles on lane
                                # paint at high density gave 3.7-4.0 false reports per survey
     backend: opencv_dnn        # opencv_dnn (measured 1.5x faster) | eigen: same probabilities
+    doubt_band: 0.3            # a frame tile scoring in [frame_threshold - doubt_band, frame_threshold) gets a
+                               # close-up (section closeup), whose tiles confirm a crack at threshold; 0 = no
+                               # second look. In [0, frame_threshold]
 
 ppo:                           # Table II; unnamed pieces follow Stable-Baselines3 / CleanRL
   hidden: [256, 256]           # two hidden layers, ReLU

@@ -277,14 +277,18 @@ def git_commit(root):
 
 def merge_data(a):
     """data/: every episode, every run summary, every learning curve, the detector figures, report.json."""
-    header, rows = None, []
+    # Columns by name: runs without close-ups have no closeups / closeup_time_s (left empty).
+    header, rows = [], []
     for path in sorted(glob.glob(os.path.join(a.runs, "*", "episodes.csv"))):
         if os.path.basename(os.path.dirname(path)) != "video":
             with open(path) as f:
-                r = list(csv.reader(f))
-            header, rows = r[0], rows + r[1:]
+                r = csv.DictReader(f)
+                header += [k for k in r.fieldnames if k not in header]
+                rows += list(r)
     with open(os.path.join(a.out, "data", "episodes.csv"), "w", newline="") as f:
-        csv.writer(f).writerows([header] + rows)
+        w = csv.DictWriter(f, fieldnames=header, restval="")
+        w.writeheader()
+        w.writerows(rows)
     summaries = []
     for path in sorted(glob.glob(os.path.join(a.runs, "*", "summary.json"))):
         with open(path) as f:

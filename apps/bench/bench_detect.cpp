@@ -91,6 +91,21 @@ void reportFrames(bench::Report& rep, const std::string& name, const detect::Det
              "\"false_cracks_per_frame\":2,\"vehicles_per_frame\":2");
 }
 
+// A close-up's side at the defaults (closeup.zoom 3, margin 1 m): one doubtful CNN tile
+// (64 px at 100 m / 512 px, 12.5 m) and the margin at a third of the frame's pixel, 223 px; a
+// Canny region a few metres long gets the least side, 128 px. Scoring time per close-up on one
+// core (target 2 ms), a crop of a rendered frame standing in for the close-up.
+template <typename Detector>
+void reportCloseUpScoring(bench::Report& rep, const std::string& name, const Detector& det, int side_px) {
+  const auto fs = frames(4);
+  std::vector<deck::Image> crops;
+  for (const auto& f : fs) crops.push_back(detect::cropImage(f.frame.image, 100, 100, 100 + side_px, 100 + side_px));
+  const detect::FrameGeometry where{core::Vec2::Zero(), 100.0 / 512 / 3};
+  size_t k = 0;
+  const double ms = bestMs(5, 20, [&] { (void)det.confirm(crops[k++ % crops.size()], nullptr, where); });
+  rep.figure(name + "_closeup_score_ms", ms, "ms", "\"side_px\":" + std::to_string(side_px) + ",\"threads\":1,\"target_ms\":2");
+}
+
 static bench::Register canny("detect_canny", [](bench::Report& rep) {
   detect::setImageThreads(1);
   const detect::CannyDetector det(config::CannyConfig{});
@@ -102,6 +117,7 @@ static bench::Register canny("detect_canny", [](bench::Report& rep) {
   });
   rep.figure("canny_frame_ms", ms, "ms", "\"frame_px\":512,\"threads\":1,\"target_ms\":2,\"paper_ms\":22");
   rep.figure("canny_frame_vs_paper", ms / 22.0, "ratio", "\"what\":\"canny_frame_ms / the paper's 22 ms\"");
+  reportCloseUpScoring(rep, "canny", det, 128);
   reportFrames(rep, "canny", det, frames(40));
   reportClassifier(rep, "canny", closeUps(det, 1000), 0.87);
   detect::setImageThreads(0);
@@ -139,6 +155,7 @@ static bench::Register cnn("detect_cnn", [](bench::Report& rep) {
   const float diff = (dnn.predict(tiles) - det.net().predict(tiles)).cwiseAbs().maxCoeff();
   rep.figure("cnn_forward_ms_opencv_dnn", dnnMs, "ms", "\"tiles\":64,\"threads\":1,\"max_logit_difference\":" + std::to_string(diff));
   rep.figure("cnn_forward_ms_eigen", eigenMs, "ms", "\"tiles\":64,\"threads\":1,\"dnn_speedup\":" + std::to_string(eigenMs / dnnMs));
+  reportCloseUpScoring(rep, "cnn", det, 223);
   reportFrames(rep, "cnn", det, frames(40));
   // Close-ups are what the pre-trained net was made for; the shipped net's head was re-trained
   // on simulator tiles, so both are reported.

@@ -60,8 +60,8 @@ double processCpu() {
 }
 
 env::PhaseTimes minus(const env::PhaseTimes& a, const env::PhaseTimes& b) {
-  return {a.traffic - b.traffic, a.occupancy - b.occupancy, a.render - b.render,
-          a.detect - b.detect,   a.bookkeeping - b.bookkeeping, a.steps - b.steps};
+  return {a.traffic - b.traffic, a.occupancy - b.occupancy, a.render - b.render, a.detect - b.detect,
+          a.closeup - b.closeup, a.bookkeeping - b.bookkeeping, a.steps - b.steps};
 }
 
 struct EnvRun {

@@ -20,6 +20,21 @@ struct CameraConfig {
                                 ///< (Table I: 100 m at 50 m -> 90 deg); > 0 makes the footprint follow the altitude
 };
 
+/// How the UAV takes a close-up of a spot its frame is in doubt about (the second look).
+enum class CloseUpMethod { Zoom, Descend };
+
+struct CloseUpConfig {
+  CloseUpMethod method = CloseUpMethod::Zoom;  ///< zoom: the camera zooms in from the survey altitude, its gimbal aimed
+                                               ///< at the spot; descend: the UAV flies over the spot and down
+  double zoom = 3.0;            ///< the close-up's ground sample distance is the frame's divided by this (> 1):
+                                ///< zoom, the lens's factor; descend, the altitude divided by it
+  double margin_m = 1.0;        ///< deck shown round the doubtful region in a close-up, m
+  double zoom_rate_per_s = 4.0; ///< zoom: change of the zoom factor per second (in and out)
+  double vertical_speed_mps = 3.0;  ///< descend: climb and descent speed, m/s
+  double settle_s = 0.5;        ///< hover until the close-up is sharp, s
+  int max_per_frame = 2;        ///< close-ups at most per frame, the most doubtful spots first
+};
+
 struct CrackConfig {
   int count = 5;                ///< real cracks per episode (Sec. V-A default 5; Tables IV/V use 10)
   double max_length_m = 20.0;   ///< Table I ("maximum crack height")

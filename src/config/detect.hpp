@@ -14,6 +14,8 @@ struct CannyConfig {
   int close_px = 3;                 ///< morphological closing kernel, pixels
   int min_area_px = 30;             ///< smallest connected component kept, pixels
   double score_threshold = 0.6;     ///< edge evaluation score to keep a candidate (Sec. III-B-1: >= 0.6)
+  double doubt_band = 0.1;          ///< a candidate scoring in [score_threshold - doubt_band, score_threshold) is in
+                                    ///< doubt and gets a close-up; 0 = no second look
   // Edge evaluation (project choices; the paper names the threshold only). The score is a
   // weighted geometric mean of four factors in [0, 1], so a candidate failing any one badly
   // (a round stain, a bright paint line, a one-sided step edge) scores low whatever the rest.
@@ -36,6 +38,8 @@ struct CnnConfig {
   int tile_px = 64;                 ///< input tile side, pixels
   double threshold = 0.5;           ///< crack probability to call a whole image (a close-up, a photo) a crack
   double frame_threshold = 0.8;     ///< crack probability to report a tile of a flight frame (scripts/calibrate_cnn.sh)
+  double doubt_band = 0.3;          ///< a frame tile scoring in [frame_threshold - doubt_band, frame_threshold) is in
+                                    ///< doubt and gets a close-up; 0 = no second look
   CnnBackend backend = CnnBackend::OpenCvDnn;  ///< inference path (both give the same probabilities)
 };
 
@@ -47,5 +51,10 @@ struct DetectConfig {
 };
 
 const char* toString(DetectorKind k);
+
+/// The doubt band of the configured detector (canny.doubt_band or cnn.doubt_band).
+double doubtBand(const DetectConfig& d);
+/// Whether the configured detector takes close-ups: its doubt band is not empty.
+bool secondLook(const DetectConfig& d);
 
 }  // namespace shm::config

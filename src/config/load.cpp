@@ -25,6 +25,7 @@ const std::vector<std::string> kDensities = {"none", "low", "medium", "high", "j
 const std::vector<std::string> kBackends = {"libsumo", "traci", "fcd", "none"};
 const std::vector<std::string> kRunAhead = {"auto", "on", "off"};
 const std::vector<std::string> kDetectors = {"canny", "cnn"};
+const std::vector<std::string> kCloseUpMethods = {"zoom", "descend"};
 
 template <typename R>
 void read(R r, TrafficConfig& t) {
@@ -103,6 +104,18 @@ void read(R r, CameraConfig& c) {
 }
 
 template <typename R>
+void read(R r, CloseUpConfig& c) {
+  r.choice("method", c.method, kCloseUpMethods);
+  r.number("zoom", c.zoom, 1.0, 50.0, true);
+  r.number("margin_m", c.margin_m, 0.0, 100.0);
+  r.number("zoom_rate_per_s", c.zoom_rate_per_s, 0.0, 1000.0, true);
+  r.number("vertical_speed_mps", c.vertical_speed_mps, 0.0, 100.0, true);
+  r.number("settle_s", c.settle_s, 0.0, 60.0);
+  r.integer("max_per_frame", c.max_per_frame, 1, 100);
+  r.finish();
+}
+
+template <typename R>
 void read(R r, CrackConfig& c) {
   r.integer("count", c.count, 0, 1000);
   r.number("max_length_m", c.max_length_m, 0.0, 1000.0, true);
@@ -159,6 +172,7 @@ void read(R r, DetectConfig& d) {
   c.integer("close_px", d.canny.close_px, 0, 64);
   c.integer("min_area_px", d.canny.min_area_px, 0, kMaxInt);
   c.number("score_threshold", d.canny.score_threshold, 0.0, 1.0);
+  c.number("doubt_band", d.canny.doubt_band, 0.0, d.canny.score_threshold);
   c.integer("blackhat_px", d.canny.blackhat_px, 3, 101);
   c.number("reference_contrast", d.canny.reference_contrast, 0.0, 255.0, true);
   c.number("reference_length_px", d.canny.reference_length_px, 0.0, 100000.0, true);
@@ -173,6 +187,7 @@ void read(R r, DetectConfig& d) {
   n.integer("tile_px", d.cnn.tile_px, 8, 1024);
   n.number("threshold", d.cnn.threshold, 0.0, 1.0, true, true);
   n.number("frame_threshold", d.cnn.frame_threshold, 0.0, 1.0, true, true);
+  n.number("doubt_band", d.cnn.doubt_band, 0.0, d.cnn.frame_threshold);
   n.choice("backend", d.cnn.backend, {"opencv_dnn", "eigen"});
   n.finish();
   r.finish();
@@ -219,6 +234,7 @@ Settings parseNode(YAML::Node root, const std::string& origin, const OverrideOri
   read(r.child("deck"), s.deck);
   read(r.child("uav"), s.uav);
   read(r.child("camera"), s.camera);
+  read(r.child("closeup"), s.closeup);
   read(r.child("cracks"), s.cracks);
   read(r.child("env"), s.env);
   read(r.child("detect"), s.detect);
@@ -400,6 +416,7 @@ void validate(const TrafficConfig& t, const std::string& origin) { check(t, "tra
 void validate(const DeckConfig& d, const std::string& origin) { check(d, "deck", origin); }
 void validate(const UavConfig& u, const std::string& origin) { check(u, "uav", origin); }
 void validate(const CameraConfig& c, const std::string& origin) { check(c, "camera", origin); }
+void validate(const CloseUpConfig& c, const std::string& origin) { check(c, "closeup", origin); }
 void validate(const CrackConfig& c, const std::string& origin) { check(c, "cracks", origin); }
 void validate(const EnvConfig& e, const std::string& origin) { check(e, "env", origin); }
 void validate(const DetectConfig& d, const std::string& origin) { check(d, "detect", origin); }
@@ -409,5 +426,8 @@ const char* toString(Density d) { return kDensities[size_t(d)].c_str(); }
 const char* toString(TrafficBackend b) { return kBackends[size_t(b)].c_str(); }
 const char* toString(RunAheadMode m) { return kRunAhead[size_t(m)].c_str(); }
 const char* toString(DetectorKind k) { return kDetectors[size_t(k)].c_str(); }
+
+double doubtBand(const DetectConfig& d) { return d.kind == DetectorKind::Cnn ? d.cnn.doubt_band : d.canny.doubt_band; }
+bool secondLook(const DetectConfig& d) { return doubtBand(d) > 0.0; }
 
 }  // namespace shm::config

@@ -22,6 +22,7 @@ struct Settings {
   DeckConfig deck;
   UavConfig uav;
   CameraConfig camera;
+  CloseUpConfig closeup;        ///< the second look at a doubtful spot
   CrackConfig cracks;
   EnvConfig env;
   DetectConfig detect;
@@ -59,6 +60,7 @@ void validate(const TrafficConfig& traffic, const std::string& origin = "setting
 void validate(const DeckConfig& deck, const std::string& origin = "settings");
 void validate(const UavConfig& uav, const std::string& origin = "settings");
 void validate(const CameraConfig& camera, const std::string& origin = "settings");
+void validate(const CloseUpConfig& closeup, const std::string& origin = "settings");
 void validate(const CrackConfig& cracks, const std::string& origin = "settings");
 void validate(const EnvConfig& env, const std::string& origin = "settings");
 void validate(const DetectConfig& detect, const std::string& origin = "settings");

@@ -31,6 +31,7 @@ std::string toString(MissReason reason) {
     case MissReason::OutsideTolerance: return "matched_outside_tolerance";
     case MissReason::FrameBorder: return "at_frame_border_only";
     case MissReason::UnderThreshold: return "scored_under_threshold";
+    case MissReason::RejectedAtCloseup: return "rejected_at_closeup";
   }
   return "unknown";
 }
@@ -54,11 +55,12 @@ std::vector<core::Vec2> spineSamples(const Crack& crack, double step_m) {
 
 bool cameraResolves(double width_m, double gsd_m, double noise_sigma) {
   const double darkening = kCrackAlpha * std::min(1.0, width_m / gsd_m) * (kConcreteGrey - kCrackTone);
-  return darkening >= std::max(1.0, kResolveSigmas * noise_sigma);
+  return width_m >= gsd_m && darkening >= std::max(1.0, kResolveSigmas * noise_sigma);
 }
 
 MissReason missReason(const CrackEvidence& e, bool resolvable) {
   if (e.frames_unoccluded == 0) return MissReason::NeverSeen;
+  if (e.closeups > 0) return MissReason::RejectedAtCloseup;
   if (!resolvable) return MissReason::TooNarrow;
   if (e.reported_in_tolerance) return MissReason::Merged;
   if (e.reported_near) return MissReason::OutsideTolerance;

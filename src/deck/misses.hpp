@@ -3,13 +3,16 @@
 // gathers, per real crack, what the camera and the detector made of it (CrackEvidence); a crack
 // left unfound gets exactly one reason from a fixed list, the first that applies:
 // 1. never seen unoccluded: no frame showed the part of it in view mostly unhidden;
-// 2. narrower than the camera resolves: its widest opening, spread over one pixel, darkens the
-//    concrete by less than the sensor noise lets a pixel tell (cameraResolves);
-// 3. merged into another report: the detector reported it within the match tolerance, but the
+// 2. rejected at close-up: the frame was in doubt about it, and the close-up taken of it (the
+//    second look) showed it but the close-up detector did not confirm it;
+// 3. narrower than the camera resolves: its widest opening is under one pixel at the frame's
+//    ground sample distance, or, spread over one pixel, darkens the concrete by less than the
+//    sensor noise lets a pixel tell (cameraResolves), whatever the detector scored there;
+// 4. merged into another report: the detector reported it within the match tolerance, but the
 //    report was deduplicated into, or matched to, another feature;
-// 4. matched outside tolerance: a report lay near it (within twice the tolerance), none within it;
-// 5. at frame border only: every frame that saw it cut it at the frame's edge;
-// 6. scored under threshold: seen whole and resolvable, nothing reported near it.
+// 5. matched outside tolerance: a report lay near it (within twice the tolerance), none within it;
+// 6. at frame border only: every frame that saw it cut it at the frame's edge;
+// 7. scored under threshold: seen whole and resolvable, nothing reported near it.
 // misses.csv in every crack map folder has one row per unfound crack.
 
 #include "core/geometry.hpp"
@@ -21,12 +24,14 @@
 
 namespace shm::deck {
 
-enum class MissReason { NeverSeen, TooNarrow, Merged, OutsideTolerance, FrameBorder, UnderThreshold };
+// RejectedAtCloseup last: the reasons of surveys without close-ups keep their indices.
+enum class MissReason { NeverSeen, TooNarrow, Merged, OutsideTolerance, FrameBorder, UnderThreshold, RejectedAtCloseup };
 
-inline constexpr int kMissReasonCount = 6;
+inline constexpr int kMissReasonCount = 7;
 
 /// "never_seen_unoccluded", "narrower_than_resolved", "merged_into_other_report",
-/// "matched_outside_tolerance", "at_frame_border_only", "scored_under_threshold".
+/// "matched_outside_tolerance", "at_frame_border_only", "scored_under_threshold",
+/// "rejected_at_closeup".
 std::string toString(MissReason reason);
 
 /// Per-reason counts, indexed by MissReason.
@@ -50,14 +55,15 @@ struct CrackEvidence {
   double best_score = 0.0;          ///< best detector score of a region within the tolerance, reported or not
   bool reported_in_tolerance = false;  ///< some reported detection lay within the match tolerance
   bool reported_near = false;       ///< some reported detection lay within twice the tolerance
+  int closeups = 0;                 ///< close-ups that showed it unoccluded (none confirmed it, if it was missed)
 };
 
 /// The spine sampled every `step_m` along each line (end points included), m.
 std::vector<core::Vec2> spineSamples(const Crack& crack, double step_m);
 
-/// Whether a line `width_m` wide, area-weighted over a `gsd_m` pixel and painted at the crack's
-/// tone on concrete, darkens a pixel by at least three times the sensor noise (`noise_sigma`
-/// grey levels) and by at least one grey level.
+/// Whether a line `width_m` wide is resolved at `gsd_m`: at least one pixel wide, and painted at
+/// the crack's tone on concrete it darkens a pixel by at least three times the sensor noise
+/// (`noise_sigma` grey levels) and by at least one grey level.
 bool cameraResolves(double width_m, double gsd_m, double noise_sigma);
 
 /// The reason an unfound crack was missed (the header's list, first that applies).

@@ -64,6 +64,20 @@ void FrameRenderer::render(const core::Vec2& centre, const std::vector<VehicleVi
   if (noisy_) noise_.apply(out.image, rng.next());
 }
 
+void FrameRenderer::renderCloseUp(const core::Vec2& origin, int side_px, double gsd_m,
+                                  const std::vector<VehicleView>& vehicles, core::Rng& rng, Frame& out) const {
+  const int n = std::clamp(side_px, 1, camera_.frame_px);
+  out.image = Image(n, n, 1);
+  out.occlusion = core::Mask(n, n, gsd_m);
+  out.origin = origin;
+  out.gsd_m = gsd_m;
+  core::Raster<std::uint8_t> grey(n, n, gsd_m);
+  texture_.drawPatch(origin, grey);
+  std::copy(grey.data.begin(), grey.data.end(), out.image.data.begin());
+  drawVehicles(out.image, out.occlusion, vehicles, out.origin, gsd_m);
+  if (noisy_) noise_.apply(out.image, rng.next());
+}
+
 namespace {
 
 // Sliding mean of k samples centred on each position of `line` (len values, stride 1), edges

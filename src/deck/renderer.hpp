@@ -55,6 +55,13 @@ public:
   void render(const core::Vec2& centre, const std::vector<VehicleView>& vehicles, const core::Vec2& motion,
               core::Rng& rng, Frame& out) const;
 
+  /// Renders a close-up: the deck square of `side_px` pixels at `gsd_m` (finer than the texture)
+  /// from `origin` (deck coordinates of its (0, 0) corner), drawn anew from the deck's features
+  /// (DeckTexture::drawPatch), the vehicles present on it and sensor noise from `rng`; no motion
+  /// blur, the camera hovers. side_px is at most the camera's frame_px.
+  void renderCloseUp(const core::Vec2& origin, int side_px, double gsd_m, const std::vector<VehicleView>& vehicles,
+                     core::Rng& rng, Frame& out) const;
+
   const Camera& camera() const { return camera_; }
 
 private:

@@ -27,9 +27,9 @@ class ValueNoise {
 public:
   ValueNoise() = default;
   ValueNoise(int w, int h, double res, double cell, double amplitude)
-      : gw_(int(std::ceil(w * res / cell)) + 2), col_(w), wx_(w), cell_(cell), res_(res), amplitude_(amplitude) {
-    const int gh = int(std::ceil(h * res / cell)) + 2;
-    lattice_.resize(size_t(gw_) * gh);
+      : gw_(int(std::ceil(w * res / cell)) + 2), gh_(int(std::ceil(h * res / cell)) + 2), col_(w), wx_(w), cell_(cell),
+        res_(res), amplitude_(amplitude) {
+    lattice_.resize(size_t(gw_) * gh_);
     for (int c = 0; c < w; ++c) split((c + 0.5) * res / cell, col_[c], wx_[c]);
   }
 
@@ -53,6 +53,19 @@ public:
     }
   }
 
+  /// The noise at deck point (x, y), m, as addRow gives it at a pixel centre there; clamped to the lattice.
+  float at(double x, double y) const {
+    int ix, iy;
+    float fx, fy;
+    split(std::clamp(x / cell_, 0.0, gw_ - 1.001), ix, fx);
+    split(std::clamp(y / cell_, 0.0, gh_ - 1.001), iy, fy);
+    const float* a = &lattice_[size_t(iy) * gw_];
+    const float* b = a + gw_;
+    const float top = a[ix] + fx * (a[ix + 1] - a[ix]);
+    const float bot = b[ix] + fx * (b[ix + 1] - b[ix]);
+    return top + fy * (bot - top);
+  }
+
 private:
   static void split(double u, int& i, float& f) {
     i = int(std::floor(u));
@@ -60,7 +73,7 @@ private:
     f = float(t * t * (3.0 - 2.0 * t));  // smoothstep: no creases along lattice lines
   }
 
-  int gw_ = 0;
+  int gw_ = 0, gh_ = 0;
   std::vector<int> col_;
   std::vector<float> wx_;
   double cell_ = 1.0, res_ = 1.0, amplitude_ = 0.0;
@@ -144,6 +157,29 @@ std::vector<Marking> laneMarkings(const core::BridgeGeometry& g) {
 
 constexpr int kTilePx = 128;  // a 512 px frame reads 16-25 tiles
 
+// Grey of one pixel before paint and light: concrete on the deck, ground beside it, with the
+// noise `n` and the pixel's grain and aggregate drawn from its hash.
+double surfaceGrey(bool deck, float n, std::uint64_t hsh) {
+  const double grain = double(hsh & 0xFF) / 255.0 * 8.0 - 4.0;
+  // Aggregate speckle: 3 % of pixels show a stone, light or dark.
+  double stone = 0.0;
+  if (((hsh >> 8) & 0xFFFF) < 0.03 * 65536) stone = ((hsh >> 24) & 1 ? 1.0 : -1.0) * (18.0 + double((hsh >> 32) & 0x1F));
+  return deck ? kConcreteGrey + n + grain + stone : kGround + 0.5 * n + grain;
+}
+
+// A marking with the bounds of its painted outline, m.
+struct BoundedMarking {
+  Marking marking;
+  Vec2 lo, hi;
+};
+
+BoundedMarking bounded(const Marking& m) {
+  const std::vector<Vec2> pts = outlinePoints(m);
+  if (pts.empty()) return {m, Vec2(1, 1), Vec2(0, 0)};
+  const auto [lo, hi] = core::bounds(pts);
+  return {m, lo, hi};
+}
+
 struct DeckTexture::Painter {
   core::Raster<std::uint8_t> grey;
   core::Mask on_deck;
@@ -155,6 +191,8 @@ struct DeckTexture::Painter {
   bool begun = false;
   std::vector<std::vector<PaintedPixel>> lanes;     ///< per tile: the deck's lane paint
   std::vector<std::vector<PaintedPixel>> features;  ///< per tile: the episode's false cracks, then cracks
+  std::vector<BoundedMarking> marks;                ///< the lane paint, then the episode's features, for close-ups
+  size_t lane_marks = 0;                            ///< of marks, the lane paint's
   std::vector<char> drawn;                          ///< per tile
   std::vector<float> row;
 
@@ -178,13 +216,7 @@ struct DeckTexture::Painter {
       const std::uint8_t* deck = &on_deck.at(r, 0);
       for (int c = c0; c < c1; ++c) {
         const std::uint64_t hsh = core::splitmix64(grain_seed ^ (std::uint64_t(r) * w + c));
-        const double grain = double(hsh & 0xFF) / 255.0 * 8.0 - 4.0;
-        // Aggregate speckle: 3 % of pixels show a stone, light or dark.
-        double stone = 0.0;
-        if (((hsh >> 8) & 0xFFFF) < 0.03 * 65536) stone = ((hsh >> 24) & 1 ? 1.0 : -1.0) * (18.0 + double((hsh >> 32) & 0x1F));
-        const float n = row[size_t(c - c0)];
-        const double v = deck[c] ? kConcreteGrey + n + grain + stone : kGround + 0.5 * n + grain;
-        out[c] = std::uint8_t(std::clamp(v, 0.0, 255.0));
+        out[c] = std::uint8_t(std::clamp(surfaceGrey(deck[c] != 0, row[size_t(c - c0)], hsh), 0.0, 255.0));
       }
     }
     for (const auto* layer : {&lanes[size_t(tile)], &features[size_t(tile)]})
@@ -223,7 +255,11 @@ DeckTexture::DeckTexture(const DeckModel& model, double res, const config::Limit
   p.features.resize(tiles);
   p.drawn.assign(tiles, 0);
   p.row.resize(kTilePx);
-  for (const Marking& m : laneMarkings(model.geometry)) p.add(p.lanes, m);
+  for (const Marking& m : laneMarkings(model.geometry)) {
+    p.add(p.lanes, m);
+    p.marks.push_back(bounded(m));
+  }
+  p.lane_marks = p.marks.size();
 }
 
 void DeckTexture::begin(const GroundTruth& truth, std::uint64_t seed) {
@@ -235,8 +271,9 @@ void DeckTexture::begin(const GroundTruth& truth, std::uint64_t seed) {
   p.light.draw(rng);
   p.grain_seed = rng.next();
   for (auto& tile : p.features) tile.clear();
-  for (const FalseCrack& f : truth.false_cracks) p.add(p.features, f.marking);
-  for (const Crack& c : truth.cracks) p.add(p.features, c.marking);
+  p.marks.resize(p.lane_marks);
+  for (const FalseCrack& f : truth.false_cracks) p.add(p.features, f.marking), p.marks.push_back(bounded(f.marking));
+  for (const Crack& c : truth.cracks) p.add(p.features, c.marking), p.marks.push_back(bounded(c.marking));
   std::fill(p.drawn.begin(), p.drawn.end(), 0);
   p.begun = true;
 }
@@ -251,6 +288,41 @@ const core::Raster<std::uint8_t>& DeckTexture::grey(const PixelBox& box) const {
     for (int tx = c0 / kTilePx; tx <= (c1 - 1) / kTilePx; ++tx)
       if (const int t = ty * p.tiles_x + tx; !p.drawn[size_t(t)]) p.drawTile(t);
   return p.grey;
+}
+
+void DeckTexture::drawPatch(const core::Vec2& origin, core::Raster<std::uint8_t>& out) const {
+  const Painter& p = *painter_;
+  if (!p.begun) throw core::Error("deck", "the deck texture was read before an episode began it");
+  const int w = out.width, h = out.height;
+  const double res = out.resolution, tres = p.grey.resolution;
+  // The grain hashes the fine pixel's index on the deck, so close-ups that overlap agree.
+  const std::int64_t gx0 = std::int64_t(std::llround(origin.x() / res)), gy0 = std::int64_t(std::llround(origin.y() / res));
+  for (int r = 0; r < h; ++r) {
+    const double y = origin.y() + (r + 0.5) * res;
+    const int tr = int(std::floor(y / tres));
+    for (int c = 0; c < w; ++c) {
+      const double x = origin.x() + (c + 0.5) * res;
+      const int tc = int(std::floor(x / tres));
+      const bool deck = tr >= 0 && tc >= 0 && tr < p.on_deck.height && tc < p.on_deck.width && p.on_deck.at(tr, tc) != 0;
+      const float n = p.coarse.at(x, y) + p.mid.at(x, y) + p.fine.at(x, y);
+      const std::uint64_t cell = (std::uint64_t(gy0 + r) << 32) ^ std::uint64_t(std::uint32_t(gx0 + c));
+      const std::uint64_t hsh = core::splitmix64(p.grain_seed ^ 0xC105EC105EULL ^ cell);
+      out.at(r, c) = std::uint8_t(std::clamp(surfaceGrey(deck, n, hsh), 0.0, 255.0));
+    }
+  }
+  const Vec2 hi = origin + Vec2(w * res, h * res);
+  for (const BoundedMarking& b : p.marks) {
+    if (b.hi.x() < origin.x() || b.lo.x() > hi.x() || b.hi.y() < origin.y() || b.lo.y() > hi.y()) continue;
+    for (const PaintedPixel& px : paintedPixels(transformed(b.marking, -origin, 0.0), w, h, res))
+      out.at(px.row, px.col) = blend(out.at(px.row, px.col), px.alpha, px.tone);
+  }
+  for (int r = 0; r < h; ++r) {
+    const double y = origin.y() + (r + 0.5) * res;
+    for (int c = 0; c < w; ++c) {
+      const float l = p.light.at(origin.x() + (c + 0.5) * res, y);
+      out.at(r, c) = std::uint8_t(std::clamp(out.at(r, c) * (1.0f + l), 0.0f, 255.0f));
+    }
+  }
 }
 
 const core::Raster<std::uint8_t>& DeckTexture::grey() const { return grey(PixelBox{0, 0, height(), width()}); }

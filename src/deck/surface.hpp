@@ -54,6 +54,11 @@ public:
   const core::Raster<std::uint8_t>& grey() const;
   /// Same size as the raster: 1 on the deck area.
   const core::Mask& onDeck() const;
+  /// The deck under `out` drawn at out.resolution m/px, finer than the raster's (a close-up): row 0
+  /// at deck y = origin.y(). The same concrete, paint and light as the raster, the noise lattices and
+  /// the paint evaluated at the finer pixel; the grain is drawn per fine pixel; the deck's outline
+  /// is the raster's. Throws core::Error("deck", ...) before an episode began the texture.
+  void drawPatch(const core::Vec2& origin, core::Raster<std::uint8_t>& out) const;
 
   int width() const;          ///< px
   int height() const;         ///< px

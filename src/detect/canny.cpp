@@ -178,6 +178,7 @@ Detection region(const Candidate& c, const FrameGeometry& where) {
   d.axis = {centre - u * (0.5 * d.region.length), centre + u * (0.5 * d.region.length)};
   d.confidence = c.score;
   d.area_px = c.area_px;
+  d.m_per_px = where.m_per_px;
   return d;
 }
 
@@ -202,6 +203,15 @@ std::vector<Detection> CannyDetector::candidates(const deck::Image& frame, const
                                                  const FrameGeometry& where) const {
   std::vector<Detection> out;
   for (const Candidate& c : cannyCandidates(frame, occlusion, cfg_)) out.push_back(region(c, where));
+  return out;
+}
+
+std::vector<Detection> CannyDetector::doubtful(const deck::Image& frame, const core::Mask* occlusion,
+                                               const FrameGeometry& where) const {
+  std::vector<Detection> out;
+  if (!secondLook()) return out;
+  for (const Candidate& c : cannyCandidates(frame, occlusion, cfg_))
+    if (inDoubt(c.score, cfg_.score_threshold, cfg_.doubt_band)) out.push_back(region(c, where));
   return out;
 }
 

@@ -48,6 +48,11 @@ public:
   /// Every candidate of cannyCandidates as a deck region, scored under the threshold or not.
   std::vector<Detection> candidates(const deck::Image& frame, const core::Mask* occlusion,
                                     const FrameGeometry& where) const override;
+  /// cfg.doubt_band > 0.
+  bool secondLook() const override { return cfg_.doubt_band > 0.0; }
+  /// Candidates whose score is in doubt below cfg.score_threshold (inDoubt), as deck regions.
+  std::vector<Detection> doubtful(const deck::Image& frame, const core::Mask* occlusion,
+                                  const FrameGeometry& where) const override;
   /// A crack when any candidate reaches the threshold; confidence = best score.
   Verdict classify(const deck::Image& image) const override;
   std::string name() const override { return "canny"; }

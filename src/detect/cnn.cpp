@@ -101,12 +101,29 @@ std::vector<float> CnnDetector::tileProbabilities(const deck::Image& frame, cons
 
 std::vector<Detection> CnnDetector::detect(const deck::Image& frame, const core::Mask* occlusion,
                                            const FrameGeometry& where) const {
+  return merged(frame, occlusion, where, [this](float p) { return p >= cfg_.frame_threshold; }, true);
+}
+
+std::vector<Detection> CnnDetector::doubtful(const deck::Image& frame, const core::Mask* occlusion,
+                                             const FrameGeometry& where) const {
+  if (!secondLook()) return {};
+  return merged(frame, occlusion, where, [this](float p) { return inDoubt(p, cfg_.frame_threshold, cfg_.doubt_band); }, false);
+}
+
+std::vector<Detection> CnnDetector::confirm(const deck::Image& closeup, const core::Mask* occlusion,
+                                            const FrameGeometry& where) const {
+  return merged(closeup, occlusion, where, [this](float p) { return p >= cfg_.threshold; }, true);
+}
+
+template <typename Keep>
+std::vector<Detection> CnnDetector::merged(const deck::Image& frame, const core::Mask* occlusion,
+                                           const FrameGeometry& where, Keep keeps, bool measure) const {
   const std::vector<float> p = tileProbabilities(frame, occlusion);
   const int t = cfg_.tile_px, across = tilesAcross(frame.width), down = tilesAcross(frame.height);
   std::vector<int> group(p.size(), -1);
   std::vector<Detection> out;
   for (size_t seed = 0; seed < p.size(); ++seed) {
-    if (group[seed] >= 0 || p[seed] < cfg_.frame_threshold) continue;
+    if (group[seed] >= 0 || !keeps(p[seed])) continue;
     // Flood fill over 4-connected crack tiles: one crack across several tiles is one detection.
     int r0 = frame.height, c0 = frame.width, r1 = 0, c1 = 0, tiles = 0;
     float best = 0.0f;
@@ -125,7 +142,7 @@ std::vector<Detection> CnnDetector::detect(const deck::Image& frame, const core:
         const int ni = i + di[d], nj = j + dj[d];
         if (ni < 0 || nj < 0 || ni >= down || nj >= across) continue;
         const size_t nk = size_t(ni) * across + nj;
-        if (group[nk] < 0 && p[nk] >= cfg_.frame_threshold) group[nk] = int(out.size()), stack.push_back(nk);
+        if (group[nk] < 0 && keeps(p[nk])) group[nk] = int(out.size()), stack.push_back(nk);
       }
     }
     Detection d;
@@ -137,9 +154,12 @@ std::vector<Detection> CnnDetector::detect(const deck::Image& frame, const core:
     d.axis = {centre - u * (0.5 * along), centre + u * (0.5 * along)};
     d.confidence = best;
     d.area_px = tiles * t * t;
-    const CrackSize size = measureCrack(frame, occlusion, where, d.region);
-    d.length_m = size.length_m, d.width_m = size.width_m;
-    d.crop = cropImage(frame, r0, c0, r1, c1);
+    d.m_per_px = where.m_per_px;
+    if (measure) {
+      const CrackSize size = measureCrack(frame, occlusion, where, d.region);
+      d.length_m = size.length_m, d.width_m = size.width_m;
+      d.crop = cropImage(frame, r0, c0, r1, c1);
+    }
     out.push_back(std::move(d));
   }
   std::sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });

@@ -45,6 +45,15 @@ public:
   /// Merged groups of tiles with crack probability >= cfg.frame_threshold; confidence = the group's best.
   std::vector<Detection> detect(const deck::Image& frame, const core::Mask* occlusion,
                                 const FrameGeometry& where) const override;
+  /// cfg.doubt_band > 0.
+  bool secondLook() const override { return cfg_.doubt_band > 0.0; }
+  /// Merged groups of tiles whose probability is in doubt below cfg.frame_threshold (inDoubt).
+  std::vector<Detection> doubtful(const deck::Image& frame, const core::Mask* occlusion,
+                                  const FrameGeometry& where) const override;
+  /// The close-up's tiles (tile_px at the close-up's finer pixel) merged as detect() merges a
+  /// frame's, at cfg.threshold (the whole close-up's threshold) instead of cfg.frame_threshold.
+  std::vector<Detection> confirm(const deck::Image& closeup, const core::Mask* occlusion,
+                                 const FrameGeometry& where) const override;
   /// The image resized to one tile; crack when its probability reaches the threshold.
   Verdict classify(const deck::Image& image) const override;
   std::string name() const override { return "cnn"; }
@@ -61,6 +70,12 @@ public:
   const nn::Sequential<float>& net() const { return net_; }
 
 private:
+  // 4-connected tiles whose probability `keeps` merged into detections, best first; measured and
+  // cropped when `measure`.
+  template <typename Keep>
+  std::vector<Detection> merged(const deck::Image& frame, const core::Mask* occlusion, const FrameGeometry& where,
+                                Keep keeps, bool measure) const;
+
   config::CnnConfig cfg_;
   nn::Sequential<float> net_;
   std::shared_ptr<const DnnForward> dnn_;  // null with the Eigen backend

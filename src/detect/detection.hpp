@@ -30,6 +30,7 @@ struct Detection {
   int area_px = 0;              ///< frame pixels the region covers
   double length_m = 0.0;        ///< the crack's length measured from the frame, m (measure.hpp)
   double width_m = 0.0;         ///< the crack's width measured from the frame, m (measure.hpp)
+  double m_per_px = 0.0;        ///< ground sample distance of the image it was found in (a frame or a close-up), m
   deck::Image crop;             ///< the frame around the region (a few pixels of margin)
 };
 

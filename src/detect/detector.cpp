@@ -9,6 +9,8 @@
 
 namespace shm::detect {
 
+bool inDoubt(double score, double threshold, double band) { return band > 0.0 && score >= threshold - band && score < threshold; }
+
 std::unique_ptr<Detector> makeDetector(const config::DetectConfig& cfg) {
   if (cfg.kind == config::DetectorKind::Cnn) return std::make_unique<CnnDetector>(cfg.cnn);
   return std::make_unique<CannyDetector>(cfg.canny);

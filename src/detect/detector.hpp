@@ -11,6 +11,10 @@
 
 namespace shm::detect {
 
+/// The doubt band's rule, for both detectors: a score in [threshold - band, threshold) is in doubt
+/// (a close-up decides); an empty band (0) holds none.
+bool inDoubt(double score, double threshold, double band);
+
 class Detector {
 public:
   virtual ~Detector() = default;
@@ -25,6 +29,24 @@ public:
   virtual std::vector<Detection> candidates(const deck::Image& frame, const core::Mask* occlusion,
                                             const FrameGeometry& where) const {
     return detect(frame, occlusion, where);
+  }
+
+  /// Whether the detector has a doubt band (config canny.doubt_band, cnn.doubt_band): the UAV
+  /// takes a close-up of each doubtful region. False by default.
+  virtual bool secondLook() const { return false; }
+
+  /// The regions of `frame` the detector is in doubt about (their score inDoubt), best first, with
+  /// their score as confidence; none by default or when the band is empty.
+  virtual std::vector<Detection> doubtful(const deck::Image& /*frame*/, const core::Mask* /*occlusion*/,
+                                          const FrameGeometry& /*where*/) const {
+    return {};
+  }
+
+  /// The close-up detector: the cracks confirmed in `closeup`, an image of a doubtful spot at a
+  /// finer ground sample distance (`where`), measured from it. By default what detect() reports.
+  virtual std::vector<Detection> confirm(const deck::Image& closeup, const core::Mask* occlusion,
+                                         const FrameGeometry& where) const {
+    return detect(closeup, occlusion, where);
   }
 
   /// Whole-image answer: does this image (any size, grey or RGB) show a crack?

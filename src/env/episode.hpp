@@ -43,6 +43,7 @@ struct EpisodeState {
   DetectionLog detections{0.0};
   MetricsTracker metrics;
   std::vector<deck::Cell> path;        ///< cells flown over, the base first
+  std::vector<core::OrientedBox> looked_at;  ///< deck squares close-ups showed: a spot in one is not looked at again
   core::Rng noise{0};                  ///< sensor noise of the frames
   int pending_cracks = 0;              ///< cracks found by the reset frame, paid with the first step
   bool completed = false;

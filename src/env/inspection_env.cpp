@@ -27,6 +27,7 @@ const EnvSpec& validated(const EnvSpec& s) {
   config::validate(s.deck);
   config::validate(s.cracks);
   config::validate(s.env);
+  config::validate(s.closeup);
   config::validate(s.limits);
   config::TrafficConfig traffic;
   traffic.occupancy_resolution_m = s.occupancy_resolution_m;
@@ -80,7 +81,8 @@ std::vector<char> flyableCells(const deck::DeckModel& model) {
 }
 
 EnvSpec EnvSpec::of(const config::Settings& s) {
-  return {s.uav, s.camera, s.deck, s.cracks, s.env, s.detect.match_tolerance_m, s.traffic.occupancy_resolution_m, s.limits};
+  return {s.uav,  s.camera, s.deck, s.cracks, s.env, s.closeup, s.detect.match_tolerance_m, s.traffic.occupancy_resolution_m,
+          s.limits};
 }
 
 InspectionEnv::InspectionEnv(const config::Settings& settings, const core::BridgeGeometry& geometry,
@@ -167,17 +169,44 @@ rl::Observation InspectionEnv::reset(std::uint64_t seed) {
   state_.path = {deck_.base};
   last_ = StepRecord{};
   state_.pending_cracks = observe(core::Vec2::Zero());
+  state_.time_s = traffic_->time() - state_.start_time_s;  // the reset frame's close-ups took time
   state_.completed = allComplete();
   return observation();
 }
 
-int InspectionEnv::observe(const core::Vec2& motion) {
-  const auto t0 = Clock::now();
+void InspectionEnv::trafficNow() {
   const deck::Grid& g = deck_.grid;
   const std::vector<traffic::Footprint>& fp = traffic_->footprints();
   occupancy_.update(fp);
   state_.traffic = occupancy_.cells(g.cell_m, g.cols, g.rows);
   state_.standing = standingCells(fp, g, spec_.env.standing_speed_mps);
+}
+
+int InspectionEnv::log(std::vector<detect::Detection>& found, const std::vector<core::OrientedBox>& occluders) {
+  const std::vector<size_t> fresh = state_.detections.fresh(found);
+  if (fresh.empty()) return 0;
+  const deck::Grid& g = deck_.grid;
+  std::vector<detect::Detection> chosen;
+  for (size_t i : fresh) chosen.push_back(std::move(found[i]));
+  const detect::MatchResult m = detect::matchDetections(chosen, model_.truth, occluders, spec_.match_tolerance_m);
+  const double time = traffic_->time() - state_.start_time_s;
+  for (size_t k = 0; k < chosen.size(); ++k) {
+    const deck::Cell c = g.cellOf(chosen[k].region.center);
+    if (g.inside(c)) state_.crack[size_t(g.index(c))] = 1;
+    const detect::Match& match = m.matches[k];
+    const bool real = match.kind == detect::MatchKind::TrueCrack && match.index >= 0 &&
+                      size_t(match.index) < model_.truth.cracks.size();
+    state_.metrics.detection(match, chosen[k], real ? model_.truth.cracks[size_t(match.index)].width_m : 0.0);
+    state_.detections.add({std::move(chosen[k]), match, state_.steps, time});
+  }
+  return int(fresh.size());
+}
+
+int InspectionEnv::observe(const core::Vec2& motion) {
+  const auto t0 = Clock::now();
+  const deck::Grid& g = deck_.grid;
+  trafficNow();
+  const std::vector<traffic::Footprint>& fp = traffic_->footprints();
   state_.metrics.traffic(occupancy_);
   const core::Vec2 centre = g.centre(state_.uav);
   const core::OrientedBox view = deck::footprintAt(camera_, centre);
@@ -197,32 +226,27 @@ int InspectionEnv::observe(const core::Vec2& motion) {
     std::fill(hidden_.data.begin(), hidden_.data.end(), 0);
     deck::markDrawnExtents(hidden_, views_, frame_.origin, frame_.gsd_m, spec_.env.vehicle_mask_margin_m);
   }
-  std::vector<detect::Detection> found =
-      detector_->detect(frame_.image, mask ? &hidden_ : nullptr, detect::FrameGeometry::of(frame_));
-  if (mask && !views_.empty())
-    std::erase_if(found, [&](const detect::Detection& d) { return onVehicle(d, hidden_, frame_.origin, frame_.gsd_m); });
+  const detect::FrameGeometry where = detect::FrameGeometry::of(frame_);
+  const auto offVehicles = [&](std::vector<detect::Detection>& ds) {
+    if (mask && !views_.empty())
+      std::erase_if(ds, [&](const detect::Detection& d) { return onVehicle(d, hidden_, frame_.origin, frame_.gsd_m); });
+  };
+  std::vector<detect::Detection> found = detector_->detect(frame_.image, mask ? &hidden_ : nullptr, where);
+  offVehicles(found);
   last_.detections = int(found.size());
+  std::vector<detect::Detection> doubtful;
+  if (detector_->secondLook()) {
+    doubtful = detector_->doubtful(frame_.image, mask ? &hidden_ : nullptr, where);
+    offVehicles(doubtful);
+  }
   const auto t3 = Clock::now();
 
   state_.metrics.frame(frame_, mask ? hidden_ : frame_.occlusion, found, [&] {
-    return detector_->candidates(frame_.image, mask ? &hidden_ : nullptr, detect::FrameGeometry::of(frame_));
+    return detector_->candidates(frame_.image, mask ? &hidden_ : nullptr, where);
   });
 
   occluders_ = deck::footprints(views_);
-  const std::vector<size_t> fresh = state_.detections.fresh(found);
-  if (!fresh.empty()) {
-    std::vector<detect::Detection> chosen;
-    for (size_t i : fresh) chosen.push_back(std::move(found[i]));
-    const detect::MatchResult m =
-        detect::matchDetections(chosen, model_.truth, occluders_, spec_.match_tolerance_m);
-    const double time = traffic_->time() - state_.start_time_s;
-    for (size_t k = 0; k < chosen.size(); ++k) {
-      const deck::Cell c = g.cellOf(chosen[k].region.center);
-      if (g.inside(c)) state_.crack[size_t(g.index(c))] = 1;
-      state_.metrics.detection(m.matches[k]);
-      state_.detections.add({std::move(chosen[k]), m.matches[k], state_.steps, time});
-    }
-  }
+  int fresh = log(found, occluders_);
 
   state_.coverage->observe(view, occluders_);
   // Only the cells under the footprint can have changed.
@@ -247,7 +271,66 @@ int InspectionEnv::observe(const core::Vec2& motion) {
   times_.render += seconds(t1, t2);
   times_.detect += seconds(t2, t3);
   times_.bookkeeping += seconds(t3, Clock::now());
-  return int(fresh.size());
+  if (!doubtful.empty()) fresh += secondLook(doubtful);
+  return fresh;
+}
+
+namespace {
+
+constexpr int kMinCloseUpPx = 128;  // a close-up's least side, px: two tiles of the CNN's default 64 px
+
+}  // namespace
+
+int InspectionEnv::secondLook(const std::vector<detect::Detection>& doubtful) {
+  const auto t0 = Clock::now();
+  const config::CloseUpConfig& cfg = spec_.closeup;
+  const double gsd = camera_.gsd_m / cfg.zoom;
+  const core::Vec2 uav = deck_.grid.centre(state_.uav);
+  const auto covered = [&](const detect::Detection& d) {
+    for (const LoggedDetection& l : state_.detections.all())
+      if (detectionGap(d, l.detection) <= spec_.env.dedupe_radius_m) return true;
+    for (const core::OrientedBox& b : state_.looked_at)  // axis-aligned squares
+      if ((d.region.center - b.center).cwiseAbs().maxCoeff() <= 0.5 * b.length) return true;
+    return false;
+  };
+  int fresh = 0, taken = 0;
+  for (const detect::Detection& d : doubtful) {
+    if (taken == cfg.max_per_frame) break;
+    if (covered(d)) continue;
+    // The close-up shows the region's bounds and a margin, square, at most a frame's side.
+    const std::array<core::Vec2, 4> corners = d.region.corners();
+    const auto [lo, hi] = core::bounds({corners.begin(), corners.end()});
+    const core::Vec2 centre = 0.5 * (lo + hi);
+    const double side_m = std::max(hi.x() - lo.x(), hi.y() - lo.y()) + 2.0 * cfg.margin_m;
+    const int side_px = std::min(camera_.frame_px, std::max(kMinCloseUpPx, int(std::ceil(side_m / gsd))));
+    const double half = 0.5 * side_px * gsd;
+    const CloseUpTime t = closeUpTime(cfg, camera_.altitude_m, spec_.uav.max_speed_mps, (centre - uav).norm(),
+                                      traffic_->stepLength());
+    if (t.in_s > 0.0) traffic_->advance(t.in_s);
+    const core::OrientedBox box{centre, 2.0 * half, 2.0 * half, 0.0};
+    std::vector<deck::VehicleView> views;
+    vehiclesInView(traffic_->footprints(), box, views);
+    renderer_->renderCloseUp(centre - core::Vec2(half, half), side_px, gsd, views, state_.noise, closeup_);
+    core::Mask hidden;
+    if (spec_.env.mask_vehicles) {
+      hidden = core::Mask(side_px, side_px, gsd);
+      deck::markDrawnExtents(hidden, views, closeup_.origin, gsd, spec_.env.vehicle_mask_margin_m);
+    }
+    const core::Mask* blind = spec_.env.mask_vehicles ? &hidden : nullptr;
+    std::vector<detect::Detection> confirmed = detector_->confirm(closeup_.image, blind, detect::FrameGeometry::of(closeup_));
+    if (blind && !views.empty())
+      std::erase_if(confirmed, [&](const detect::Detection& c) { return onVehicle(c, hidden, closeup_.origin, gsd); });
+    state_.metrics.closeUp(closeup_, blind ? hidden : closeup_.occlusion, t.total_s());
+    state_.looked_at.push_back(box);
+    fresh += log(confirmed, deck::footprints(views));
+    if (t.out_s > 0.0) traffic_->advance(t.out_s);
+    ++taken;
+  }
+  // The UAV is back over its cell: what the pause rule and the observation see is the traffic now.
+  if (taken > 0) trafficNow();
+  last_.closeups += taken;
+  times_.closeup += seconds(t0, Clock::now());
+  return fresh;
 }
 
 bool InspectionEnv::allComplete() const { return surveyDone(deck_.surveyable, state_.complete, state_.given_up); }
@@ -321,9 +404,11 @@ rl::StepResult InspectionEnv::step(int action) {
     state_.path.push_back(next);
   }
   ++state_.steps;
-  const double before = times_.occupancy + times_.render + times_.detect + times_.bookkeeping;
+  const double before = times_.occupancy + times_.render + times_.detect + times_.bookkeeping + times_.closeup;
+  const double closeup_before_s = state_.metrics.closeupTime();
+  last_.closeups = 0;
   ev.new_cracks = observe(motion) + state_.pending_cracks;
-  const double observed = times_.occupancy + times_.render + times_.detect + times_.bookkeeping - before;
+  const double observed = times_.occupancy + times_.render + times_.detect + times_.bookkeeping + times_.closeup - before;
   state_.pending_cracks = 0;
   state_.time_s = traffic_->time() - state_.start_time_s;
   state_.completed = allComplete();
@@ -337,7 +422,7 @@ rl::StepResult InspectionEnv::step(int action) {
   last_.control = ctl;
   last_.events = ev;
   last_.reward = reward;
-  last_.duration_s = dt;
+  last_.duration_s = dt + state_.metrics.closeupTime() - closeup_before_s;
   rl::StepResult out = result(reward * cfg.reward.scale);
 
   times_.traffic += seconds(t1, t2);

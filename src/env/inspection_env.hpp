@@ -31,8 +31,9 @@ struct StepRecord {
   Control control;          ///< the action taken and whether it was forced or a skip
   StepEvents events;
   double reward = 0.0;
-  double duration_s = 0.0;  ///< simulated seconds the step took
+  double duration_s = 0.0;  ///< simulated seconds the step took, its close-ups' included
   int detections = 0;       ///< detections the frame gave before deduplication
+  int closeups = 0;         ///< close-ups taken after the step's frame
 };
 
 /// Wall time spent per phase over the env's life, s (for the benchmark's split).
@@ -41,6 +42,7 @@ struct PhaseTimes {
   double occupancy = 0.0;   ///< footprints into occupancy and vehicles in view
   double render = 0.0;      ///< the camera frame
   double detect = 0.0;      ///< the detector
+  double closeup = 0.0;     ///< close-ups: traffic during them, rendering and scoring
   double bookkeeping = 0.0; ///< rule, coverage, dedupe, matching, reward, observation
   long steps = 0;
 };
@@ -77,6 +79,7 @@ struct EnvSpec {
   config::DeckConfig deck;
   config::CrackConfig cracks;
   config::EnvConfig env;
+  config::CloseUpConfig closeup;  ///< how the UAV takes a close-up of a doubtful spot (with a detector's doubt band)
   double match_tolerance_m = config::DetectConfig{}.match_tolerance_m;  ///< detect.match_tolerance_m, m
   double occupancy_resolution_m = config::TrafficConfig{}.occupancy_resolution_m;  ///< traffic.occupancy_resolution_m, m
   config::LimitsConfig limits;
@@ -136,6 +139,8 @@ public:
   const EpisodeModel& episode() const { return model_; }
   const EpisodeState& state() const { return state_; }
   const StepRecord& lastStep() const { return last_; }
+  /// The last close-up taken (0 x 0 before the first).
+  const deck::Frame& lastCloseUp() const { return closeup_; }
   /// The last frame (at the UAV's cell) and the vehicles drawn into it.
   const deck::Frame& frame() const { return frame_; }
   const std::vector<deck::VehicleView>& vehiclesInFrame() const { return views_; }
@@ -155,6 +160,14 @@ private:
   // Traffic has moved: refresh occupancy, then frame, detections and coverage at the UAV cell.
   // Returns the number of new (deduplicated) detections.
   int observe(const core::Vec2& motion);
+  // The second look: a close-up of each doubtful region of the frame (best first, at most
+  // closeup.max_per_frame) that no report and no earlier close-up covers; confirmed cracks are
+  // logged like the frame's. Returns the number of new (deduplicated) detections.
+  int secondLook(const std::vector<detect::Detection>& doubtful);
+  // Logs the detections of `found` not logged yet, matched against the truth among `occluders`.
+  int log(std::vector<detect::Detection>& found, const std::vector<core::OrientedBox>& occluders);
+  // Refreshes occupancy, s_t and the standing cells from the traffic now.
+  void trafficNow();
   bool allComplete() const;
   CellStatus cellStatus() const;  // of the UAV's cell, as the pause rule sees it
   rl::StepResult result(double reward) const;
@@ -175,6 +188,7 @@ private:
   EpisodeState state_;
   StepRecord last_;
   deck::Frame frame_;
+  deck::Frame closeup_;
   std::vector<deck::VehicleView> views_;
   std::vector<core::OrientedBox> occluders_;
   core::Mask hidden_;  ///< per frame: vehicles' drawn extents, grown (env.mask_vehicles), for the detector

@@ -42,24 +42,35 @@ void MetricsTracker::trackMisses(const std::vector<deck::Crack>& cracks, double 
   }
 }
 
+deck::CrackView MetricsTracker::viewOf(const Tracked& t, const deck::Frame& f, const core::Mask& hidden) {
+  const core::Vec2 flo = f.origin, fhi = f.origin + core::Vec2(f.image.width * f.gsd_m, f.image.height * f.gsd_m);
+  if (t.hi.x() < flo.x() || t.lo.x() > fhi.x() || t.hi.y() < flo.y() || t.lo.y() > fhi.y()) return {};
+  int in = 0, seen = 0;
+  for (const core::Vec2& p : t.samples) {
+    const int c = int(std::floor((p.x() - flo.x()) / f.gsd_m)), r = int(std::floor((p.y() - flo.y()) / f.gsd_m));
+    if (c < 0 || r < 0 || c >= f.image.width || r >= f.image.height) continue;
+    ++in;
+    seen += hidden.data.empty() || hidden.at(r, c) == 0;
+  }
+  const double n = double(t.samples.size());
+  return {in / n, seen / n};
+}
+
+void MetricsTracker::closeUp(const deck::Frame& closeup, const core::Mask& hidden, double time_s) {
+  ++m_.closeups;
+  m_.closeup_time_s += time_s;
+  for (size_t i = 0; i < tracked_.size(); ++i)
+    if (!found_[i] && deck::seesUnoccluded(viewOf(tracked_[i], closeup, hidden))) ++tracked_[i].row.evidence.closeups;
+}
+
 void MetricsTracker::frame(const deck::Frame& f, const core::Mask& hidden, const std::vector<detect::Detection>& reported,
                            const std::function<std::vector<detect::Detection>()>& candidates) {
-  const double side_x = f.image.width * f.gsd_m, side_y = f.image.height * f.gsd_m;
-  const core::Vec2 flo = f.origin, fhi = f.origin + core::Vec2(side_x, side_y);
   bool scored = false;
   std::vector<detect::Detection> all;
   for (size_t i = 0; i < tracked_.size(); ++i) {
     Tracked& t = tracked_[i];
-    if (found_[i] || t.hi.x() < flo.x() || t.lo.x() > fhi.x() || t.hi.y() < flo.y() || t.lo.y() > fhi.y()) continue;
-    int in = 0, seen = 0;
-    for (const core::Vec2& p : t.samples) {
-      const int c = int(std::floor((p.x() - flo.x()) / f.gsd_m)), r = int(std::floor((p.y() - flo.y()) / f.gsd_m));
-      if (c < 0 || r < 0 || c >= f.image.width || r >= f.image.height) continue;
-      ++in;
-      seen += hidden.data.empty() || hidden.at(r, c) == 0;
-    }
-    const double n = double(t.samples.size());
-    const deck::CrackView view{in / n, seen / n};
+    if (found_[i]) continue;
+    const deck::CrackView view = viewOf(t, f, hidden);
     if (!deck::seesUnoccluded(view)) continue;
     deck::CrackEvidence& e = t.row.evidence;
     ++e.frames_unoccluded;
@@ -107,8 +118,15 @@ void MetricsTracker::step(const Control& control, bool revisit, double reward) {
   m_.revisits += revisit;
 }
 
-void MetricsTracker::detection(const detect::Match& match) {
+void MetricsTracker::detection(const detect::Match& match, const detect::Detection& d, double true_width_m) {
   ++m_.detections;
+  constexpr double kWidePx = 2.0, kWithin = 0.3;  // the width figures' crack and their tolerance
+  if (true_width_m > 0.0 && d.m_per_px > 0.0 && true_width_m > kWidePx * d.m_per_px) {
+    const double err = std::abs(d.width_m - true_width_m) / true_width_m;
+    ++m_.widths_measured;
+    m_.width_error_sum += err;
+    m_.widths_within_30pct += err <= kWithin;
+  }
   if (match.kind == detect::MatchKind::TrueCrack && match.index >= 0 && size_t(match.index) < found_.size()) {
     if (!found_[size_t(match.index)]) ++m_.cracks_detected;
     found_[size_t(match.index)] = 1;

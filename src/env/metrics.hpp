@@ -37,6 +37,11 @@ struct EpisodeMetrics {
   double mean_occupancy = 0.0;     ///< mean share of the deck area under vehicles
   deck::MissCounts miss_reasons{}; ///< real cracks not found, per reason (deck::MissReason); they add up to
                                    ///< cracks_total - cracks_detected once misses are tracked
+  int closeups = 0;                ///< close-ups of doubtful spots taken (the second look)
+  double closeup_time_s = 0.0;     ///< simulated seconds they took, part of completion_time_s
+  int widths_measured = 0;         ///< logged detections of real cracks wider than 2 px at the GSD they were seen at
+  double width_error_sum = 0.0;    ///< of those, the sum of |measured width - true width| / true width
+  int widths_within_30pct = 0;     ///< of those, the ones measured within 30 % of the true width
   int cells_given_up = 0;          ///< cells still blocked on their revisit: not inspected because of traffic
   int cells_revisited = 0;         ///< cells skipped, then completed on a revisit
   bool completed = false;          ///< every surveyable cell complete or given up (env/rules.hpp)
@@ -51,8 +56,13 @@ public:
   void step(const Control& control, bool revisit, double reward);
   /// Samples the traffic on the deck (once per observed frame, the reset's included).
   void traffic(const traffic::Occupancy& occ) { traffic_.add(occ); }
-  /// Counts one logged detection by its match against the truth.
-  void detection(const detect::Match& match);
+  /// Counts one logged detection by its match against the truth; of a real crack `true_width_m`
+  /// wide (0 when it matched none), its measured width enters the width figures when the crack is
+  /// wider than 2 px at the detection's GSD.
+  void detection(const detect::Match& match, const detect::Detection& d = {}, double true_width_m = 0.0);
+  /// Counts one close-up that took `time_s`, and for every crack not yet found that `closeup`
+  /// shows unoccluded (under `hidden`, as frame()), the close-up in its evidence.
+  void closeUp(const deck::Frame& closeup, const core::Mask& hidden, double time_s);
 
   /// Tracks why each of `cracks` (the episode's real cracks, deck coordinates) may be missed:
   /// frames are `gsd_m` per pixel with `noise_sigma` grey levels of noise, and a report within
@@ -65,6 +75,8 @@ public:
   /// view has no report within the tolerance.
   void frame(const deck::Frame& frame, const core::Mask& hidden, const std::vector<detect::Detection>& reported,
              const std::function<std::vector<detect::Detection>()>& candidates);
+  /// Simulated seconds the close-ups took so far.
+  double closeupTime() const { return m_.closeup_time_s; }
   /// One row per tracked real crack not found so far, with its reason.
   std::vector<deck::MissRow> misses() const;
 
@@ -72,6 +84,10 @@ public:
   EpisodeMetrics snapshot(double time_s, double coverage, bool completed, bool truncated) const;
 
 private:
+  struct Tracked;
+  // How much of `t` the frame `f` shows, and not under `hidden`.
+  static deck::CrackView viewOf(const Tracked& t, const deck::Frame& f, const core::Mask& hidden);
+
   struct Tracked {
     std::vector<core::Polyline> spine;
     std::vector<core::Vec2> samples;  // along the spine

@@ -1,5 +1,7 @@
 #include "env/rules.hpp"
 
+#include <cmath>
+
 namespace shm::env {
 
 bool mustPause(const CellStatus& cell, int pause_limit) {
@@ -41,6 +43,22 @@ double stepReward(const config::RewardConfig& r, const StepEvents& e) {
   total += r.crack * e.new_cracks;
   if (e.completed) total += r.end;
   return total;
+}
+
+namespace {
+
+double wholeSteps(double seconds, double step) { return std::ceil(seconds / step - 1e-9) * step; }
+
+}  // namespace
+
+CloseUpTime closeUpTime(const config::CloseUpConfig& c, double altitude_m, double speed_mps, double lateral_m,
+                        double traffic_step_s) {
+  double way = 0.0;  // each way, s
+  if (c.method == config::CloseUpMethod::Zoom)
+    way = (c.zoom - 1.0) / c.zoom_rate_per_s;
+  else
+    way = lateral_m / speed_mps + altitude_m * (1.0 - 1.0 / c.zoom) / c.vertical_speed_mps;
+  return {wholeSteps(way + c.settle_s, traffic_step_s), wholeSteps(way, traffic_step_s)};
 }
 
 }  // namespace shm::env

@@ -1,7 +1,9 @@
 #pragma once
 // The rules of the inspection MDP as pure functions, so they are tested without rendering:
-// the pause/skip rule of Algorithm 1, the time model of a step and the reward of Sec. IV-C.
+// the pause/skip rule of Algorithm 1, the time model of a step and of a close-up, and the reward
+// of Sec. IV-C.
 
+#include "config/deck.hpp"
 #include "config/env.hpp"
 #include "env/action.hpp"
 
@@ -49,6 +51,22 @@ double surveyShare(const std::vector<char>& surveyable, const std::vector<char>&
 /// Simulated seconds a step takes: a move flies one cell at the UAV's speed (cell_m / speed),
 /// a pause waits one traffic step. Traffic is advanced by exactly this.
 double stepDuration(Action taken, double cell_m, double speed_mps, double traffic_step_s);
+
+/// The time a close-up of a doubtful spot takes (the second look), split at the moment the
+/// close-up is taken: traffic moves on in both parts, so the close-up sees the traffic of its
+/// moment. Each part is whole traffic steps, as traffic advances (rounded up).
+struct CloseUpTime {
+  double in_s = 0.0;   ///< until the close-up: zoom in, or fly over the spot and descend; then settle, s
+  double out_s = 0.0;  ///< after it: zoom out, or climb and fly back over the cell, s
+  double total_s() const { return in_s + out_s; }
+};
+
+/// zoom: (zoom - 1) / zoom_rate_per_s each way, the spot anywhere in the frame (the gimbal aims
+/// the camera); descend: `lateral_m` from the cell's centre to the spot at `speed_mps` each way and
+/// altitude_m (1 - 1 / zoom) at vertical_speed_mps each way, so the same lens sees zoom times finer.
+/// settle_s before the close-up either way. Every speed > 0 (config rules).
+CloseUpTime closeUpTime(const config::CloseUpConfig& c, double altitude_m, double speed_mps, double lateral_m,
+                        double traffic_step_s);
 
 /// What happened in a step, as the reward sees it.
 struct StepEvents {

@@ -178,6 +178,15 @@ const std::pair<const char*, Metric> kPerEpisode[] = {
     {"mean_occupancy", [](const env::EpisodeMetrics& m) { return m.mean_occupancy; }},
 };
 
+// The second look's figures, per-episode means with their 95 % intervals (key_ci95), written for
+// a cell that takes close-ups; a summary without them is one of a survey without close-ups.
+const std::pair<const char*, Metric> kCloseUp[] = {
+    {"closeups", [](const env::EpisodeMetrics& m) { return double(m.closeups); }},
+    {"closeup_time_s", [](const env::EpisodeMetrics& m) { return m.closeup_time_s; }},
+    {"closeup_time_share",
+     [](const env::EpisodeMetrics& m) { return m.completion_time_s > 0.0 ? m.closeup_time_s / m.completion_time_s : 0.0; }},
+};
+
 // What each false report lay on, per-episode means; they add up to false_detections.
 const std::pair<const char*, int env::EpisodeMetrics::*> kFalseKinds[] = {
     {"false_crack", &env::EpisodeMetrics::false_on_false_cracks},
@@ -213,10 +222,28 @@ nlohmann::json summaryJson(const CellResult& r) {
   j["mean_lower_bound_s"] = bound.mean;
   j["mean_lower_bound_s_ci95"] = bound.half;
   if (r.spec.policy == PolicyKind::Oracle) j["oracle_forecast_misses"] = r.forecast_misses;
+  const bool closeups = config::secondLook(r.spec.settings.detect);
+  if (closeups) {
+    for (const auto& [key, metric] : kCloseUp) {
+      const MeanCi m = meanCi(collect(r, metric));
+      j[key] = m.mean;
+      j[std::string(key) + "_ci95"] = m.half;
+    }
+    // Pooled over the episodes: every detection of a real crack wider than 2 px where it was seen.
+    long n = 0, within = 0;
+    double err = 0.0;
+    for (const env::EpisodeResult& e : r.episodes)
+      n += e.metrics.widths_measured, within += e.metrics.widths_within_30pct, err += e.metrics.width_error_sum;
+    j["width_error"] = {{"detections", n},
+                        {"mean_relative_error", n > 0 ? nlohmann::json(err / double(n)) : nlohmann::json()},
+                        {"within_30pct", n > 0 ? nlohmann::json(double(within) / double(n)) : nlohmann::json()}};
+  }
   nlohmann::json missReasons = nlohmann::json::object();
-  for (int k = 0; k < deck::kMissReasonCount; ++k)
+  for (int k = 0; k < deck::kMissReasonCount; ++k) {
+    if (deck::MissReason(k) == deck::MissReason::RejectedAtCloseup && !closeups) continue;
     missReasons[deck::toString(deck::MissReason(k))] =
         meanCi(collect(r, [k](const env::EpisodeMetrics& m) { return double(m.miss_reasons[size_t(k)]); })).mean;
+  }
   j["miss_reasons"] = missReasons;
   nlohmann::json kinds = nlohmann::json::object();
   for (const auto& [key, count] : kFalseKinds)
@@ -242,17 +269,25 @@ void checkSummary(const nlohmann::json& run, const std::string& where) {
     if (!run.contains(group) || !run[group].is_object())
       throw core::Error("summary", where + ": '" + group + "' is missing or not an object");
   for (int k = 0; k < deck::kMissReasonCount; ++k)
-    requireFigure(run["miss_reasons"], deck::toString(deck::MissReason(k)), where + ": miss_reasons");
+    if (deck::MissReason(k) != deck::MissReason::RejectedAtCloseup || run["miss_reasons"].contains(deck::toString(deck::MissReason(k))))
+      requireFigure(run["miss_reasons"], deck::toString(deck::MissReason(k)), where + ": miss_reasons");
+  // The second look's figures are all there or none (a survey without close-ups).
+  if (run.contains(kCloseUp[0].first))
+    for (const auto& [key, metric] : kCloseUp) {
+      requireFigure(run, key, where);
+      requireFigure(run, std::string(key) + "_ci95", where);
+    }
   for (const auto& [key, count] : kFalseKinds) requireFigure(run["false_detection_kinds"], key, where + ": false_detection_kinds");
 }
 
-std::string episodesCsvHeader() {
-  return "density,cars,cracks,false_cracks,detector,policy,episode,seed,reward,completion_time_s,steps,moves,"
-         "pauses,forced_pauses,skips,revisits,cracks_total,cracks_detected,detections,false_detections,coverage,"
-         "mean_vehicles_on_deck,mean_occupancy,completed,truncated,incidents,backend,master_seed,lower_bound_s\n";
+std::string episodesCsvHeader(bool closeups) {
+  return std::string("density,cars,cracks,false_cracks,detector,policy,episode,seed,reward,completion_time_s,steps,moves,"
+                     "pauses,forced_pauses,skips,revisits,cracks_total,cracks_detected,detections,false_detections,coverage,"
+                     "mean_vehicles_on_deck,mean_occupancy,completed,truncated,incidents,backend,master_seed,lower_bound_s") +
+         (closeups ? ",closeups,closeup_time_s\n" : "\n");
 }
 
-std::string episodesCsvRows(const CellResult& r) {
+std::string episodesCsvRows(const CellResult& r, bool closeups) {
   const config::Settings& s = r.spec.settings;
   std::ostringstream o;
   o.precision(10);
@@ -265,8 +300,9 @@ std::string episodesCsvRows(const CellResult& r) {
       << ',' << m.pauses << ',' << m.forced_pauses << ',' << m.skips << ',' << m.revisits << ',' << m.cracks_total
       << ',' << m.cracks_detected << ',' << m.detections << ',' << m.false_detections << ',' << m.coverage << ','
       << m.mean_vehicles_on_deck << ',' << m.mean_occupancy << ',' << m.completed << ',' << m.truncated << ','
-      << s.traffic.incidents << ',' << config::toString(s.traffic.backend) << ',' << s.seed << ',' << e.lower_bound_s
-      << '\n';
+      << s.traffic.incidents << ',' << config::toString(s.traffic.backend) << ',' << s.seed << ',' << e.lower_bound_s;
+    if (closeups) o << ',' << m.closeups << ',' << m.closeup_time_s;
+    o << '\n';
   }
   return o.str();
 }

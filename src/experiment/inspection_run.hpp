@@ -61,15 +61,18 @@ using ProgressCallback = std::function<void(double)>;
 CellResult runCell(const CellSpec& spec, const EpisodeCallback& onEpisode = {}, const EnvCallback& onEnv = {},
                    const env::FrameCallback& onFrame = {}, const ProgressCallback& onProgress = {});
 
-/// The summary.json object: the sweep values and the means (95 % intervals where they help).
+/// The summary.json object: the sweep values and the means (95 % intervals where they help); a
+/// cell that takes close-ups (config::secondLook) adds their figures (kCloseUp), a "width_error"
+/// group and the miss reason rejected_at_closeup.
 nlohmann::json summaryJson(const CellResult& r);
 /// core::Error("summary", ...) naming `where` and the key unless `run` holds every setting and
 /// figure summaryJson writes, each of its kind (a figure may be null: a mean of no episodes).
 void checkSummary(const nlohmann::json& run, const std::string& where);
 
-/// The header of episodes.csv and one line per episode of a cell.
-std::string episodesCsvHeader();
-std::string episodesCsvRows(const CellResult& r);
+/// The header of episodes.csv and one line per episode of a cell; with `closeups` (a sweep where
+/// some cell takes close-ups, config::secondLook) two more columns, closeups and closeup_time_s.
+std::string episodesCsvHeader(bool closeups = false);
+std::string episodesCsvRows(const CellResult& r, bool closeups = false);
 
 /// Mean and the half-width of its 95 % confidence interval (Student t) over `xs`.
 struct MeanCi {

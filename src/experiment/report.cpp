@@ -262,8 +262,12 @@ std::string missReasonsTable(const ReportCells& cells) {
     return std::make_tuple(text(*a, "detector"), whole(*a, "cars"), whole(*a, "false_cracks")) <
            std::make_tuple(text(*b, "detector"), whole(*b, "cars"), whole(*b, "false_cracks"));
   });
+  // Every reason any row has, sorted: a survey without close-ups has no rejected_at_closeup.
   std::vector<std::string> reasons;
-  for (const auto& [reason, count] : (*rows[0])["miss_reasons"].items()) reasons.push_back(reason);  // sorted keys
+  for (const json* r : rows)
+    for (const auto& [reason, count] : (*r)["miss_reasons"].items())
+      if (std::find(reasons.begin(), reasons.end(), reason) == reasons.end()) reasons.push_back(reason);
+  std::sort(reasons.begin(), reasons.end());
   std::string header = "| detector | cars | false cracks | found / real | recall | ", rule = "|---|---|---|---|---|";
   for (size_t i = 0; i < reasons.size(); ++i) {
     std::string label = reasons[i];
@@ -276,7 +280,9 @@ std::string missReasonsTable(const ReportCells& cells) {
     std::string line = "| " + text(*r, "detector") + " | " + std::to_string(whole(*r, "cars")) + " | " +
                        std::to_string(whole(*r, "false_cracks")) + " | " + detectedOfTotal(*r) + " | " +
                        plusMinus(*r, "detection_recall", 2) + " | ";
-    for (size_t i = 0; i < reasons.size(); ++i) line += (i ? " | " : "") + fixed(figure((*r)["miss_reasons"], reasons[i]), 1);
+    for (size_t i = 0; i < reasons.size(); ++i)
+      line += (i ? " | " : "") +
+              ((*r)["miss_reasons"].contains(reasons[i]) ? fixed(figure((*r)["miss_reasons"], reasons[i]), 1) : std::string("-"));
     lines.push_back(line + " |");
   }
   return joinLines(lines);

@@ -43,6 +43,12 @@ core::OutputDir stagingFor(const fs::path& out, const dist::Communicator& comm) 
   return dir ? std::move(*dir) : core::OutputDir::join(out, staging);
 }
 
+/// Whether episodes.csv has the close-up columns: some cell of the sweep takes close-ups.
+bool closeupColumns(const SweepPlan& plan) {
+  return std::any_of(plan.settings.begin(), plan.settings.end(),
+                     [](const config::Settings& s) { return config::secondLook(s.detect); });
+}
+
 /// This rank's cells as {"cell", "summary", "csv"} (csv for inspection cells only).
 nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, core::OutputDir& dir,
                        std::unique_ptr<Recorder>& recorder, size_t& cells) {
@@ -86,7 +92,11 @@ nlohmann::json runMine(const SweepPlan& plan, const dist::Communicator& comm, co
       times.push_back(e.metrics.completion_time_s);
       bounds.push_back(e.lower_bound_s);
     }
-    local.push_back({{"cell", i}, {"summary", summaryJson(r)}, {"csv", episodesCsvRows(r)}, {"times", times}, {"bounds", bounds}});
+    local.push_back({{"cell", i},
+                     {"summary", summaryJson(r)},
+                     {"csv", episodesCsvRows(r, closeupColumns(plan))},
+                     {"times", times},
+                     {"bounds", bounds}});
     ++done;
   }
   progress.finish();
@@ -168,7 +178,7 @@ void runSweep(const SweepPlan& plan, const dist::Communicator& comm, const fs::p
       addPairedFigures(setting, plan.policies, plan.reference);
     }
   nlohmann::json runs = nlohmann::json::array();
-  std::string csv = episodesCsvHeader(), tables = tablesMarkdownHeader(), paired;
+  std::string csv = episodesCsvHeader(closeupColumns(plan)), tables = tablesMarkdownHeader(), paired;
   for (const nlohmann::json& c : byCell) {
     runs.push_back(c["summary"]);
     if (c.contains("csv")) {

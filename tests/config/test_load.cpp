@@ -255,3 +255,27 @@ TEST_CASE("traffic.run_ahead is auto, on or off, never on with SUMO in the loop"
   CHECK_THAT(errorOf("traffic:\n  fcd_output: x.xml\n  run_ahead: on\n"), Contains("not with fcd_output"));
   CHECK(parseSettings("traffic:\n  backend: traci\n  gui: true\n").traffic.run_ahead == RunAheadMode::Auto);
 }
+
+TEST_CASE("the second look's keys are read and range-checked, the bands below their thresholds", "[config]") {
+  const Settings d = parseSettings("");
+  CHECK(d.closeup.method == CloseUpMethod::Zoom);
+  CHECK(secondLook(d.detect));  // on by default
+  const Settings s = parseSettings(
+      "closeup:\n  method: descend\n  zoom: 4\n  vertical_speed_mps: 5\n  max_per_frame: 3\n"
+      "detect:\n  detector: cnn\n  cnn:\n    doubt_band: 0\n  canny:\n    doubt_band: 0.2\n");
+  CHECK(s.closeup.method == CloseUpMethod::Descend);
+  CHECK(s.closeup.zoom == 4.0);
+  CHECK(s.closeup.vertical_speed_mps == 5.0);
+  CHECK(s.closeup.max_per_frame == 3);
+  CHECK(doubtBand(s.detect) == 0.0);  // the CNN's band, empty
+  CHECK_FALSE(secondLook(s.detect));
+  CHECK(s.detect.canny.doubt_band == 0.2);
+  CHECK_THAT(errorOf("closeup:\n  zoom: 1\n"), Contains("closeup.zoom = 1 is out of range (1, 50]"));
+  CHECK_THAT(errorOf("closeup:\n  method: fly\n"), Contains("must be one of zoom, descend"));
+  CHECK_THAT(errorOf("closeup:\n  zoom_rate_per_s: 0\n"), Contains("closeup.zoom_rate_per_s = 0 is out of range"));
+  CHECK_THAT(errorOf("detect:\n  cnn:\n    doubt_band: 0.9\n"), Contains("detect.cnn.doubt_band = 0.9 is out of range [0, 0.8]"));
+  CHECK_THAT(errorOf("detect:\n  canny:\n    doubt_band: -0.1\n"), Contains("detect.canny.doubt_band = -0.1 is out of range"));
+  CloseUpConfig bad;
+  bad.settle_s = -1;
+  CHECK_THROWS_WITH(validate(bad), Contains("closeup.settle_s = -1"));
+}

@@ -17,8 +17,19 @@ TEST_CASE("a miss gets the first reason that applies", "[deck]") {
   CHECK(missReason(e, true) == MissReason::OutsideTolerance);
   e.reported_in_tolerance = true;
   CHECK(missReason(e, true) == MissReason::Merged);
+  e.closeups = 1;  // a close-up showed it and did not confirm it: that says more than the rest
+  CHECK(missReason(e, true) == MissReason::RejectedAtCloseup);
+  CHECK(missReason(e, false) == MissReason::RejectedAtCloseup);
   e.frames_unoccluded = 0;
   CHECK(missReason(e, true) == MissReason::NeverSeen);
+  CHECK(toString(MissReason::RejectedAtCloseup) == "rejected_at_closeup");
+}
+
+TEST_CASE("a crack under a pixel wide is narrower than resolved even when the detector scored it", "[deck]") {
+  CrackEvidence e{3, 2, 0.55, false, false, 0};  // seen whole, scored 0.55, nothing reported near
+  const double gsd = 100.0 / 512;
+  CHECK(missReason(e, cameraResolves(0.105, gsd, 2.0)) == MissReason::TooNarrow);  // 0.54 px
+  CHECK(missReason(e, cameraResolves(0.25, gsd, 2.0)) == MissReason::UnderThreshold);
 }
 
 TEST_CASE("a frame sees a crack unoccluded when most of the part in view is unhidden", "[deck]") {
@@ -30,13 +41,15 @@ TEST_CASE("a frame sees a crack unoccluded when most of the part in view is unhi
   CHECK_FALSE(seesWhole({1.0, 0.3}));
 }
 
-TEST_CASE("the camera resolves a line by its area-weighted darkening over the noise", "[deck]") {
+TEST_CASE("the camera resolves a line a pixel wide or wider that darkens a pixel over the noise", "[deck]") {
   const double gsd = 100.0 / 512;
-  CHECK(cameraResolves(0.1, gsd, 2.0));     // half a pixel: ~56 grey levels darker
-  CHECK(cameraResolves(0.02, gsd, 2.0));    // a tenth: ~11 > 3 sigma
-  CHECK_FALSE(cameraResolves(0.005, gsd, 2.0));  // ~2.8 < 6
-  CHECK(cameraResolves(0.005, gsd, 0.0));   // without noise a grey level is enough
-  CHECK_FALSE(cameraResolves(0.001, gsd, 0.0));
+  CHECK(cameraResolves(0.2, gsd, 2.0));          // a pixel: ~110 grey levels darker
+  CHECK(cameraResolves(gsd, gsd, 2.0));
+  CHECK_FALSE(cameraResolves(0.1, gsd, 2.0));    // half a pixel, though ~56 grey levels darker
+  CHECK_FALSE(cameraResolves(0.1, gsd, 0.0));
+  CHECK(cameraResolves(0.1, gsd / 3, 2.0));      // the same line in a close-up three times finer
+  CHECK(cameraResolves(0.5, gsd, 30.0));         // ~110 > 3 sigma = 90
+  CHECK_FALSE(cameraResolves(0.5, gsd, 40.0));   // ~110 < 120
 }
 
 TEST_CASE("spine samples cover every line of a crack at the step", "[deck]") {
@@ -51,7 +64,7 @@ TEST_CASE("spine samples cover every line of a crack at the step", "[deck]") {
 }
 
 TEST_CASE("misses.csv has one row per miss with its reason", "[deck]") {
-  const std::vector<MissRow> rows{{3, CrackKind::SShaped, 12.5, 0.05, 0.256, {4, 2, 0.41, false, false}, MissReason::UnderThreshold},
+  const std::vector<MissRow> rows{{3, CrackKind::SShaped, 12.5, 0.05, 0.256, {4, 2, 0.41, false, false, 0}, MissReason::UnderThreshold},
                                   {7, CrackKind::Straight, 3.0, 0.6, 3.072, {}, MissReason::NeverSeen}};
   CHECK(missesCsv(rows) ==
         "id,kind,length_m,width_m,width_px,frames_unoccluded,best_score,reason\n"

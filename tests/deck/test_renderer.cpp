@@ -139,3 +139,35 @@ TEST_CASE("frames are a crop of the deck texture, with noise and blur on top", "
   CHECK(col.at(10, 1) == 120);
   CHECK(col.at(13, 1) == 200);
 }
+
+TEST_CASE("a close-up is the deck at the finer pixel with the vehicles on it hiding it", "[deck]") {
+  const Scene s = scene(true);
+  const FrameRenderer r(s.texture, s.camera, s.cfg);
+  core::Rng rng(3);
+  Frame c;
+  const double gsd = s.camera.gsd_m / 4;
+  const VehicleView car{core::OrientedBox{core::Vec2(53, 43), 4.6, 1.9, 0.0}, VehicleKind::Car, 200};
+  r.renderCloseUp(core::Vec2(50, 40), 160, gsd, {car}, rng, c);
+  CHECK(c.image.width == 160);
+  CHECK(c.image.height == 160);
+  CHECK(c.gsd_m == gsd);
+  CHECK(c.origin == core::Vec2(50, 40));
+  CHECK(c.occlusion.resolution == gsd);
+  // The car covers its footprint in close-up pixels: 4.6 m x 1.9 m.
+  int hidden = 0;
+  for (std::uint8_t v : c.occlusion.data) hidden += v != 0;
+  CHECK(hidden == Approx(4.6 * 1.9 / (gsd * gsd)).epsilon(0.1));
+  // The crack is dark on its spine at the close-up's pixel; at most a frame's side is drawn.
+  int onSpine = 0, dark = 0;
+  for (const core::Polyline& line : s.truth.cracks[0].spine)
+    for (const core::Vec2& p : line) {
+      const int row = int((p.y() - 40) / gsd), col = int((p.x() - 50) / gsd);
+      if (row < 0 || col < 0 || row >= 160 || col >= 160 || c.occlusion.at(row, col)) continue;
+      ++onSpine;
+      dark += c.image.at(row, col) < 90;
+    }
+  CHECK(onSpine > 0);
+  CHECK(dark == onSpine);
+  r.renderCloseUp(core::Vec2(50, 40), 4096, gsd, {}, rng, c);
+  CHECK(c.image.width == s.camera.frame_px);
+}

@@ -135,3 +135,50 @@ TEST_CASE("the texture is at the camera GSD unless a resolution is configured", 
   dc.resolution_m = 0.1;
   CHECK(textureResolution(dc, cam) == 0.1);
 }
+
+TEST_CASE("a close-up patch draws the deck's features at its finer pixel", "[deck]") {
+  World w = world(3);
+  // A straight crack a third of a texture pixel wide, across a patch of the deck.
+  config::CrackConfig cc;
+  cc.min_length_m = cc.max_length_m = 4.0;
+  cc.min_width_m = cc.max_width_m = 0.1;
+  core::Rng rng(2);
+  w.truth.cracks = {placed(makeCrack(CrackKind::Straight, cc, rng), core::Vec2(60, 20), 0.0)};
+  w.truth.false_cracks.clear();
+  const DeckTexture tex = renderDeckTexture(w.model, w.truth, 0.3, 5);
+  core::Raster<std::uint8_t> patch(200, 100, 0.03);  // 6 m x 3 m from (57, 18.5)
+  tex.drawPatch(core::Vec2(57, 18.5), patch);
+  // The crack runs near row 50 (y = 20): at 3 px wide its core is dark, while the texture's
+  // 0.3 m pixel mixes it with two thirds of concrete. Per column, the darkest pixel near it.
+  const auto darkest = [](const core::Raster<std::uint8_t>& g, int r0, int r1, int c0, int c1) {
+    double sum = 0;
+    for (int c = c0; c < c1; ++c) {
+      int least = 255;
+      for (int r = r0; r < r1; ++r) least = std::min(least, int(g.at(r, c)));
+      sum += least;
+    }
+    return sum / (c1 - c0);
+  };
+  const double crack = darkest(patch, 35, 65, 40, 160), beside = mean(patch, 70, 90, 40, 160);
+  CHECK(beside > 110);
+  CHECK(crack < beside - 45);
+  const core::Raster<std::uint8_t>& g = tex.grey();
+  const int tr = int(20.0 / 0.3), tc = int(60.0 / 0.3);
+  CHECK(darkest(g, tr - 2, tr + 3, tc - 5, tc + 5) > crack + 20);
+  // The same patch drawn twice is the same; the concrete's mean follows the texture's nearby.
+  core::Raster<std::uint8_t> again(200, 100, 0.03);
+  tex.drawPatch(core::Vec2(57, 18.5), again);
+  CHECK(again.data == patch.data);
+  CHECK(std::abs(beside - mean(g, tr + 3, tr + 7, tc - 10, tc + 10)) < 15);
+  // Off the deck the patch shows the ground.
+  core::Raster<std::uint8_t> off(20, 20, 0.03);
+  tex.drawPatch(core::Vec2(-5, -5), off);
+  CHECK(mean(off, 0, 20, 0, 20) < 80);
+}
+
+TEST_CASE("a close-up patch is refused before an episode began the texture", "[deck]") {
+  const World w = world(1);
+  const DeckTexture tex(w.model, 0.3);
+  core::Raster<std::uint8_t> patch(10, 10, 0.05);
+  CHECK_THROWS_AS(tex.drawPatch(core::Vec2(1, 1), patch), core::Error);
+}

@@ -106,3 +106,25 @@ TEST_CASE("Canny sees no crack in the concrete between a paint line and the fram
   const auto kept = std::count_if(cands.begin(), cands.end(), [](const auto& c) { return c.score >= 0.6; });
   CHECK(kept == 2);
 }
+
+TEST_CASE("Canny's doubtful regions are the candidates scored in the band under the threshold", "[detect]") {
+  deck::GroundTruth truth;
+  truth.cracks.push_back(straightCrack(core::Vec2(40, 55), 0.4, 15.0, 0.6, 7));
+  const auto scene = renderScene(truth, 11);
+  const detect::FrameGeometry where = detect::FrameGeometry::of(scene.frame);
+  config::CannyConfig cfg;
+  const auto all = detect::CannyDetector(cfg).candidates(scene.frame.image, &scene.frame.occlusion, where);
+  REQUIRE(!all.empty());
+  // A threshold just over the crack's score puts it in doubt, as the only region in a narrow band.
+  cfg.score_threshold = all.front().confidence + 0.001;
+  cfg.doubt_band = 0.002;
+  const detect::CannyDetector canny(cfg);
+  CHECK(canny.detect(scene.frame.image, &scene.frame.occlusion, where).empty());
+  const auto d = canny.doubtful(scene.frame.image, &scene.frame.occlusion, where);
+  REQUIRE(d.size() >= 1);
+  CHECK(d[0].confidence == Approx(all.front().confidence));
+  CHECK(deck::distanceTo(scene.truth.cracks[0], d[0].region.center) < 1.5);
+  for (const auto& x : d) CHECK(detect::inDoubt(x.confidence, cfg.score_threshold, cfg.doubt_band));
+  cfg.doubt_band = 0.0;
+  CHECK(detect::CannyDetector(cfg).doubtful(scene.frame.image, &scene.frame.occlusion, where).empty());
+}

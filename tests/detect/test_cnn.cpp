@@ -132,3 +132,46 @@ TEST_CASE("the OpenCV dnn forward pass gives the nn module's logits", "[detect]"
   REQUIRE(pa.size() == pb.size());
   for (size_t k = 0; k < pa.size(); ++k) CHECK(pa[k] == Approx(pb[k]).margin(1e-5));
 }
+
+TEST_CASE("CNN tiles in the doubt band are the doubtful regions; a close-up confirms at the whole-image threshold", "[detect]") {
+  core::Rng rng(1);
+  const nn::Sequential<float> net = nn::makeCrackNet(detect::crackNetConfig(32), rng);
+  const deck::Image frame(96, 64, 1, 120);
+  const detect::FrameGeometry where{core::Vec2(10, 20), 0.5};
+  config::CnnConfig cfg = tiles32();
+  const std::vector<float> p = detect::CnnDetector(cfg, net).tileProbabilities(frame, nullptr);
+  const float lo = *std::min_element(p.begin(), p.end()), hi = *std::max_element(p.begin(), p.end());
+  // Report above every tile, the band reaching below every tile: the whole frame is one doubtful region.
+  cfg.frame_threshold = std::min(1.0, hi + 0.01);
+  cfg.doubt_band = cfg.frame_threshold;
+  const detect::CnnDetector doubting(cfg, net);
+  CHECK(doubting.secondLook());
+  CHECK(doubting.detect(frame, nullptr, where).empty());
+  const auto d = doubting.doubtful(frame, nullptr, where);
+  REQUIRE(d.size() == 1);
+  CHECK(d[0].region.length == Approx(48));
+  CHECK(d[0].confidence == Approx(hi));
+  CHECK(lo <= hi);
+  // A band starting over every tile's score holds none; an empty band none either.
+  cfg.doubt_band = 0.005;
+  CHECK(detect::CnnDetector(cfg, net).doubtful(frame, nullptr, where).empty());
+  cfg.doubt_band = 0.0;
+  CHECK_FALSE(detect::CnnDetector(cfg, net).secondLook());
+  CHECK(detect::CnnDetector(cfg, net).doubtful(frame, nullptr, where).empty());
+  // The close-up detector keeps tiles at cfg.threshold, not cfg.frame_threshold.
+  cfg.threshold = 0.0;
+  const auto c = detect::CnnDetector(cfg, net).confirm(frame, nullptr, detect::FrameGeometry{core::Vec2(10, 20), 0.1});
+  REQUIRE(c.size() == 1);
+  CHECK(c[0].m_per_px == 0.1);
+  cfg.threshold = 1.0;
+  CHECK(detect::CnnDetector(cfg, net).confirm(frame, nullptr, where).empty());
+}
+
+TEST_CASE("a score is in doubt in [threshold - band, threshold)", "[detect]") {
+  CHECK(detect::inDoubt(0.5, 0.8, 0.3));
+  CHECK(detect::inDoubt(0.79, 0.8, 0.3));
+  CHECK_FALSE(detect::inDoubt(0.8, 0.8, 0.3));   // reported
+  CHECK_FALSE(detect::inDoubt(0.49, 0.8, 0.3));  // plainly no crack
+  CHECK_FALSE(detect::inDoubt(0.8, 0.8, 0.0));   // an empty band holds nothing
+  CHECK_FALSE(detect::inDoubt(0.7, 0.8, 0.0));
+}

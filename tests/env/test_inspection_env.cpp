@@ -1,4 +1,5 @@
 #include "core/error.hpp"
+#include "detect/canny.hpp"
 #include "env/inspection_env.hpp"
 #include "env/lawnmower.hpp"
 #include "env/run_episode.hpp"
@@ -24,7 +25,108 @@ Action wayOf(const rl::Observation& o) {
   return Action(std::max_element(flags.data(), flags.data() + kWayFeatures) - flags.data());
 }
 
+// A detector in doubt about one deck spot whenever a frame shows it, reporting nothing itself;
+// its close-up detector confirms a crack there when `confirms`. It counts the close-ups it scored.
+class DoubtfulSpot final : public detect::Detector {
+public:
+  DoubtfulSpot(const core::Vec2& spot, bool confirms) : spot_(spot), confirms_(confirms) {}
+  std::vector<detect::Detection> detect(const deck::Image&, const core::Mask*, const detect::FrameGeometry&) const override {
+    return {};
+  }
+  bool secondLook() const override { return true; }
+  std::vector<detect::Detection> doubtful(const deck::Image& frame, const core::Mask*,
+                                          const detect::FrameGeometry& where) const override {
+    return shows(frame, where) ? std::vector<detect::Detection>{at(where, 0.55)} : std::vector<detect::Detection>{};
+  }
+  std::vector<detect::Detection> confirm(const deck::Image& closeup, const core::Mask*,
+                                         const detect::FrameGeometry& where) const override {
+    ++scored;
+    closeup_gsd_m = where.m_per_px;
+    return confirms_ && shows(closeup, where) ? std::vector<detect::Detection>{at(where, 0.9)} : std::vector<detect::Detection>{};
+  }
+  detect::Verdict classify(const deck::Image&) const override { return {}; }
+  std::string name() const override { return "spot"; }
+
+  mutable int scored = 0;
+  mutable double closeup_gsd_m = 0.0;
+
+private:
+  bool shows(const deck::Image& image, const detect::FrameGeometry& where) const {
+    const core::Vec2 d = (spot_ - where.origin) / where.m_per_px;
+    return d.x() >= 0 && d.y() >= 0 && d.x() < image.width && d.y() < image.height;
+  }
+  detect::Detection at(const detect::FrameGeometry& where, double confidence) const {
+    detect::Detection d;
+    d.region = core::OrientedBox{spot_, 2.0, 0.5, 0.0};
+    d.axis = {spot_ - core::Vec2(1, 0), spot_ + core::Vec2(1, 0)};
+    d.confidence = confidence;
+    d.m_per_px = where.m_per_px;
+    return d;
+  }
+  core::Vec2 spot_;
+  bool confirms_;
+};
+
 }  // namespace
+
+TEST_CASE("a doubtful spot gets one close-up at the finer pixel, costing the computed time", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  const core::Vec2 spot(14, 7);  // in the base cell (0, 0), centred at (10, 10)
+  for (config::CloseUpMethod method : {config::CloseUpMethod::Zoom, config::CloseUpMethod::Descend}) {
+    s.closeup.method = method;
+    const auto spotty = std::make_shared<DoubtfulSpot>(spot, false);
+    InspectionEnv env(s, deck, test::noTraffic(), spotty);
+    env.reset(1);
+    const CloseUpTime t = closeUpTime(s.closeup, s.uav.altitude_m, s.uav.max_speed_mps, (spot - core::Vec2(10, 10)).norm(), 0.5);
+    CHECK(t.total_s() == Approx(method == config::CloseUpMethod::Zoom ? 1.5 : 2 * 2.5 + 0.5));
+    // The reset's frame showed the spot: one close-up, three times finer, its time the survey's.
+    CHECK(spotty->scored == 1);
+    CHECK(spotty->closeup_gsd_m == Approx(env.camera().gsd_m / 3));
+    CHECK(env.lastCloseUp().gsd_m == Approx(env.camera().gsd_m / 3));
+    CHECK(env.metrics().closeups == 1);
+    CHECK(env.metrics().closeup_time_s == Approx(t.total_s()));
+    CHECK(env.state().time_s == Approx(t.total_s()));
+    CHECK(env.traffic().time() == Approx(t.total_s()));
+    // Away from it no close-up; back over it none again: the spot was looked at.
+    act(env, Action::Right);
+    CHECK(env.lastStep().closeups == 0);
+    CHECK(env.lastStep().duration_s == Approx(1.0));
+    act(env, Action::Left);
+    CHECK(spotty->scored == 1);
+    CHECK(env.metrics().completion_time_s == Approx(t.total_s() + 2.0));
+    CHECK(env.state().detections.size() == 0);  // not confirmed, not reported
+  }
+}
+
+TEST_CASE("a close-up's confirmed crack is reported, measured at the close-up's pixel", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  const config::Settings s = test::smallSettings();
+  const auto spotty = std::make_shared<DoubtfulSpot>(core::Vec2(34, 12), true);  // in cell (1, 0)
+  InspectionEnv env(s, deck, test::noTraffic(), spotty);
+  env.reset(1);
+  CHECK(env.metrics().closeups == 0);
+  const rl::StepResult r = act(env, Action::Right);
+  CHECK(env.lastStep().closeups == 1);
+  CHECK(env.lastStep().duration_s == Approx(1.0 + 1.5));
+  CHECK(r.info.at("time_s") == Approx(2.5));
+  REQUIRE(env.state().detections.size() == 1);
+  CHECK(env.state().detections.all()[0].detection.m_per_px == Approx(env.camera().gsd_m / 3));
+  CHECK(env.lastStep().events.new_cracks == 1);  // rewarded as any report
+}
+
+TEST_CASE("without a doubt band no close-up is taken and nothing changes", "[env]") {
+  const auto deck = test::rectangleDeck(100, 60);
+  config::Settings s = test::smallSettings();
+  config::CannyConfig none;
+  none.doubt_band = 0.0;
+  InspectionEnv env(s, deck, test::laneTraffic(deck, 6), std::make_shared<detect::CannyDetector>(none));
+  LawnmowerPolicy mower(env);
+  const EpisodeResult r = runEpisode(env, mower, 3);
+  CHECK(r.metrics.closeups == 0);
+  CHECK(r.metrics.closeup_time_s == 0.0);
+  CHECK(env.lastCloseUp().image.width == 0);
+}
 
 TEST_CASE("InspectionEnv passes the rl conformance check without traffic", "[env]") {
   const auto deck = test::rectangleDeck(100, 60);

@@ -130,3 +130,53 @@ TEST_CASE("misses on a crafted deck: hidden under a parked truck, too narrow, sc
   t.detection({detect::MatchKind::TrueCrack, 2, 0.0});
   CHECK(t.misses().size() == 2);
 }
+
+TEST_CASE("a close-up that shows a crack it did not confirm makes its miss rejected at close-up", "[env]") {
+  const config::Settings s = test::smallSettings();
+  const core::BridgeGeometry g = test::rectangleDeck(100, 60);
+  const deck::Camera cam = deck::makeCamera(s.uav, s.camera);
+  const deck::DeckModel model = deck::buildDeckModel(g, s.deck, cam.footprint_m);
+  deck::GroundTruth truth;
+  truth.cracks = {crackAt({47, 45}, 4.0, 0.05, 1), crackAt({67, 45}, 4.0, 0.05, 2)};  // a third of a pixel each
+  const deck::DeckTexture tex = deck::renderDeckTexture(model, truth, cam.gsd_m, 9);
+  const deck::FrameRenderer renderer(tex, cam, s.camera);
+  MetricsTracker t;
+  t.begin(2);
+  t.trackMisses(truth.cracks, cam.gsd_m, s.camera.noise_sigma, s.detect.match_tolerance_m);
+  core::Rng noise(4);
+  deck::Frame f, closeup;
+  for (double x : {50.0, 70.0}) {
+    renderer.render(core::Vec2(x, 45), {}, core::Vec2::Zero(), noise, f);
+    t.frame(f, f.occlusion, {}, [] { return std::vector<detect::Detection>{}; });
+  }
+  renderer.renderCloseUp(core::Vec2(43, 41), 128, cam.gsd_m / 3, {}, noise, closeup);  // 6.7 m square over the first
+  t.closeUp(closeup, closeup.occlusion, 1.5);
+  const std::vector<deck::MissRow> misses = t.misses();
+  REQUIRE(misses.size() == 2);
+  CHECK(misses[0].reason == deck::MissReason::RejectedAtCloseup);
+  CHECK(misses[0].evidence.closeups == 1);
+  CHECK(misses[1].reason == deck::MissReason::TooNarrow);  // no close-up of it
+  const EpisodeMetrics m = t.snapshot(20.0, 0, false, false);
+  CHECK(m.closeups == 1);
+  CHECK(m.closeup_time_s == 1.5);
+  CHECK(m.miss_reasons[size_t(deck::MissReason::RejectedAtCloseup)] == 1);
+}
+
+TEST_CASE("width figures take detections of real cracks wider than 2 px where they were seen", "[env]") {
+  MetricsTracker t;
+  t.begin(3);
+  detect::Detection d;
+  d.m_per_px = 0.1;
+  d.width_m = 0.5;
+  t.detection({detect::MatchKind::TrueCrack, 0, 0.0}, d, 0.4);  // 4 px: 25 % off
+  d.width_m = 0.6;
+  t.detection({detect::MatchKind::TrueCrack, 1, 0.0}, d, 0.4);  // 50 % off
+  t.detection({detect::MatchKind::TrueCrack, 2, 0.0}, d, 0.15);  // 1.5 px: too narrow to measure
+  d.m_per_px = 0.05;
+  t.detection({detect::MatchKind::TrueCrack, 2, 0.0}, d, 0.15);  // the same crack in a close-up: 3 px
+  t.detection({detect::MatchKind::Other, -1, 0.0}, d, 0.0);
+  const EpisodeMetrics m = t.snapshot(0, 0, false, false);
+  CHECK(m.widths_measured == 3);
+  CHECK(m.width_error_sum == Approx(0.25 + 0.5 + 3.0));
+  CHECK(m.widths_within_30pct == 1);
+}

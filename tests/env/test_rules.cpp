@@ -93,3 +93,21 @@ TEST_CASE("the survey is done when every surveyable cell is complete or given up
   CHECK(surveyShare(surveyable, {0, 0, 1, 0}, {0, 0, 1, 0}) == 0.0);
   CHECK(surveyShare({0, 0}, {0, 0}, {0, 0}) == 1.0);
 }
+
+TEST_CASE("a close-up's time: zoom in and out, or fly over, down and back, in whole traffic steps", "[env]") {
+  config::CloseUpConfig c;  // zoom 3 at 4 per s: 0.5 s each way, 0.5 s to settle
+  CloseUpTime t = closeUpTime(c, 50.0, 25.0, 40.0, 0.5);
+  CHECK(t.in_s == Approx(1.0));
+  CHECK(t.out_s == Approx(0.5));
+  CHECK(t.total_s() == Approx(1.5));
+  CHECK(closeUpTime(c, 50.0, 25.0, 0.0, 0.5).total_s() == Approx(1.5));  // the gimbal aims: no flight
+  c.zoom_rate_per_s = 3.0;  // 0.667 s each way: 1.167 s in, rounded up to 1.5 s
+  t = closeUpTime(c, 50.0, 25.0, 40.0, 0.5);
+  CHECK(t.in_s == Approx(1.5));
+  CHECK(t.out_s == Approx(1.0));
+  c.method = config::CloseUpMethod::Descend;  // 30 m at 25 m/s and 50 (1 - 1/3) m at 3 m/s each way
+  t = closeUpTime(c, 50.0, 25.0, 30.0, 0.5);
+  CHECK(t.in_s == Approx(13.0));   // 1.2 + 11.11 + 0.5 = 12.81 s
+  CHECK(t.out_s == Approx(12.5));  // 12.31 s
+  CHECK(closeUpTime(c, 50.0, 25.0, 30.0, 0.1).total_s() == Approx(12.9 + 12.4));
+}

@@ -2,6 +2,10 @@
 
 #include "core/error.hpp"
 #include "experiment/inspection_run.hpp"
+#include "../env/fixture.hpp"
+#include "deck/crack_map.hpp"
+#include "env/lawnmower.hpp"
+#include "geo/geo_reference.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -104,4 +108,49 @@ TEST_CASE("the random policy takes longer than the lawnmower on the same decks",
   auto rnd = experiment::runCell(emptyRoadCell(experiment::PolicyKind::Random, 2));
   CHECK(experiment::summaryJson(rnd)["mean_completion_time_s"].get<double>() >
         2.0 * experiment::summaryJson(lawn)["mean_completion_time_s"].get<double>());
+}
+
+namespace {
+
+// FNV-1a, 64 bit: a fingerprint of an output's bytes.
+std::uint64_t fingerprint(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("with the doubt band empty a survey under scripted traffic writes the outputs it wrote before close-ups", "[experiment]") {
+  const auto deck = env::test::rectangleDeck(100, 60);
+  experiment::CellSpec spec;
+  static_cast<config::Settings&>(spec.settings) = env::test::smallSettings();
+  // Every crack at least a pixel wide: how a sub-pixel crack's miss is named changed with close-ups.
+  spec.settings.cracks.min_width_m = 0.16;
+  spec.settings.cracks.max_width_m = 0.25;
+  spec.settings.cracks.count = 6;
+  spec.settings.cracks.false_count = 2;
+  spec.settings.detect.canny.doubt_band = 0.0;
+  spec.policy = experiment::PolicyKind::Lawnmower;
+  env::InspectionEnv e(spec.settings, deck, env::test::laneTraffic(deck, 8),
+                       std::make_shared<detect::CannyDetector>(spec.settings.detect.canny));
+  env::LawnmowerPolicy mower(e);
+  experiment::CellResult r{spec, {}};
+  std::string misses, detections;
+  const geo::GeoReference geo = geo::GeoReference::tangentPlane(spec.settings.geo);
+  for (std::uint64_t seed : {5, 6, 7}) {
+    r.episodes.push_back(env::runEpisode(e, mower, seed));
+    misses += deck::missesCsv(e.misses());
+    const std::vector<deck::Detection> map = env::crackMapDetections(r.episodes.back().detections);
+    detections += deck::detectionsCsv(map, deck.frame) + deck::detectionsGeoJson(map, deck.frame, geo);
+  }
+  spec.episodes = 3;
+  r.spec = spec;
+  CHECK(r.episodes[0].metrics.pauses + r.episodes[1].metrics.pauses > 0);  // the traffic held the UAV
+  CHECK(r.episodes[0].metrics.closeups == 0);
+  // The fingerprints of these outputs as the code wrote them before it could take close-ups.
+  CHECK(fingerprint(experiment::episodesCsvHeader() + experiment::episodesCsvRows(r)) == 0x0ac4cf499a247c3cULL);
+  CHECK(fingerprint(experiment::summaryJson(r).dump(2)) == 0x0f4384046ae15ceeULL);
+  CHECK(fingerprint(misses) == 0xeef59401f7044124ULL);
+  CHECK(fingerprint(detections) == 0xf319582d461af471ULL);
 }
