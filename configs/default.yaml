@@ -125,6 +125,8 @@ detect:
     score_threshold: 0.6       # Sec. III-B-1: edge evaluation threshold >= 0.6
     doubt_band: 0.1            # a candidate scoring in [score_threshold - doubt_band, score_threshold) gets a
                                # close-up (section closeup); 0 = no second look. In [0, score_threshold]
+    doubt_edge_scale: 0.5      # the doubt pass's hysteresis thresholds: these times low/high_threshold, so a faint
+                               # crack the report pass finds no edge of still gets a score (project choice)
     # Edge evaluation (project choices; the paper names only the threshold): a weighted geometric
     # mean of elongation, length, contrast and continuity, each in [0, 1].
     blackhat_px: 15            # black-hat window, pixels: dark structures narrower than this are contrast

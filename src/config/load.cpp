@@ -173,6 +173,7 @@ void read(R r, DetectConfig& d) {
   c.integer("min_area_px", d.canny.min_area_px, 0, kMaxInt);
   c.number("score_threshold", d.canny.score_threshold, 0.0, 1.0);
   c.number("doubt_band", d.canny.doubt_band, 0.0, d.canny.score_threshold);
+  c.number("doubt_edge_scale", d.canny.doubt_edge_scale, 0.0, 1.0, true);
   c.integer("blackhat_px", d.canny.blackhat_px, 3, 101);
   c.number("reference_contrast", d.canny.reference_contrast, 0.0, 255.0, true);
   c.number("reference_length_px", d.canny.reference_length_px, 0.0, 100000.0, true);

@@ -210,8 +210,14 @@ std::vector<Detection> CannyDetector::doubtful(const deck::Image& frame, const c
                                                const FrameGeometry& where) const {
   std::vector<Detection> out;
   if (!secondLook()) return out;
-  for (const Candidate& c : cannyCandidates(frame, occlusion, cfg_))
-    if (inDoubt(c.score, cfg_.score_threshold, cfg_.doubt_band)) out.push_back(region(c, where));
+  config::CannyConfig faint = cfg_;
+  faint.low_threshold *= cfg_.doubt_edge_scale;
+  faint.high_threshold *= cfg_.doubt_edge_scale;
+  // Over the threshold at the lower edge thresholds is in doubt too: the report pass scored it
+  // lower, or found no edge of it at all.
+  for (const Candidate& c : cannyCandidates(frame, occlusion, faint))
+    if (c.score >= cfg_.score_threshold || inDoubt(c.score, cfg_.score_threshold, cfg_.doubt_band))
+      out.push_back(region(c, where));
   return out;
 }
 

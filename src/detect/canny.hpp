@@ -50,7 +50,10 @@ public:
                                     const FrameGeometry& where) const override;
   /// cfg.doubt_band > 0.
   bool secondLook() const override { return cfg_.doubt_band > 0.0; }
-  /// Candidates whose score is in doubt below cfg.score_threshold (inDoubt), as deck regions.
+  /// The doubt pass: the candidates of the frame with both hysteresis thresholds scaled by
+  /// cfg.doubt_edge_scale, so that a faint crack the report pass has no edge of gets a score, and
+  /// those scoring at least score_threshold - doubt_band kept, as deck regions, best first. A
+  /// candidate the report pass reports is among them; the env takes no close-up of a reported spot.
   std::vector<Detection> doubtful(const deck::Image& frame, const core::Mask* occlusion,
                                   const FrameGeometry& where) const override;
   /// A crack when any candidate reaches the threshold; confidence = best score.

@@ -107,7 +107,7 @@ TEST_CASE("Canny sees no crack in the concrete between a paint line and the fram
   CHECK(kept == 2);
 }
 
-TEST_CASE("Canny's doubtful regions are the candidates scored in the band under the threshold", "[detect]") {
+TEST_CASE("Canny's doubt pass scores, at lower edge thresholds, a crack the report pass scores under its threshold", "[detect]") {
   deck::GroundTruth truth;
   truth.cracks.push_back(straightCrack(core::Vec2(40, 55), 0.4, 15.0, 0.6, 7));
   const auto scene = renderScene(truth, 11);
@@ -115,16 +115,26 @@ TEST_CASE("Canny's doubtful regions are the candidates scored in the band under 
   config::CannyConfig cfg;
   const auto all = detect::CannyDetector(cfg).candidates(scene.frame.image, &scene.frame.occlusion, where);
   REQUIRE(!all.empty());
-  // A threshold just over the crack's score puts it in doubt, as the only region in a narrow band.
+  // A threshold just over the crack's score: not reported, but in doubt.
   cfg.score_threshold = all.front().confidence + 0.001;
-  cfg.doubt_band = 0.002;
+  cfg.doubt_band = 0.05;
   const detect::CannyDetector canny(cfg);
   CHECK(canny.detect(scene.frame.image, &scene.frame.occlusion, where).empty());
   const auto d = canny.doubtful(scene.frame.image, &scene.frame.occlusion, where);
-  REQUIRE(d.size() >= 1);
-  CHECK(d[0].confidence == Approx(all.front().confidence));
+  REQUIRE(!d.empty());
   CHECK(deck::distanceTo(scene.truth.cracks[0], d[0].region.center) < 1.5);
-  for (const auto& x : d) CHECK(detect::inDoubt(x.confidence, cfg.score_threshold, cfg.doubt_band));
+  for (const auto& x : d) CHECK(x.confidence >= cfg.score_threshold - cfg.doubt_band);
+  // Edges too faint for the report pass: with its hysteresis thresholds out of reach it has no
+  // candidate, the doubt pass at a tenth of them still scores the crack.
+  config::CannyConfig blind;
+  blind.low_threshold = 400;
+  blind.high_threshold = 1000;
+  blind.doubt_edge_scale = 0.1;
+  const detect::CannyDetector faint(blind);
+  CHECK(faint.candidates(scene.frame.image, &scene.frame.occlusion, where).empty());
+  const auto f = faint.doubtful(scene.frame.image, &scene.frame.occlusion, where);
+  REQUIRE(!f.empty());
+  CHECK(deck::distanceTo(scene.truth.cracks[0], f[0].region.center) < 1.5);
   cfg.doubt_band = 0.0;
   CHECK(detect::CannyDetector(cfg).doubtful(scene.frame.image, &scene.frame.occlusion, where).empty());
 }
