@@ -154,3 +154,42 @@ TEST_CASE("with the doubt band empty a survey under scripted traffic writes the 
   CHECK(fingerprint(misses) == 0xeef59401f7044124ULL);
   CHECK(fingerprint(detections) == 0xf319582d461af471ULL);
 }
+
+TEST_CASE("a cell that takes close-ups writes their figures; summaries without them still read", "[experiment]") {
+  experiment::CellResult r;
+  r.spec.policy = experiment::PolicyKind::Lawnmower;
+  REQUIRE(config::secondLook(r.spec.settings.detect));  // on by default
+  env::EpisodeResult e;
+  e.metrics.closeups = 2;
+  e.metrics.closeup_time_s = 3.0;
+  e.metrics.completion_time_s = 100.0;
+  e.metrics.widths_measured = 4;
+  e.metrics.width_error_sum = 0.8;
+  e.metrics.widths_within_30pct = 3;
+  r.episodes = {e};
+  nlohmann::json j = experiment::summaryJson(r);
+  CHECK(j["closeups"].get<double>() == 2.0);
+  CHECK(j["closeup_time_s"].get<double>() == 3.0);
+  CHECK(j["closeup_time_share"].get<double>() == Approx(0.03));
+  CHECK(j["width_error"]["detections"] == 4);
+  CHECK(j["width_error"]["mean_relative_error"].get<double>() == Approx(0.2));
+  CHECK(j["width_error"]["within_30pct"].get<double>() == Approx(0.75));
+  CHECK(j["miss_reasons"].contains("rejected_at_closeup"));
+  CHECK_NOTHROW(experiment::checkSummary(j, "run 0"));
+  const std::string row = experiment::episodesCsvRows(r, true);
+  CHECK(row.substr(row.size() - 5) == ",2,3\n");
+  CHECK(experiment::episodesCsvHeader(true).ends_with(",closeups,closeup_time_s\n"));
+  // A summary from before close-ups: none of their figures, no rejected_at_closeup.
+  nlohmann::json old = j;
+  for (const char* k : {"closeups", "closeups_ci95", "closeup_time_s", "closeup_time_s_ci95", "closeup_time_share",
+                        "closeup_time_share_ci95", "width_error"})
+    old.erase(k);
+  old["miss_reasons"].erase("rejected_at_closeup");
+  CHECK_NOTHROW(experiment::checkSummary(old, "run 0"));
+  j.erase("closeup_time_s");
+  CHECK_THROWS_WITH(experiment::checkSummary(j, "run 0"), Catch::Matchers::Contains("'closeup_time_s' is missing"));
+  // Without a band: none of them.
+  r.spec.settings.detect.canny.doubt_band = 0.0;
+  CHECK_FALSE(experiment::summaryJson(r).contains("closeups"));
+  CHECK_FALSE(experiment::summaryJson(r)["miss_reasons"].contains("rejected_at_closeup"));
+}
