@@ -3,8 +3,10 @@
 // step: the pause/skip rule (Alg. 1) turns the requested action into the one taken; traffic is
 // advanced by the step's duration (a move: cell / speed, a pause: one traffic step); the
 // footprints become occupancy (s_t) and vehicles in the frame; the camera renders the frame under
-// the UAV; the detector reports cracks, deduplicated by location; coverage grows by the deck
-// pixels seen unoccluded; the reward follows Sec. IV-C. The env knows traffic only through
+// the UAV; the detector reports cracks, deduplicated by location; a region it is in doubt about
+// gets a close-up first (the second look: closeUpTime passes in traffic, the close-up is rendered
+// at the finer pixel and only what the close-up detector confirms is reported); coverage grows by
+// the deck pixels seen unoccluded; the reward follows Sec. IV-C. The env knows traffic only through
 // TrafficSource and detectors only through detect::Detector.
 
 #include "config/settings.hpp"
