@@ -76,7 +76,7 @@ closeup:                       # the second look: a close-up of each spot a fram
   zoom_rate_per_s: 4           # zoom factor change per second, each way (a motorised zoom lens; project choice)
   vertical_speed_mps: 3        # descend: climb and descent, m/s (a typical inspection UAV's 3-5 m/s)
   settle_s: 0.5                # hover until the close-up is sharp, s
-  max_per_frame: 2             # close-ups at most per frame, the most doubtful first; time counts in the survey:
+  max_per_frame: 1             # close-ups at most per frame, the most doubtful first; time counts in the survey:
                                # with zoom, one takes 1.5 s (1 s in, 0.5 s out, whole 0.5 s traffic steps)
 
 cracks:
@@ -125,8 +125,9 @@ detect:
     score_threshold: 0.6       # Sec. III-B-1: edge evaluation threshold >= 0.6
     doubt_band: 0.1            # a candidate scoring in [score_threshold - doubt_band, score_threshold) gets a
                                # close-up (section closeup); 0 = no second look. In [0, score_threshold]
-    doubt_edge_scale: 0.5      # the doubt pass's hysteresis thresholds: these times low/high_threshold, so a faint
-                               # crack the report pass finds no edge of still gets a score (project choice)
+    doubt_edge_scale: 0.8      # the doubt pass's hysteresis thresholds: these times low/high_threshold, so a faint
+                               # crack the report pass finds no edge of still gets a score. Chosen on validation
+                               # surveys (seed 1000): 0.5 took ~30 close-ups a survey (19 % of its time), 0.7 ~10
     # Edge evaluation (project choices; the paper names only the threshold): a weighted geometric
     # mean of elongation, length, contrast and continuity, each in [0, 1].
     blackhat_px: 15            # black-hat window, pixels: dark structures narrower than this are contrast

@@ -32,7 +32,7 @@ struct CloseUpConfig {
   double zoom_rate_per_s = 4.0; ///< zoom: change of the zoom factor per second (in and out)
   double vertical_speed_mps = 3.0;  ///< descend: climb and descent speed, m/s
   double settle_s = 0.5;        ///< hover until the close-up is sharp, s
-  int max_per_frame = 2;        ///< close-ups at most per frame, the most doubtful spots first
+  int max_per_frame = 1;        ///< close-ups at most per frame, the most doubtful spots first
 };
 
 struct CrackConfig {

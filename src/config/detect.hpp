@@ -16,7 +16,7 @@ struct CannyConfig {
   double score_threshold = 0.6;     ///< edge evaluation score to keep a candidate (Sec. III-B-1: >= 0.6)
   double doubt_band = 0.1;          ///< a candidate scoring in [score_threshold - doubt_band, score_threshold) is in
                                     ///< doubt and gets a close-up; 0 = no second look
-  double doubt_edge_scale = 0.5;    ///< the doubt pass finds edges with both hysteresis thresholds times this, so a
+  double doubt_edge_scale = 0.8;    ///< the doubt pass finds edges with both hysteresis thresholds times this, so a
                                     ///< faint crack the report pass finds no edge of gets a score (project choice)
   // Edge evaluation (project choices; the paper names the threshold only). The score is a
   // weighted geometric mean of four factors in [0, 1], so a candidate failing any one badly
