@@ -31,7 +31,7 @@ TEST_CASE("the shipped bridge under live SUMO: n - 1 moves empty and longer at h
   CHECK(none.completed);
   CHECK(none.moves == 47);
   CHECK(none.pauses == 0);
-  CHECK(none.completion_time_s == Approx(47 * 4.0));
+  CHECK(none.completion_time_s == Approx(47 * 4.0 + none.closeup_time_s));  // the moves and the close-ups
   CHECK(none.mean_vehicles_on_deck == 0.0);
   CHECK(high.completed);
   CHECK(high.coverage >= 0.98);
