@@ -143,8 +143,14 @@ mkdir -p "$stage/tables" "$stage/data/learning_curves"
 # data/: every episode (the video's run repeats a table cell), every run's summary, the learning curves, Table III's
 # figures, shm_report's report and claims; the commands for the README, with $WORK for the scratch folder.
 cp "$WORK"/report/tables/*.md "$stage/tables/"
-printf '%s\n' "$WORK"/runs/*/episodes.csv | grep -v '/video/' | LC_ALL=C sort | xargs awk 'FNR > 1 || NR == 1' \
-  > "$stage/data/episodes.csv"
+# Columns by name: a run without close-ups has no closeups / closeup_time_s (left empty there).
+printf '%s\n' "$WORK"/runs/*/episodes.csv | grep -v '/video/' | LC_ALL=C sort | xargs "$PY" -c '
+import csv, sys
+rows = [r for p in sys.argv[1:] for r in csv.DictReader(open(p))]
+header = list(dict.fromkeys(k for p in sys.argv[1:] for k in csv.DictReader(open(p)).fieldnames))
+w = csv.DictWriter(sys.stdout, fieldnames=header, restval="", lineterminator="\n")
+w.writeheader()
+w.writerows(rows)' > "$stage/data/episodes.csv"
 "$PY" -c 'import json, sys; json.dump({"runs": [r for p in sorted(sys.argv[1:]) for r in json.load(open(p))["runs"]]}, sys.stdout, indent=1)' \
   "$WORK"/runs/*/summary.json > "$stage/data/runs.json"
 "$PY" -c 'import json, sys; json.dump(json.load(open(sys.argv[1]))["claims"], sys.stdout, indent=1)' "$WORK/report/report.json" \

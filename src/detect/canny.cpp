@@ -178,6 +178,7 @@ Detection region(const Candidate& c, const FrameGeometry& where) {
   d.axis = {centre - u * (0.5 * d.region.length), centre + u * (0.5 * d.region.length)};
   d.confidence = c.score;
   d.area_px = c.area_px;
+  d.m_per_px = where.m_per_px;
   return d;
 }
 
@@ -202,6 +203,21 @@ std::vector<Detection> CannyDetector::candidates(const deck::Image& frame, const
                                                  const FrameGeometry& where) const {
   std::vector<Detection> out;
   for (const Candidate& c : cannyCandidates(frame, occlusion, cfg_)) out.push_back(region(c, where));
+  return out;
+}
+
+std::vector<Detection> CannyDetector::doubtful(const deck::Image& frame, const core::Mask* occlusion,
+                                               const FrameGeometry& where) const {
+  std::vector<Detection> out;
+  if (!secondLook()) return out;
+  config::CannyConfig faint = cfg_;
+  faint.low_threshold *= cfg_.doubt_edge_scale;
+  faint.high_threshold *= cfg_.doubt_edge_scale;
+  // Over the threshold at the lower edge thresholds is in doubt too: the report pass scored it
+  // lower, or found no edge of it at all.
+  for (const Candidate& c : cannyCandidates(frame, occlusion, faint))
+    if (c.score >= cfg_.score_threshold || inDoubt(c.score, cfg_.score_threshold, cfg_.doubt_band))
+      out.push_back(region(c, where));
   return out;
 }
 
