@@ -218,7 +218,7 @@ row matrix 2 says "traffic.density = 'xxx.*' (3000000 bytes) must be one of" $C 
 row extra 2 says 'bytes) must be one of' $C --density "$(printf 'x%.0s' $(seq 1 100000))" $D
 row extra 2 says "unknown key 'xxx.*' (1000 bytes)" $C --config "$(yaml longkey "$(printf 'x%.0s' $(seq 1 1000)): 1\n")" $D
 row extra 2 says 'the key there is 100000 bytes; a YAML key ends at 1024' $C --config "$(yaml longerkey "$(printf 'x%.0s' $(seq 1 100000)): 1\n")" $D
-row extra 2 says "density='xxx.*(50000002 characters): must be one of" py 'shm_traffic.BridgeInspectionEnv(density="x" * 50_000_000, **SMALL)'
+row extra 2 says "density=: traffic.density = 'xxx.*' (50000000 bytes) must be one of" py 'shm_traffic.BridgeInspectionEnv(density="x" * 50_000_000, **SMALL)'
 row extra 2 says "env.max_steps = 'xxx.*' (50000000 bytes) is not an integer" py 'shm_traffic.BridgeInspectionEnv(**dict(SMALL, env__max_steps="x" * 50_000_000))'
 # YAML: aliases of aliases (billion laughs), nesting deeper than a config goes.
 bomb="a0: &a0 [x, x, x, x, x, x, x, x, x]\n"
