@@ -57,9 +57,12 @@ TEST_CASE("shm_report: report.json states the runs' deck, flows and incidents, a
   const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "cells" / "summary.json"));
   const nlohmann::json run = summary["runs"][0];
   // Written beside the codec's keys: summaries made before the seed ranges and the lower bound lack
-  // them, and the paired figures come with some sweeps only (a reference, an oracle, a lower bound).
+  // them, the paired figures come with some sweeps only (a reference, an oracle, a lower bound), and
+  // the close-up figures with cells that take close-ups (a summary without `closeups` is one without
+  // them; with it, its time and share are required).
   const std::set<std::string> optional = {"seed_range", "mean_lower_bound_s", "mean_lower_bound_s_ci95",
-                                          "over_bound", "over_oracle", "paired"};
+                                          "over_bound", "over_oracle", "paired", "closeups", "width_error",
+                                          "rejected_at_closeup"};
   int removed = 0;
   auto failsNaming = [&](const nlohmann::json& broken, const std::string& key) {
     fs::create_directories(dir / "broken");
@@ -81,6 +84,7 @@ TEST_CASE("shm_report: report.json states the runs' deck, flows and incidents, a
     failsNaming(broken, key);
     if (value.is_object())
       for (const auto& [inner, count] : value.items()) {
+        if (optional.count(inner)) continue;
         nlohmann::json part = run;
         part[key].erase(inner);
         failsNaming(part, inner);
