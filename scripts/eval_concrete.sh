@@ -14,13 +14,7 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 DATA="${1:-$ROOT/../shared/data/concrete-metu}"
 MODEL="${2:-$ROOT/models/crack_cnn.shmnn}"
 BUILD="${3:-$ROOT/build}"
-if [[ -n "${SHM_REAL_WORK:-}" ]]; then
-  WORK="$SHM_REAL_WORK"
-  mkdir -p "$WORK"
-else
-  WORK="$(mktemp -d)"
-  trap 'rm -rf "$WORK"' EXIT
-fi
+source "$ROOT/scripts/real_work.sh"
 TRAIN="$BUILD/apps/shm_train_cnn" DETECT="$BUILD/apps/shm_detect"
 "$TRAIN" --quiet --make-blocks "$WORK/blocks" --numbered "$DATA" --validation-from 12001 --test-from 16001
 "$TRAIN" --quiet --make-blocks "$WORK/few" --numbered "$DATA" --validation-from 3301 --test-from 16001

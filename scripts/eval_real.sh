@@ -12,13 +12,7 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 PHOTOS="${1:?usage: scripts/eval_real.sh DIR [MODEL] [BUILD_DIR]}"
 MODEL="${2:-$ROOT/models/crack_cnn.shmnn}"
 BUILD="${3:-$ROOT/build}"
-if [[ -n "${SHM_REAL_WORK:-}" ]]; then
-  WORK="$SHM_REAL_WORK"
-  mkdir -p "$WORK"
-else
-  WORK="$(mktemp -d)"
-  trap 'rm -rf "$WORK"' EXIT
-fi
+source "$ROOT/scripts/real_work.sh"
 rm -rf "$WORK/patches"
 "$BUILD/apps/shm_train_cnn" --quiet --make-patches "$WORK/patches" --photos "$PHOTOS"
 "$BUILD/apps/shm_detect" --quiet --detector cnn --model "$MODEL" --dataset "$WORK/patches/heldout"
