@@ -3,7 +3,7 @@
 # surveys of the shipped bridge, 10 real cracks, densities none and high, 0 and 5 false cracks,
 # EPISODES episodes each, for every threshold in THRESHOLDS. The seed (SEED, default 3077) is a
 # validation seed (src/rl/seeds.hpp; shm_cosim --split validation refuses any other) that the
-# evaluations in scripts/make_results.sh (1001) never use, so the threshold is chosen on validation
+# evaluations in scripts/make_results.sh (test seeds) never use, so the threshold is chosen on validation
 # surveys and not on the surveys it is judged by. It picks the threshold with the best F2 score over all these surveys
 # (recall weighted 4x over precision: a missed crack costs an inspection more than a false report,
 # which its crop dismisses), and says for each threshold whether its false reports per survey stay

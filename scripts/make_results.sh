@@ -15,9 +15,9 @@
 # default 30720 = 10 rollouts of 3072), HELDOUT_IMAGES (Table III close-ups, default 1000),
 # CONGESTION_EPISODES (per congestion cell, default 5, as the congestion targets are stated; jam
 # episodes are ~5x longer), EVAL_SEED
-# (master seed of every evaluation episode, default 1001), TRAIN_SEED (default 11; the shipped policy
-# was trained with seed 1).
-# Training and evaluation seeds differ, so no evaluation deck was seen in training.
+# (master seed of every evaluation episode, default 10000, the first test seed of src/rl/seeds.hpp),
+# TRAIN_SEED (default 11; the shipped policy was trained with seed 1).
+# Evaluation runs on test seeds, which no training run and no choice has seen (docs/evaluation.md).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -28,7 +28,7 @@ JOBS="${JOBS:-$(nproc)}"
 EPISODES="${EPISODES:-10}"
 RANDOM_EPISODES="${RANDOM_EPISODES:-3}"
 TRAIN_STEPS="${TRAIN_STEPS:-30720}"
-EVAL_SEED="${EVAL_SEED:-1001}"
+EVAL_SEED="${EVAL_SEED:-10000}"
 TRAIN_SEED="${TRAIN_SEED:-11}"
 HELDOUT_IMAGES="${HELDOUT_IMAGES:-1000}"
 CONGESTION_EPISODES="${CONGESTION_EPISODES:-5}"
@@ -95,10 +95,11 @@ for det in canny cnn; do
     done
   done
 done
-# Congestion (standing queues and incidents, Alg. 1's skips): lawnmower, greedy and the shipped policy.
+# Congestion (standing queues and incidents, Alg. 1's skips): the rules, the shipped policy and the
+# clairvoyant oracle (about four times a rule's cost).
 for dens in high jam; do
-  job "congestion_${dens}" $((CONGESTION_EPISODES * 6 * 40)) \
-    "$COSIM --policy lawnmower,greedy,ppo --detector canny --density $dens --incidents 0,2 --episodes $CONGESTION_EPISODES --out $WORK/runs/congestion_${dens}"
+  job "congestion_${dens}" $((CONGESTION_EPISODES * 16 * 40)) \
+    "$COSIM --policy lawnmower,greedy,queue-aware,ppo,oracle --detector canny --density $dens --incidents 0,2 --episodes $CONGESTION_EPISODES --out $WORK/runs/congestion_${dens}"
 done
 job video 60 "mkdir -p $WORK/runs/video && $COSIM --policy ppo --detector canny --cracks 10 --density high --episodes 1 --record $WORK/runs/video/episode.mp4 --out $WORK/runs/video"
 
