@@ -15,7 +15,10 @@
 #
 #   scripts/eval_ppo.sh [MODEL] [OUT]     # defaults: models/ppo_bridge.shmnn, models/ppo_bridge
 #   EPISODES=30 (per cell; at least 30 for the reported figures), JOBS (sections flown at once,
-#   default nproc: each section is one process, as libsumo is one simulation per process)
+#   default nproc: each section is one process, as libsumo is one simulation per process),
+#   SECTIONS (names of the sections below to fly, default all), WORK (a folder kept after the run: a
+#   section whose WORK/NAME/summary.json exists is taken from there, so an interrupted run goes on
+#   where it stopped; default a temporary folder, removed)
 # About 1.5 hours on 2 cores: a jam episode takes 10 s, the oracle's 40 s, and section 1 alone flies
 # 150 of them. A line per finished section shows the progress.
 set -euo pipefail
@@ -28,10 +31,18 @@ export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 [[ -x "$BIN" ]] || { echo "eval_ppo.sh: $BIN not found; build first" >&2; exit 2; }
 EPISODES="${EPISODES:-30}"
 JOBS="${JOBS:-$(nproc)}"
-WORK="$(mktemp -d)"
-trap 'rm -rf "$WORK"' EXIT
+if [[ -n "${WORK:-}" ]]; then
+  mkdir -p "$WORK"
+else
+  WORK="$(mktemp -d)"
+  trap 'rm -rf "$WORK"' EXIT
+fi
 
-declare -a names=(congestion_jam congestion_incidents free_flow fixed_cars cnn_incidents highway_bridge)
+all_sections="congestion_jam congestion_incidents free_flow fixed_cars cnn_incidents highway_bridge"
+read -r -a names <<< "${SECTIONS:-$all_sections}"
+for n in "${names[@]}"; do
+  [[ " $all_sections " = *" $n "* ]] || { echo "eval_ppo.sh: SECTIONS: no section '$n' (sections: $all_sections)" >&2; exit 2; }
+done
 ALL=lawnmower,greedy,queue-aware,ppo,oracle
 TEST="--split test --reference lawnmower --episodes $EPISODES"
 declare -A args=(
@@ -63,6 +74,7 @@ finish_one() {
   unset "running[$pid]"
 }
 for n in "${names[@]}"; do
+  if [[ -f "$WORK/$n/summary.json" ]]; then echo "eval_ppo.sh: $n taken from $WORK/$n" >&2; continue; fi
   while (( ${#running[@]} >= JOBS )); do finish_one; done
   fly "$n" & running[$!]="$n"
 done

@@ -18,7 +18,8 @@
 # rl/trainer.hpp): behaviour cloning on 12,288 steps of the queue-aware rule's own surveys (40
 # epochs, the critic regressed on their returns), then STEPS PPO steps with the kickstarting
 # cross-entropy to the rule's action (weight 1 at the start, falling to 0 at 12,288 steps). One
-# rank: the shipped run is reproduced exactly from SEED. docs/evaluation.md ("Learning from the
+# rank: a run is reproduced exactly from SEED by the same code (the shipped policy by its commit,
+# models/ppo_bridge/train.log). docs/evaluation.md ("Learning from the
 # rule") has the validation figures it was chosen on and the other training seeds.
 #
 # Settings, and why they differ from configs/ppo_train.yaml (the plain-PPO recipe of the policy
