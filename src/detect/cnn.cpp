@@ -15,6 +15,10 @@ namespace shm::detect {
 namespace {
 
 constexpr float kScale = 1.0f / 64.0f;  // input scale: a strong crack's contrast maps to ~1
+// Dark pieces of a tile group closer than this are one crack (its jags, forks and the gaps a vehicle
+// leaves in it); features are at least cracks.min_separation_m (5 m) apart.
+constexpr double kJoinM = 2.0;
+constexpr int kCropMarginPx = 3;  // frame pixels round a crack's box in its crop
 
 nn::Sequential<float> loadNet(const config::CnnConfig& cfg) {
   const std::string path = cfg.model.empty() ? shippedModelPath() : cfg.model;
@@ -120,47 +124,91 @@ std::vector<Detection> CnnDetector::merged(const deck::Image& frame, const core:
                                            const FrameGeometry& where, Keep keeps, bool measure) const {
   const std::vector<float> p = tileProbabilities(frame, occlusion);
   const int t = cfg_.tile_px, across = tilesAcross(frame.width), down = tilesAcross(frame.height);
+  const auto tileBox = [&](size_t k) {
+    const int tr = tileStart(int(k) / across, t, frame.height), tc = tileStart(int(k) % across, t, frame.width);
+    return deck::PixelBox{tr, tc, tr + t, tc + t};
+  };
   std::vector<int> group(p.size(), -1);
   std::vector<Detection> out;
+  // One detection of `region` (main axis along `u`) found in the pixels `box`: measured and cropped when asked.
+  const auto report = [&](const core::OrientedBox& region, core::Vec2 u, float confidence, int area_px, const deck::PixelBox& box) {
+    Detection d;
+    d.region = region;
+    d.axis = {region.center - u * (0.5 * region.length), region.center + u * (0.5 * region.length)};
+    d.confidence = confidence;
+    d.area_px = area_px;
+    d.m_per_px = where.m_per_px;
+    if (measure) {
+      const CrackSize size = measureCrack(frame, occlusion, where, d.region);
+      d.length_m = size.length_m, d.width_m = size.width_m;
+      d.crop = cropImage(frame, box.row0, box.col0, box.row1, box.col1);
+    }
+    out.push_back(std::move(d));
+  };
+  int groups = 0;
   for (size_t seed = 0; seed < p.size(); ++seed) {
     if (group[seed] >= 0 || !keeps(p[seed])) continue;
     // Flood fill over 4-connected crack tiles: one crack across several tiles is one detection.
-    int r0 = frame.height, c0 = frame.width, r1 = 0, c1 = 0, tiles = 0;
-    float best = 0.0f;
-    std::vector<size_t> stack{seed};
-    group[seed] = int(out.size());
+    std::vector<size_t> members, stack{seed};
+    group[seed] = groups;
     while (!stack.empty()) {
       const size_t k = stack.back();
       stack.pop_back();
+      members.push_back(k);
       const int i = int(k) / across, j = int(k) % across;
-      const int tr = tileStart(i, t, frame.height), tc = tileStart(j, t, frame.width);
-      r0 = std::min(r0, tr), c0 = std::min(c0, tc), r1 = std::max(r1, tr + t), c1 = std::max(c1, tc + t);
-      best = std::max(best, p[k]);
-      ++tiles;
       const int di[4] = {-1, 1, 0, 0}, dj[4] = {0, 0, -1, 1};
       for (int d = 0; d < 4; ++d) {
         const int ni = i + di[d], nj = j + dj[d];
         if (ni < 0 || nj < 0 || ni >= down || nj >= across) continue;
         const size_t nk = size_t(ni) * across + nj;
-        if (group[nk] < 0 && keeps(p[nk])) group[nk] = int(out.size()), stack.push_back(nk);
+        if (group[nk] < 0 && keeps(p[nk])) group[nk] = groups, stack.push_back(nk);
       }
     }
-    Detection d;
-    const bool wide = c1 - c0 >= r1 - r0;
-    const core::Vec2 centre = where.toDeck(0.5 * (r0 + r1) - 0.5, 0.5 * (c0 + c1) - 0.5);
-    const double along = (wide ? c1 - c0 : r1 - r0) * where.m_per_px, across_m = (wide ? r1 - r0 : c1 - c0) * where.m_per_px;
-    d.region = core::OrientedBox{centre, along, across_m, wide ? 0.0 : M_PI / 2};
-    const core::Vec2 u = wide ? core::Vec2(1, 0) : core::Vec2(0, 1);
-    d.axis = {centre - u * (0.5 * along), centre + u * (0.5 * along)};
-    d.confidence = best;
-    d.area_px = tiles * t * t;
-    d.m_per_px = where.m_per_px;
-    if (measure) {
-      const CrackSize size = measureCrack(frame, occlusion, where, d.region);
-      d.length_m = size.length_m, d.width_m = size.width_m;
-      d.crop = cropImage(frame, r0, c0, r1, c1);
+    ++groups;
+    deck::PixelBox all{frame.height, frame.width, 0, 0};
+    std::vector<deck::PixelBox> boxes;
+    float best = 0.0f;
+    for (size_t k : members) {
+      const deck::PixelBox b = boxes.emplace_back(tileBox(k));
+      all = {std::min(all.row0, b.row0), std::min(all.col0, b.col0), std::max(all.row1, b.row1), std::max(all.col1, b.col1)};
+      best = std::max(best, p[k]);
     }
-    out.push_back(std::move(d));
+    // Several cracks in the group are reported one by one, each with the best of the tiles it
+    // touches, when they account for every tile: a tile no crack touches holds what the net saw and
+    // the pieces did not, and the group is then reported whole.
+    const std::vector<core::OrientedBox> cracks = measure ? crackPieces(frame, occlusion, where, boxes, kJoinM) : std::vector<core::OrientedBox>{};
+    std::vector<deck::PixelBox> spans;
+    for (const core::OrientedBox& c : cracks) {
+      deck::PixelBox px{frame.height, frame.width, 0, 0};
+      for (const core::Vec2& q : c.corners()) {
+        const double col = (q.x() - where.origin.x()) / where.m_per_px - 0.5, row = (q.y() - where.origin.y()) / where.m_per_px - 0.5;
+        px = {std::min(px.row0, int(std::floor(row))), std::min(px.col0, int(std::floor(col))),
+              std::max(px.row1, int(std::ceil(row)) + 1), std::max(px.col1, int(std::ceil(col)) + 1)};
+      }
+      spans.push_back({std::max(all.row0, px.row0 - kCropMarginPx), std::max(all.col0, px.col0 - kCropMarginPx),
+                       std::min(all.row1, px.row1 + kCropMarginPx), std::min(all.col1, px.col1 + kCropMarginPx)});
+    }
+    const auto overlap = [](const deck::PixelBox& a, const deck::PixelBox& b) {
+      return a.row0 < b.row1 && b.row0 < a.row1 && a.col0 < b.col1 && b.col0 < a.col1;
+    };
+    const bool accounted = std::all_of(boxes.begin(), boxes.end(), [&](const deck::PixelBox& b) {
+      return std::any_of(spans.begin(), spans.end(), [&](const deck::PixelBox& s) { return overlap(b, s); });
+    });
+    if (cracks.size() >= 2 && accounted) {
+      for (size_t c = 0; c < cracks.size(); ++c) {
+        float touched = 0.0f;
+        for (size_t i = 0; i < members.size(); ++i)
+          if (overlap(boxes[i], spans[c])) touched = std::max(touched, p[members[i]]);
+        const deck::PixelBox& px = spans[c];
+        report(cracks[c], core::direction(cracks[c].heading), touched, (px.row1 - px.row0) * (px.col1 - px.col0), px);
+      }
+      continue;
+    }
+    const bool wide = all.col1 - all.col0 >= all.row1 - all.row0;
+    const core::Vec2 centre = where.toDeck(0.5 * (all.row0 + all.row1) - 0.5, 0.5 * (all.col0 + all.col1) - 0.5);
+    const double along = (wide ? all.col1 - all.col0 : all.row1 - all.row0) * where.m_per_px;
+    const double across_m = (wide ? all.row1 - all.row0 : all.col1 - all.col0) * where.m_per_px;
+    report(core::OrientedBox{centre, along, across_m, wide ? 0.0 : M_PI / 2}, wide ? core::Vec2(1, 0) : core::Vec2(0, 1), best, int(members.size()) * t * t, all);
   }
   std::sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });
   return out;

@@ -2,7 +2,8 @@
 // The paper's learned detector (Sec. III-B-2): the nn module's six-convolution crack net applied
 // to square grey tiles. A frame is cut into tiles (the last row and column shifted to end at the
 // border), every tile becomes a crack probability in one batched forward pass, and 4-connected
-// tiles at or above the threshold merge into one detection. A close-up classified as a whole is
+// tiles at or above the threshold merge into one detection; a group holding several separate cracks
+// (measure.hpp's crackPieces) reports each of them. A close-up classified as a whole is
 // resized to one tile, the way the public crack set is fed to a classifier.
 //
 // Tiles enter the net as (grey - tile mean) / 64: removing the mean makes the net blind to the
@@ -42,7 +43,8 @@ public:
   /// Uses a trained net directly (its input must be 1 x tile_px x tile_px).
   CnnDetector(const config::CnnConfig& cfg, nn::Sequential<float> net);
 
-  /// Merged groups of tiles with crack probability >= cfg.frame_threshold; confidence = the group's best.
+  /// Merged groups of tiles with crack probability >= cfg.frame_threshold, one detection per separate
+  /// crack in a group; confidence = the best of the group's tiles (of those a crack touches).
   std::vector<Detection> detect(const deck::Image& frame, const core::Mask* occlusion,
                                 const FrameGeometry& where) const override;
   /// cfg.doubt_band > 0.

@@ -3,9 +3,11 @@
 #include "detect/cnn.hpp"
 #include "detect/dnn_forward.hpp"
 #include "detect/matching.hpp"
+#include "detect/measure.hpp"
 #include "detect/sim_frames.hpp"
 #include "detect/train_cnn.hpp"
 #include "nn/param_file.hpp"
+#include "scene.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -71,6 +73,45 @@ TEST_CASE("the CNN detector maps tile probabilities to merged detections in deck
   const detect::CnnDetector split(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
   CHECK(split.detect(frame, nullptr, where).size() == 1);
   CHECK_FALSE(split.classify(frame).crack);
+}
+
+TEST_CASE("a tile group holding two cracks reports each of them", "[detect]") {
+  // At frame threshold 0 every tile is a crack: a 2 x 2 tile crop is one group. Two cracks, one
+  // along each row of tiles, touch every tile, so each is its own report; a plain crop stays one.
+  core::Rng rng(1);
+  config::CnnConfig cfg = tiles32();
+  cfg.frame_threshold = 0.0;
+  const detect::CnnDetector all(cfg, nn::makeCrackNet(detect::crackNetConfig(32), rng));
+  deck::GroundTruth truth;
+  truth.cracks.push_back(detect::test::straightCrack(core::Vec2(50, 46.5), 0.05, 16.0, 0.3, 7));
+  truth.cracks.push_back(detect::test::straightCrack(core::Vec2(50, 53.5), -0.05, 16.0, 0.25, 8));
+  const auto scene = detect::test::renderScene(truth, 3);
+  const double gsd = scene.frame.gsd_m;
+  const int r0 = int(std::lround(43.75 / gsd)), c0 = r0;  // the crop spans deck 43.75 - 56.25 m
+  const detect::FrameGeometry where{scene.frame.origin + core::Vec2(c0 * gsd, r0 * gsd), gsd};
+  const deck::Image crop = detect::cropImage(scene.frame.image, r0, c0, r0 + 64, c0 + 64);
+  const auto found = all.detect(crop, nullptr, where);
+  REQUIRE(found.size() == 2);
+  const auto m = detect::matchDetections(found, scene.truth, {}, 2.0);
+  CHECK(m.cracks_detected == 2);
+  CHECK(m.false_detections == 0);
+  for (const detect::Detection& d : found) {
+    CHECK(d.region.width < 3.0);
+    CHECK(d.width_m > 0.0);
+    CHECK(!d.crop.data.empty());
+  }
+  const auto plain = detect::test::renderScene(deck::GroundTruth{}, 3);
+  const auto one = all.detect(detect::cropImage(plain.frame.image, r0, c0, r0 + 64, c0 + 64), nullptr, where);
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].region.length == Approx(64 * gsd));
+  // Two cracks in the top tiles only leave the bottom ones unaccounted for: the group is one report.
+  deck::GroundTruth top;
+  top.cracks.push_back(detect::test::straightCrack(core::Vec2(46.5, 46.5), 0.0, 4.0, 0.3, 7));
+  top.cracks.push_back(detect::test::straightCrack(core::Vec2(53.5, 46.5), 0.0, 4.0, 0.3, 8));
+  const auto upper = detect::test::renderScene(top, 3);
+  const std::vector<deck::PixelBox> box{{r0, c0, r0 + 64, c0 + 64}};
+  REQUIRE(detect::crackPieces(upper.frame.image, nullptr, detect::FrameGeometry::of(upper.frame), box, 2.0).size() == 2);
+  CHECK(all.detect(detect::cropImage(upper.frame.image, r0, c0, r0 + 64, c0 + 64), nullptr, where).size() == 1);
 }
 
 TEST_CASE("the CNN detector rejects bad model files naming them", "[detect]") {

@@ -49,3 +49,29 @@ TEST_CASE("a region without a dark core keeps its own extents", "[detect]") {
   CHECK(s.length_m == 6.0);
   CHECK(s.width_m == 1.0);
 }
+
+TEST_CASE("the separate cracks of an area are its pieces; a plain deck has none", "[detect]") {
+  deck::GroundTruth truth;
+  truth.cracks.push_back(straightCrack(core::Vec2(30, 40), 0.4, 10.0, 0.3, 3));
+  truth.cracks.push_back(straightCrack(core::Vec2(62, 58), 1.9, 8.0, 0.15, 4));
+  const auto scene = renderScene(truth, 5);
+  const detect::FrameGeometry where = detect::FrameGeometry::of(scene.frame);
+  const std::vector<deck::PixelBox> frame{{0, 0, scene.frame.image.height, scene.frame.image.width}};
+  const auto pieces = detect::crackPieces(scene.frame.image, &scene.frame.occlusion, where, frame, 2.0);
+  REQUIRE(pieces.size() == 2);
+  // Longest first, each round its own crack.
+  CHECK((pieces[0].center - core::Vec2(30, 40)).norm() < 1.0);
+  CHECK((pieces[1].center - core::Vec2(62, 58)).norm() < 1.0);
+  // A crack tapers to its tips, whose faint ends fall under the contrast.
+  CHECK(pieces[0].length > 0.75 * 10.0);
+  CHECK(pieces[0].length < 1.1 * 10.0);
+  CHECK(pieces[1].length > 0.75 * 8.0);
+  CHECK(pieces[1].length < 1.1 * 8.0);
+  // An area round one crack holds one piece; a plain deck none.
+  const std::vector<deck::PixelBox> left{{0, 0, 512, 256}};
+  CHECK(detect::crackPieces(scene.frame.image, &scene.frame.occlusion, where, left, 2.0).size() == 1);
+  const auto plain = renderScene(deck::GroundTruth{}, 5);
+  CHECK(detect::crackPieces(plain.frame.image, &plain.frame.occlusion, where, frame, 2.0).empty());
+  // Joined when closer than the join distance.
+  CHECK(detect::crackPieces(scene.frame.image, &scene.frame.occlusion, where, frame, 40.0).size() == 1);
+}
