@@ -142,12 +142,12 @@ detect:
     model: ""                  # weights file; empty = the shipped model
     tile_px: 64                # input tile side, pixels
     threshold: 0.5             # crack probability to call a whole image (a close-up, a photo) a crack
-    frame_threshold: 0.8       # crack probability to report a tile of a flight frame: calibrated on
-                               # surveys (scripts/calibrate_cnn.sh) of seed 77, 3 episodes per cell:
-                               # 0.8 and 0.85 tie on F2 (0.980), the lower chosen; at 0.5 tiles on lane
-                               # paint at high density gave 3.7-4.0 false reports per survey. Re-checked
-                               # on validation seed 3077, 2 episodes (models/crack_cnn_threshold.md):
-                               # 0.7 and 0.8 tie (F2 0.867, 0.9: 0.803), so 0.8 is kept
+    frame_threshold: 0.9       # crack probability to report a tile of a flight frame: chosen by
+                               # scripts/calibrate_cnn.sh on validation surveys (seed 3077, 2 episodes
+                               # per cell; models/crack_cnn_threshold.md) as the best F2 of the thresholds
+                               # within the false-report budget at every cell: 0.9 (F2 0.902; 0.7 and 0.8
+                               # gave 1.5 and 2.5 false reports a survey at high density). On seed 1000,
+                               # 5 episodes: recall 0.92-0.94, false reports 0.6-0.8 (0 false cracks) and 1.8 (5)
     backend: opencv_dnn        # opencv_dnn (measured 1.5x faster) | eigen: same probabilities
     doubt_band: 0.3            # a frame tile scoring in [frame_threshold - doubt_band, frame_threshold) gets a
                                # close-up (section closeup), whose tiles confirm a crack at threshold; 0 = no

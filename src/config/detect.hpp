@@ -40,7 +40,7 @@ struct CnnConfig {
   std::string model;                ///< weights file; empty = the shipped model
   int tile_px = 64;                 ///< input tile side, pixels
   double threshold = 0.5;           ///< crack probability to call a whole image (a close-up, a photo) a crack
-  double frame_threshold = 0.8;     ///< crack probability to report a tile of a flight frame (scripts/calibrate_cnn.sh)
+  double frame_threshold = 0.9;     ///< crack probability to report a tile of a flight frame (scripts/calibrate_cnn.sh)
   double doubt_band = 0.3;          ///< a frame tile scoring in [frame_threshold - doubt_band, frame_threshold) is in
                                     ///< doubt and gets a close-up; 0 = no second look
   CnnBackend backend = CnnBackend::OpenCvDnn;  ///< inference path (both give the same probabilities)

@@ -273,7 +273,7 @@ TEST_CASE("the second look's keys are read and range-checked, the bands below th
   CHECK_THAT(errorOf("closeup:\n  zoom: 1\n"), Contains("closeup.zoom = 1 is out of range (1, 50]"));
   CHECK_THAT(errorOf("closeup:\n  method: fly\n"), Contains("must be one of zoom, descend"));
   CHECK_THAT(errorOf("closeup:\n  zoom_rate_per_s: 0\n"), Contains("closeup.zoom_rate_per_s = 0 is out of range"));
-  CHECK_THAT(errorOf("detect:\n  cnn:\n    doubt_band: 0.9\n"), Contains("detect.cnn.doubt_band = 0.9 is out of range [0, 0.8]"));
+  CHECK_THAT(errorOf("detect:\n  cnn:\n    doubt_band: 0.95\n"), Contains("detect.cnn.doubt_band = 0.95 is out of range [0, 0.9]"));
   CHECK_THAT(errorOf("detect:\n  canny:\n    doubt_band: -0.1\n"), Contains("detect.canny.doubt_band = -0.1 is out of range"));
   CHECK_THAT(errorOf("detect:\n  canny:\n    doubt_edge_scale: 0\n"), Contains("detect.canny.doubt_edge_scale = 0 is out of range (0, 1]"));
   CloseUpConfig bad;
