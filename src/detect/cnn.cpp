@@ -34,6 +34,22 @@ float crackProbability(float no, float yes) { return 1.0f / (1.0f + std::exp(no 
 // Start of tile k along a side: tiles abut, the last one is shifted to end at the border.
 int tileStart(int k, int tile, int side) { return std::max(0, std::min(k * tile, side - tile)); }
 
+// The pixels round `box` (deck coordinates) with kCropMarginPx of margin, within `within`.
+deck::PixelBox pixelSpan(const core::OrientedBox& box, const FrameGeometry& where, const deck::PixelBox& within) {
+  deck::PixelBox px{within.row1, within.col1, within.row0, within.col0};
+  for (const core::Vec2& q : box.corners()) {
+    const double col = (q.x() - where.origin.x()) / where.m_per_px - 0.5, row = (q.y() - where.origin.y()) / where.m_per_px - 0.5;
+    px = {std::min(px.row0, int(std::floor(row))), std::min(px.col0, int(std::floor(col))),
+          std::max(px.row1, int(std::ceil(row)) + 1), std::max(px.col1, int(std::ceil(col)) + 1)};
+  }
+  return {std::max(within.row0, px.row0 - kCropMarginPx), std::max(within.col0, px.col0 - kCropMarginPx),
+          std::min(within.row1, px.row1 + kCropMarginPx), std::min(within.col1, px.col1 + kCropMarginPx)};
+}
+
+bool overlap(const deck::PixelBox& a, const deck::PixelBox& b) {
+  return a.row0 < b.row1 && b.row0 < a.row1 && a.col0 < b.col1 && b.col0 < a.col1;
+}
+
 }  // namespace
 
 nn::CrackNetConfig crackNetConfig(int tile_px) {
@@ -128,7 +144,7 @@ std::vector<Detection> CnnDetector::merged(const deck::Image& frame, const core:
     const int tr = tileStart(int(k) / across, t, frame.height), tc = tileStart(int(k) % across, t, frame.width);
     return deck::PixelBox{tr, tc, tr + t, tc + t};
   };
-  std::vector<int> group(p.size(), -1);
+  std::vector<char> taken(p.size(), 0);
   std::vector<Detection> out;
   // One detection of `region` (main axis along `u`) found in the pixels `box`: measured and cropped when asked.
   const auto report = [&](const core::OrientedBox& region, core::Vec2 u, float confidence, int area_px, const deck::PixelBox& box) {
@@ -145,12 +161,11 @@ std::vector<Detection> CnnDetector::merged(const deck::Image& frame, const core:
     }
     out.push_back(std::move(d));
   };
-  int groups = 0;
   for (size_t seed = 0; seed < p.size(); ++seed) {
-    if (group[seed] >= 0 || !keeps(p[seed])) continue;
+    if (taken[seed] || !keeps(p[seed])) continue;
     // Flood fill over 4-connected crack tiles: one crack across several tiles is one detection.
     std::vector<size_t> members, stack{seed};
-    group[seed] = groups;
+    taken[seed] = 1;
     while (!stack.empty()) {
       const size_t k = stack.back();
       stack.pop_back();
@@ -161,10 +176,9 @@ std::vector<Detection> CnnDetector::merged(const deck::Image& frame, const core:
         const int ni = i + di[d], nj = j + dj[d];
         if (ni < 0 || nj < 0 || ni >= down || nj >= across) continue;
         const size_t nk = size_t(ni) * across + nj;
-        if (group[nk] < 0 && keeps(p[nk])) group[nk] = groups, stack.push_back(nk);
+        if (!taken[nk] && keeps(p[nk])) taken[nk] = 1, stack.push_back(nk);
       }
     }
-    ++groups;
     deck::PixelBox all{frame.height, frame.width, 0, 0};
     std::vector<deck::PixelBox> boxes;
     float best = 0.0f;
@@ -178,19 +192,7 @@ std::vector<Detection> CnnDetector::merged(const deck::Image& frame, const core:
     // the pieces did not, and the group is then reported whole.
     const std::vector<core::OrientedBox> cracks = measure ? crackPieces(frame, occlusion, where, boxes, kJoinM) : std::vector<core::OrientedBox>{};
     std::vector<deck::PixelBox> spans;
-    for (const core::OrientedBox& c : cracks) {
-      deck::PixelBox px{frame.height, frame.width, 0, 0};
-      for (const core::Vec2& q : c.corners()) {
-        const double col = (q.x() - where.origin.x()) / where.m_per_px - 0.5, row = (q.y() - where.origin.y()) / where.m_per_px - 0.5;
-        px = {std::min(px.row0, int(std::floor(row))), std::min(px.col0, int(std::floor(col))),
-              std::max(px.row1, int(std::ceil(row)) + 1), std::max(px.col1, int(std::ceil(col)) + 1)};
-      }
-      spans.push_back({std::max(all.row0, px.row0 - kCropMarginPx), std::max(all.col0, px.col0 - kCropMarginPx),
-                       std::min(all.row1, px.row1 + kCropMarginPx), std::min(all.col1, px.col1 + kCropMarginPx)});
-    }
-    const auto overlap = [](const deck::PixelBox& a, const deck::PixelBox& b) {
-      return a.row0 < b.row1 && b.row0 < a.row1 && a.col0 < b.col1 && b.col0 < a.col1;
-    };
+    for (const core::OrientedBox& c : cracks) spans.push_back(pixelSpan(c, where, all));
     const bool accounted = std::all_of(boxes.begin(), boxes.end(), [&](const deck::PixelBox& b) {
       return std::any_of(spans.begin(), spans.end(), [&](const deck::PixelBox& s) { return overlap(b, s); });
     });
