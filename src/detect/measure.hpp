@@ -54,7 +54,7 @@ std::vector<core::OrientedBox> crackPieces(const deck::Image& frame, const core:
 // Smoothing averages the concrete's pixel-sized grain away while a crack, long along its axis, keeps
 // most of its contrast: at the survey's GSD (0.195 m) a 0.1 m crack shows ~15 grey levels, the grain
 // of a plain deck almost none at kPieceContrast; the rims of stains reach 12-14, a crack's core 18 and
-// more (measured on rendered frames and validation surveys, seed 1000).
+// more (measured on rendered frames and on the frames of a validation survey, seed 1004).
 inline constexpr double kSmoothPx = 1.5;        ///< Gaussian sigma before the black-hat, pixels
 inline constexpr double kLineWindowM = 2.5;     ///< black-hat window: dark structures narrower than this, m
 inline constexpr double kPieceContrast = 10.0;  ///< black-hat of a crack pixel, grey levels 0-255
