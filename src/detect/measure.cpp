@@ -23,6 +23,28 @@ double quantile(std::vector<double> v, double q) {
   return v[k];
 }
 
+// The principal axis of a set of pixels: their mean, the unit direction of their largest spread,
+// and their extents along it (t) and across it (q), pixels from the mean.
+struct Axis {
+  double mx = 0, my = 0, ux = 1, uy = 0, tmin = 1e30, tmax = -1e30, qmin = 1e30, qmax = -1e30;
+};
+
+Axis axisOf(const std::vector<cv::Point>& px) {
+  Axis a;
+  for (const cv::Point& p : px) a.mx += p.x, a.my += p.y;
+  a.mx /= double(px.size()), a.my /= double(px.size());
+  double vxx = 0, vyy = 0, vxy = 0;
+  for (const cv::Point& p : px)
+    vxx += (p.x - a.mx) * (p.x - a.mx), vyy += (p.y - a.my) * (p.y - a.my), vxy += (p.x - a.mx) * (p.y - a.my);
+  const double angle = 0.5 * std::atan2(2.0 * vxy, vxx - vyy);
+  a.ux = std::cos(angle), a.uy = std::sin(angle);
+  for (const cv::Point& p : px) {
+    const double t = (p.x - a.mx) * a.ux + (p.y - a.my) * a.uy, q = -(p.x - a.mx) * a.uy + (p.y - a.my) * a.ux;
+    a.tmin = std::min(a.tmin, t), a.tmax = std::max(a.tmax, t), a.qmin = std::min(a.qmin, q), a.qmax = std::max(a.qmax, q);
+  }
+  return a;
+}
+
 }  // namespace
 
 CrackSize measureCrack(const deck::Image& frame, const core::Mask* occlusion, const FrameGeometry& where,
@@ -57,31 +79,22 @@ CrackSize measureCrack(const deck::Image& frame, const core::Mask* occlusion, co
   const core::Vec2 u = core::direction(region.heading);
   const double halfL = 0.5 * region.length / px + 1.0, halfW = 0.5 * region.width / px + 1.0;
   const core::Vec2 centre((region.center.x() - where.origin.x()) / px - 0.5, (region.center.y() - where.origin.y()) / px - 0.5);
-  std::vector<std::pair<double, double>> dark;  // (col, row)
-  double sx = 0, sy = 0;
+  std::vector<cv::Point> dark;  // (col, row)
   for (int r = r0; r <= r1; ++r)
     for (int c = c0; c <= c1; ++c) {
       const core::Vec2 d = core::Vec2(c, r) - centre;
       if (std::abs(d.dot(u)) > halfL || std::abs(d.x() * u.y() - d.y() * u.x()) > halfW) continue;
-      if (!hidden(r, c) && grey.at<std::uint8_t>(r, c) < threshold) dark.emplace_back(c, r), sx += c, sy += r;
+      if (!hidden(r, c) && grey.at<std::uint8_t>(r, c) < threshold) dark.emplace_back(c, r);
     }
   if (dark.size() < 3) return fallback;
-  const double n = double(dark.size()), mx = sx / n, my = sy / n;
-  double vxx = 0, vyy = 0, vxy = 0;
-  for (const auto& [x, y] : dark) vxx += (x - mx) * (x - mx), vyy += (y - my) * (y - my), vxy += (x - mx) * (y - my);
-  const double angle = 0.5 * std::atan2(2.0 * vxy, vxx - vyy);
-  const double ux = std::cos(angle), uy = std::sin(angle);
-  double tmin = 1e30, tmax = -1e30;
-  for (const auto& [x, y] : dark) {
-    const double t = (x - mx) * ux + (y - my) * uy;
-    tmin = std::min(tmin, t), tmax = std::max(tmax, t);
-  }
-  const double length_px = tmax - tmin + 1.0;
+  const Axis axis = axisOf(dark);
+  const double mx = axis.mx, my = axis.my, ux = axis.ux, uy = axis.uy, tmin = axis.tmin;
+  const double length_px = axis.tmax - tmin + 1.0;
   // Per slice the positions across the axis; a slice's width is its widest cluster of dark pixels
   // (gaps over 1.5 px split clusters), so a fork's branch running beside the stem is not added to it.
   std::vector<std::vector<double>> across(size_t(std::ceil(length_px / kSlicePx)));
-  for (const auto& [x, y] : dark) {
-    const double t = (x - mx) * ux + (y - my) * uy, q = -(x - mx) * uy + (y - my) * ux;
+  for (const cv::Point& p : dark) {
+    const double t = (p.x - mx) * ux + (p.y - my) * uy, q = -(p.x - mx) * uy + (p.y - my) * ux;
     across[std::min(across.size() - 1, size_t((t - tmin) / kSlicePx))].push_back(q);
   }
   std::vector<double> widths;
@@ -135,26 +148,6 @@ std::vector<core::OrientedBox> crackPieces(const deck::Image& frame, const core:
         if (!hidden && hat.at<std::uint8_t>(r - g0, c - h0) >= kPieceContrast) mask.at<std::uint8_t>(r - r0, c - c0) = 255;
       }
 
-  // Principal axis of a set of pixels: (mean, unit direction, extents along and across).
-  struct Axis {
-    double mx = 0, my = 0, ux = 1, uy = 0, tmin = 0, tmax = 0, qmin = 0, qmax = 0;
-  };
-  const auto axisOf = [](const std::vector<cv::Point>& px) {
-    Axis a;
-    for (const cv::Point& p : px) a.mx += p.x, a.my += p.y;
-    a.mx /= double(px.size()), a.my /= double(px.size());
-    double vxx = 0, vyy = 0, vxy = 0;
-    for (const cv::Point& p : px)
-      vxx += (p.x - a.mx) * (p.x - a.mx), vyy += (p.y - a.my) * (p.y - a.my), vxy += (p.x - a.mx) * (p.y - a.my);
-    const double angle = 0.5 * std::atan2(2.0 * vxy, vxx - vyy);
-    a.ux = std::cos(angle), a.uy = std::sin(angle);
-    a.tmin = a.qmin = 1e30, a.tmax = a.qmax = -1e30;
-    for (const cv::Point& p : px) {
-      const double t = (p.x - a.mx) * a.ux + (p.y - a.my) * a.uy, q = -(p.x - a.mx) * a.uy + (p.y - a.my) * a.ux;
-      a.tmin = std::min(a.tmin, t), a.tmax = std::max(a.tmax, t), a.qmin = std::min(a.qmin, q), a.qmax = std::max(a.qmax, q);
-    }
-    return a;
-  };
   const auto pixelsOf = [](const cv::Mat& labels, int count) {
     std::vector<std::vector<cv::Point>> out(static_cast<size_t>(count));
     for (int r = 0; r < labels.rows; ++r)
